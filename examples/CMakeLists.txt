@@ -1,0 +1,6 @@
+# Each example is acto_<file name>, a program a user copies from.
+file(GLOB _example_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(src ${_example_sources})
+  get_filename_component(name ${src} NAME_WE)
+  acto_program(acto_${name} ${src})
+endforeach()

@@ -1,0 +1,25 @@
+#pragma once
+// Fixed-size vector types on Eigen, and maps of points inside the flat coordinate storage.
+#include <Eigen/Core>
+
+namespace acto {
+
+/// A point or direction in Dim dimensions (µm).
+template <int Dim>
+using Vec = Eigen::Matrix<double, Dim, 1>;
+using Vec2 = Vec<2>;
+using Vec3 = Vec<3>;
+
+/// A view of one point inside a scene's flat coordinate vector.
+template <int Dim>
+using PointMap = Eigen::Map<Vec<Dim>>;
+template <int Dim>
+using ConstPointMap = Eigen::Map<const Vec<Dim>>;
+
+/// Coordinates of every point of a scene, point after point (x0 y0 z0 x1 y1 z1 ...).
+using Coordinates = Eigen::VectorXd;
+
+template <int Dim>
+concept valid_dimension = (Dim == 2 || Dim == 3);
+
+}  // namespace acto

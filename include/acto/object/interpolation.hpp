@@ -1,0 +1,25 @@
+#pragma once
+// A point of the scene given as a linear interpolation between two consecutive stored points.
+#include <cstddef>
+
+#include "acto/core/vector.hpp"
+
+namespace acto {
+
+/// Position (1 − weight)·x[point] + weight·x[point + 1]; weight = 0 names a stored point itself
+/// (a solid's anchor, a fiber vertex). Hands on fibers and link springs are written with it.
+struct Interpolation {
+  std::size_t point = 0;  ///< index of the first stored point
+  double weight = 0;      ///< in [0, 1]
+
+  /// The interpolated position in the flat coordinate vector x.
+  template <int Dim, class Derived>
+  Vec<Dim> position(const Eigen::MatrixBase<Derived>& x) const {
+    const auto a = x.template segment<Dim>(Dim * point);
+    if (weight == 0) return a;
+    const auto b = x.template segment<Dim>(Dim * (point + 1));
+    return (1 - weight) * a + weight * b;
+  }
+};
+
+}  // namespace acto

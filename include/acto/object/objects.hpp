@@ -1,0 +1,379 @@
+#pragma once
+// Objects<Dim>: the flat storage of every point of a scene, the fibers and solids that own them,
+// and the two operations the integrator needs from bodies: the mobility–projection v = μ P f
+// (Nedelec & Foethke, New J. Phys. 9, 427, 2007, Eq. 4–6) and the exact restoration of the
+// constraints after a step.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "acto/core/error.hpp"
+#include "acto/core/random.hpp"
+#include "acto/core/units.hpp"
+#include "acto/core/vector.hpp"
+#include "acto/object/fiber.hpp"
+#include "acto/object/solid.hpp"
+
+namespace acto {
+
+/// Physical constants shared by all objects of a scene.
+struct Medium {
+  double kT = units::kT_default;                ///< thermal energy (pN·µm)
+  double viscosity = units::viscosity_paper;    ///< η (pN·s/µm²)
+  void validate() const {
+    require_positive("kT (pN·µm)", kT);
+    require_positive("viscosity (pN·s/µm²)", viscosity);
+  }
+};
+
+/// A body is a fiber or a solid: a contiguous range of points with one mobility–projection.
+struct BodyRef {
+  enum class Kind : std::uint8_t { fiber, solid } kind;
+  std::size_t index;        ///< among the fibers or among the solids
+  std::size_t first_point;
+  std::size_t num_points;
+};
+
+template <int Dim>
+  requires valid_dimension<Dim>
+class Objects {
+ public:
+  explicit Objects(Medium medium = {}) : medium_(medium) { medium_.validate(); }
+
+  const Medium& medium() const { return medium_; }
+
+  // ---- construction -------------------------------------------------------------------------
+  /// Adds a straight fiber from `minus_end` along `direction`; returns its index.
+  std::size_t add_fiber(const FiberParameters& p, const Vec<Dim>& minus_end, const Vec<Dim>& direction) {
+    p.validate();
+    check_point("fiber minus end", minus_end);
+    const double norm = direction.norm();
+    if (!(std::isfinite(norm) && norm > 0)) throw_parameter("fiber direction norm", norm, "a finite value > 0");
+    const int n = p.segments();
+    std::vector<Vec<Dim>> points(static_cast<std::size_t>(n) + 1);
+    for (int i = 0; i <= n; ++i) points[static_cast<std::size_t>(i)] = minus_end + (p.length * i / n / norm) * direction;
+    return add_fiber(p, points);
+  }
+  /// Adds a fiber through the given points (as many as p.segments() + 1); segment lengths are
+  /// then made exact (length / n) by the same restoration that follows every step.
+  std::size_t add_fiber(const FiberParameters& p, const std::vector<Vec<Dim>>& points) {
+    p.validate();
+    const int n = p.segments();
+    if (points.size() != static_cast<std::size_t>(n) + 1)
+      throw_parameter("number of fiber points", points.size(), std::to_string(n + 1) + " (length / segmentation + 1)");
+    for (const auto& q : points) check_point("fiber point", q);
+    for (std::size_t i = 0; i + 1 < points.size(); ++i)
+      if (!((points[i + 1] - points[i]).norm() > 0)) throw_parameter("fiber segment length (µm)", 0.0, "> 0 (coincident points)");
+    detail::FiberRecord r;
+    r.parameters = p;
+    r.first_point = num_points();
+    r.segments = n;
+    r.segment_length = p.length / n;
+    r.drag = fiber_drag(p.length, p.radius, medium_.viscosity);
+    r.direction.assign(static_cast<std::size_t>(Dim * n), 0.0);
+    r.tri_diag.assign(static_cast<std::size_t>(n), 0.0);
+    r.tri_lower.assign(static_cast<std::size_t>(n), 0.0);
+    r.multipliers.assign(static_cast<std::size_t>(n), 0.0);
+    append_points(points, /*confined=*/true);
+    fibers_.push_back(std::move(r));
+    bodies_.push_back({BodyRef::Kind::fiber, fibers_.size() - 1, fibers_.back().first_point, points.size()});
+    restore_fiber(fibers_.back(), 0);
+    return fibers_.size() - 1;
+  }
+  /// Adds a rigid solid of the given points; points with radius > 0 carry drag and are
+  /// confined, points of radius 0 are massless anchors. Returns its index.
+  std::size_t add_solid(const std::vector<Vec<Dim>>& points, const std::vector<double>& radii) {
+    if (points.empty() || points.size() != radii.size())
+      throw_parameter("solid points / radii", std::to_string(points.size()) + "/" + std::to_string(radii.size()),
+                      "as many radii as points, at least one");
+    double total = 0;
+    for (double r : radii) {
+      require_non_negative("solid point radius (µm)", r);
+      total += r;
+    }
+    if (!(total > 0)) throw_parameter("sum of solid point radii (µm)", total, "> 0 (a solid needs drag)");
+    for (const auto& q : points) check_point("solid point", q);
+    detail::SolidRecord<Dim> s;
+    s.first_point = num_points();
+    s.radius = radii;
+    Vec<Dim> centroid = Vec<Dim>::Zero();
+    for (const auto& q : points) centroid += q;
+    centroid /= static_cast<double>(points.size());
+    for (const auto& q : points) s.shape.push_back(q - centroid);
+    s.drag_translation = 6 * units::pi * medium_.viscosity * total;
+    const std::size_t first = num_points();
+    for (std::size_t i = 0; i < points.size(); ++i) append_points({points[i]}, radii[i] > 0);
+    solids_.push_back(std::move(s));
+    bodies_.push_back({BodyRef::Kind::solid, solids_.size() - 1, first, points.size()});
+    prepare_solid(solids_.back());
+    return solids_.size() - 1;
+  }
+
+  // ---- access -------------------------------------------------------------------------------
+  std::size_t num_points() const { return confined_.size(); }
+  std::size_t num_fibers() const { return fibers_.size(); }
+  std::size_t num_solids() const { return solids_.size(); }
+  const std::vector<BodyRef>& bodies() const { return bodies_; }
+  Fiber<Dim> fiber(std::size_t i) const { return Fiber<Dim>(fibers_.at(i), x_.data()); }
+  Solid<Dim> solid(std::size_t i) const { return Solid<Dim>(solids_.at(i), x_.data()); }
+  /// All coordinates, point after point.
+  const Coordinates& positions() const { return x_; }
+  /// Mutable coordinates: whoever moves points must call restore_constraints() afterwards.
+  Coordinates& positions() { return x_; }
+  ConstPointMap<Dim> point(std::size_t i) const { return ConstPointMap<Dim>(x_.data() + Dim * i); }
+  /// Whether confinement acts on point i (fiber vertices, solid points with a radius).
+  bool confined(std::size_t i) const { return confined_[i] != 0; }
+  /// The body that owns point i.
+  const BodyRef& body_of(std::size_t point) const { return bodies_[point_body_[point]]; }
+  std::size_t body_index_of(std::size_t point) const { return point_body_[point]; }
+  /// "fiber 3" or "solid 12": names the owner of a point in error messages.
+  std::string describe_point(std::size_t point) const {
+    const BodyRef& b = body_of(point);
+    return std::string(b.kind == BodyRef::Kind::fiber ? "fiber " : "solid ") + std::to_string(b.index) +
+           " (point " + std::to_string(point - b.first_point) + ")";
+  }
+
+  // ---- mechanics ----------------------------------------------------------------------------
+  /// Refreshes the per-step caches at the current positions (segment directions, JJᵀ factors,
+  /// solid centres and rotational drag). Called once per step before any projection.
+  void prepare() {
+    for (auto& f : fibers_) prepare_fiber(f);
+    for (auto& s : solids_) prepare_solid(s);
+  }
+  /// v = μ P f for every body (v may not alias f).
+  void apply_mobility(const Coordinates& f, Coordinates& v) const {
+    for (std::size_t b = 0; b < bodies_.size(); ++b) apply_body_mobility(b, f.data(), v.data());
+  }
+  /// v = μ P f for one body, on the body's slice of full-length arrays.
+  void apply_body_mobility(std::size_t body, const double* f, double* v) const {
+    const BodyRef& b = bodies_[body];
+    const double* fb = f + Dim * b.first_point;
+    double* vb = v + Dim * b.first_point;
+    if (b.kind == BodyRef::Kind::fiber) project_fiber(fibers_[b.index], fb, vb);
+    else move_solid(solids_[b.index], b.first_point, fb, vb);
+  }
+  /// Smallest per-step Brownian displacement √(2 kT μ dt) over all bodies (SPEC §2: the scale
+  /// of the solver's tolerance).
+  double min_brownian_displacement(double dt) const {
+    double mobility = 0;
+    bool any = false;
+    auto take = [&](double m) { mobility = any ? std::min(mobility, m) : m; any = true; };
+    for (const auto& f : fibers_) take((f.segments + 1) / f.drag);
+    for (const auto& s : solids_) take(1 / s.drag_translation);
+    return any ? std::sqrt(2 * medium_.kT * mobility * dt) : 0.0;
+  }
+  /// Adds the Brownian displacement of one step to dx (fluctuation–dissipation, SPEC §2): for a
+  /// fiber μP of a Gaussian force √(2kTξᵥ/dt) per coordinate, times dt; for a solid a random
+  /// rigid motion with ⟨dv²⟩ = 2kT dt/ξₜ per axis and ⟨dθ²⟩ = 2kT dt/ξᵣ per rotation axis.
+  void add_brownian_displacement(double dt, std::uint64_t seed, std::uint64_t step, Coordinates& dx) const {
+    std::vector<double> force, motion;
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+      const BodyRef& body = bodies_[b];
+      RandomStream random(seed, step, channel::noise, static_cast<std::uint32_t>(b));
+      const std::size_t n = Dim * body.num_points;
+      if (body.kind == BodyRef::Kind::fiber) {
+        const auto& f = fibers_[body.index];
+        const double sigma = std::sqrt(2 * medium_.kT * (f.drag / static_cast<double>(body.num_points)) / dt);
+        force.resize(n);
+        motion.resize(n);
+        for (auto& value : force) value = sigma * random.gaussian();
+        project_fiber(f, force.data(), motion.data());
+        for (std::size_t k = 0; k < n; ++k) dx[Dim * body.first_point + k] += dt * motion[k];
+      } else {
+        const auto& s = solids_[body.index];
+        Vec<Dim> dv;
+        for (int d = 0; d < Dim; ++d) dv[d] = std::sqrt(2 * medium_.kT * dt / s.drag_translation) * random.gaussian();
+        const double sr = std::sqrt(2 * medium_.kT * dt / s.drag_rotation);
+        Eigen::Matrix<double, Dim == 3 ? 3 : 1, 1> dtheta;
+        for (int d = 0; d < dtheta.size(); ++d) dtheta[d] = sr * random.gaussian();
+        for (std::size_t i = 0; i < body.num_points; ++i) {
+          const Vec<Dim> r = point(body.first_point + i) - s.centre;
+          dx.template segment<Dim>(Dim * (body.first_point + i)) += dv + cross(dtheta, r);
+        }
+      }
+    }
+  }
+  /// Restores exact segment lengths (Newton iterations along the segments) and exact solid
+  /// shapes (best-fit rigid transform). Throws acto::error naming the body if it cannot.
+  void restore_constraints(std::uint64_t step) {
+    for (auto& f : fibers_) restore_fiber(f, step);
+    for (std::size_t i = 0; i < solids_.size(); ++i) restore_solid(solids_[i]);
+  }
+  /// Largest relative segment length error |ℓᵢ − ℓ| / ℓ over all fibers.
+  double max_segment_error() const {
+    double worst = 0;
+    for (const auto& f : fibers_)
+      for (int i = 0; i < f.segments; ++i) {
+        const double len = (point(f.first_point + i + 1) - point(f.first_point + i)).norm();
+        worst = std::max(worst, std::abs(len - f.segment_length) / f.segment_length);
+      }
+    return worst;
+  }
+  /// Largest deviation of a solid's pairwise distances from its reference shape (µm).
+  double max_shape_error() const {
+    double worst = 0;
+    for (const auto& s : solids_)
+      for (std::size_t i = 0; i < s.num_points(); ++i)
+        for (std::size_t j = i + 1; j < s.num_points(); ++j) {
+          const double now = (point(s.first_point + i) - point(s.first_point + j)).norm();
+          worst = std::max(worst, std::abs(now - (s.shape[i] - s.shape[j]).norm()));
+        }
+    return worst;
+  }
+
+ private:
+  static void check_point(const char* what, const Vec<Dim>& q) {
+    if (!q.allFinite()) throw error(std::string(what) + " is not finite");
+  }
+  void append_points(const std::vector<Vec<Dim>>& points, bool confined) {
+    const auto old = x_.size();
+    x_.conservativeResize(old + Dim * static_cast<Eigen::Index>(points.size()));
+    for (std::size_t i = 0; i < points.size(); ++i) x_.template segment<Dim>(old + Dim * static_cast<Eigen::Index>(i)) = points[i];
+    confined_.insert(confined_.end(), points.size(), confined ? 1 : 0);
+    point_body_.insert(point_body_.end(), points.size(), bodies_.size());
+  }
+  static Vec<Dim> cross(const Eigen::Matrix<double, Dim == 3 ? 3 : 1, 1>& w, const Vec<Dim>& r) {
+    if constexpr (Dim == 3) return w.cross(r);
+    else return Vec<Dim>(-w[0] * r[1], w[0] * r[0]);
+  }
+
+  void prepare_fiber(detail::FiberRecord& f) const {
+    const int n = f.segments;
+    for (int i = 0; i < n; ++i) {
+      const Vec<Dim> d = point(f.first_point + i + 1) - point(f.first_point + i);
+      Eigen::Map<Vec<Dim>>(f.direction.data() + Dim * i) = d / d.norm();
+    }
+    factor_tridiagonal(f);
+  }
+  // LDLᵀ of JJᵀ: diagonal 2, off-diagonal −tᵢ·tᵢ₊₁ (always positive definite: pivots ≥ 1).
+  static void factor_tridiagonal(detail::FiberRecord& f) {
+    const int n = f.segments;
+    f.tri_diag[0] = 2;
+    for (int i = 0; i + 1 < n; ++i) {
+      const double b = -Eigen::Map<const Vec<Dim>>(f.direction.data() + Dim * i)
+                            .dot(Eigen::Map<const Vec<Dim>>(f.direction.data() + Dim * (i + 1)));
+      f.tri_lower[i] = b / f.tri_diag[i];
+      f.tri_diag[i + 1] = 2 - f.tri_lower[i] * b;
+    }
+  }
+  // Solves (JJᵀ) λ = r in place in f.multipliers (r given there).
+  static void solve_tridiagonal(const detail::FiberRecord& f, double* lambda) {
+    const int n = f.segments;
+    for (int i = 1; i < n; ++i) lambda[i] -= f.tri_lower[i - 1] * lambda[i - 1];
+    for (int i = 0; i < n; ++i) lambda[i] /= f.tri_diag[i];
+    for (int i = n - 2; i >= 0; --i) lambda[i] -= f.tri_lower[i] * lambda[i + 1];
+  }
+  // v = μ (f − Jᵀ (JJᵀ)⁻¹ J f), μ = points / ξ.
+  void project_fiber(const detail::FiberRecord& f, const double* force, double* v) const {
+    const int n = f.segments;
+    double* lambda = const_cast<double*>(f.multipliers.data());  // scratch, not logical state
+    for (int i = 0; i < n; ++i) {
+      double s = 0;
+      for (int d = 0; d < Dim; ++d) s += f.direction[Dim * i + d] * (force[Dim * (i + 1) + d] - force[Dim * i + d]);
+      lambda[i] = s;
+    }
+    solve_tridiagonal(f, lambda);
+    const double mu = (n + 1) / f.drag;
+    for (int j = 0; j <= n; ++j)
+      for (int d = 0; d < Dim; ++d) {
+        double t = force[Dim * j + d];
+        if (j > 0) t += lambda[j - 1] * f.direction[Dim * (j - 1) + d];
+        if (j < n) t -= lambda[j] * f.direction[Dim * j + d];
+        v[Dim * j + d] = mu * t;
+      }
+  }
+  void restore_fiber(detail::FiberRecord& f, std::uint64_t step) {
+    const int n = f.segments;
+    const double tolerance = 1e-13 * f.segment_length;
+    for (int iteration = 0; iteration < 30; ++iteration) {
+      double worst = 0;
+      for (int i = 0; i < n; ++i) {
+        const Vec<Dim> d = point(f.first_point + i + 1) - point(f.first_point + i);
+        const double len = d.norm();
+        if (!(len > 0) || !std::isfinite(len))
+          throw error("step " + std::to_string(step) + ": fiber segment of zero or non-finite length at " +
+                      describe_point(f.first_point + i));
+        Eigen::Map<Vec<Dim>>(f.direction.data() + Dim * i) = d / len;
+        f.multipliers[i] = len - f.segment_length;
+        worst = std::max(worst, std::abs(len - f.segment_length));
+      }
+      if (worst <= tolerance) return;
+      factor_tridiagonal(f);
+      solve_tridiagonal(f, f.multipliers.data());
+      for (int j = 0; j <= n; ++j) {
+        Vec<Dim> shift = Vec<Dim>::Zero();
+        if (j > 0) shift += f.multipliers[j - 1] * Eigen::Map<const Vec<Dim>>(f.direction.data() + Dim * (j - 1));
+        if (j < n) shift -= f.multipliers[j] * Eigen::Map<const Vec<Dim>>(f.direction.data() + Dim * j);
+        x_.template segment<Dim>(Dim * (f.first_point + j)) += shift;
+      }
+    }
+    if (max_fiber_error(f) > 1e-10)
+      throw error("step " + std::to_string(step) + ": segment lengths of " + describe_point(f.first_point) +
+                  " could not be restored (relative error " + detail::to_text(max_fiber_error(f)) + ")");
+  }
+  double max_fiber_error(const detail::FiberRecord& f) const {
+    double worst = 0;
+    for (int i = 0; i < f.segments; ++i)
+      worst = std::max(worst, std::abs((point(f.first_point + i + 1) - point(f.first_point + i)).norm() - f.segment_length) / f.segment_length);
+    return worst;
+  }
+
+  void prepare_solid(detail::SolidRecord<Dim>& s) const {
+    Vec<Dim> c = Vec<Dim>::Zero();
+    double w = 0;
+    for (std::size_t i = 0; i < s.num_points(); ++i) {
+      c += s.radius[i] * point(s.first_point + i);
+      w += s.radius[i];
+    }
+    s.centre = c / w;
+    // Rotational drag about c: each bead's own rotation plus its translation around c.
+    double rot = 0;
+    for (std::size_t i = 0; i < s.num_points(); ++i) {
+      const double r = s.radius[i];
+      rot += 8 * units::pi * medium_.viscosity * r * r * r +
+             6 * units::pi * medium_.viscosity * r * (point(s.first_point + i) - s.centre).squaredNorm();
+    }
+    s.drag_rotation = rot;
+  }
+  // Rigid motion from the total force and torque: v = F/ξₜ, ω = T/ξᵣ, vᵢ = v + ω × (xᵢ − c).
+  void move_solid(const detail::SolidRecord<Dim>& s, std::size_t first, const double* force, double* v) const {
+    Vec<Dim> total = Vec<Dim>::Zero();
+    Eigen::Matrix<double, Dim == 3 ? 3 : 1, 1> torque = decltype(torque)::Zero();
+    for (std::size_t i = 0; i < s.num_points(); ++i) {
+      const Eigen::Map<const Vec<Dim>> fi(force + Dim * i);
+      const Vec<Dim> r = point(first + i) - s.centre;
+      total += fi;
+      if constexpr (Dim == 3) torque += r.cross(fi);
+      else torque[0] += r[0] * fi[1] - r[1] * fi[0];
+    }
+    const Vec<Dim> vt = total / s.drag_translation;
+    const auto omega = (torque / s.drag_rotation).eval();
+    for (std::size_t i = 0; i < s.num_points(); ++i)
+      Eigen::Map<Vec<Dim>>(v + Dim * i) = vt + cross(omega, point(first + i) - s.centre);
+  }
+  void restore_solid(detail::SolidRecord<Dim>& s) {
+    std::vector<Vec<Dim>> now(s.num_points());
+    Vec<Dim> centroid = Vec<Dim>::Zero();
+    for (std::size_t i = 0; i < s.num_points(); ++i) centroid += (now[i] = point(s.first_point + i));
+    centroid /= static_cast<double>(s.num_points());
+    for (auto& q : now) q -= centroid;
+    const auto rotation = detail::best_rotation<Dim>(s.shape, now);
+    for (std::size_t i = 0; i < s.num_points(); ++i)
+      x_.template segment<Dim>(Dim * (s.first_point + i)) = centroid + rotation * s.shape[i];
+  }
+
+  Medium medium_;
+  Coordinates x_;
+  std::vector<std::uint8_t> confined_;
+  std::vector<std::size_t> point_body_;
+  std::vector<BodyRef> bodies_;
+  std::vector<detail::FiberRecord> fibers_;
+  std::vector<detail::SolidRecord<Dim>> solids_;
+};
+
+}  // namespace acto

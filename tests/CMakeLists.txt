@@ -1,0 +1,23 @@
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+# Catch2 v2's main is slow to compile: build it once.
+add_library(acto_catch_main STATIC catch_main.cpp)
+target_link_libraries(acto_catch_main PUBLIC Catch2::Catch2)
+
+# acto_test(name LABEL label SOURCES file...): one Catch2 executable, each TEST_CASE its own CTest
+# test, labelled. Cases tagged [.] (hidden: long, full-size runs) are not registered.
+function(acto_test name)
+  cmake_parse_arguments(T "" "LABEL" "SOURCES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE acto::acto acto_catch_main)
+  acto_warnings(${name})
+  catch_discover_tests(${name} TEST_PREFIX "${T_LABEL}/" PROPERTIES LABELS ${T_LABEL}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+endfunction()
+
+foreach(dir unit physics stability graph stats package)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
