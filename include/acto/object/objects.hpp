@@ -147,15 +147,14 @@ class Objects {
   }
   /// v = μ P f for every body (v may not alias f).
   void apply_mobility(const Coordinates& f, Coordinates& v) const {
-    for (std::size_t b = 0; b < bodies_.size(); ++b) apply_body_mobility(b, f.data(), v.data());
+    for (std::size_t b = 0; b < bodies_.size(); ++b)
+      apply_body_mobility(b, f.data() + Dim * bodies_[b].first_point, v.data() + Dim * bodies_[b].first_point);
   }
-  /// v = μ P f for one body, on the body's slice of full-length arrays.
+  /// v = μ P f for one body; f and v point at the body's first coordinate.
   void apply_body_mobility(std::size_t body, const double* f, double* v) const {
     const BodyRef& b = bodies_[body];
-    const double* fb = f + Dim * b.first_point;
-    double* vb = v + Dim * b.first_point;
-    if (b.kind == BodyRef::Kind::fiber) project_fiber(fibers_[b.index], fb, vb);
-    else move_solid(solids_[b.index], b.first_point, fb, vb);
+    if (b.kind == BodyRef::Kind::fiber) project_fiber(fibers_[b.index], f, v);
+    else move_solid(solids_[b.index], b.first_point, f, v);
   }
   /// Smallest per-step Brownian displacement √(2 kT μ dt) over all bodies (SPEC §2: the scale
   /// of the solver's tolerance).
@@ -307,8 +306,9 @@ class Objects {
       solve_tridiagonal(f, f.multipliers.data());
       for (int j = 0; j <= n; ++j) {
         Vec<Dim> shift = Vec<Dim>::Zero();
-        if (j > 0) shift += f.multipliers[j - 1] * Eigen::Map<const Vec<Dim>>(f.direction.data() + Dim * (j - 1));
-        if (j < n) shift -= f.multipliers[j] * Eigen::Map<const Vec<Dim>>(f.direction.data() + Dim * j);
+        // x ← x − Jᵀλ with (JJᵀ)λ = g: J δx = −g to first order.
+        if (j > 0) shift -= f.multipliers[j - 1] * Eigen::Map<const Vec<Dim>>(f.direction.data() + Dim * (j - 1));
+        if (j < n) shift += f.multipliers[j] * Eigen::Map<const Vec<Dim>>(f.direction.data() + Dim * j);
         x_.template segment<Dim>(Dim * (f.first_point + j)) += shift;
       }
     }

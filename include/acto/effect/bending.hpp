@@ -1,0 +1,72 @@
+#pragma once
+// Bending: elastic energy of every fiber, E = (κ / 2ℓ³) Σᵢ |xᵢ₊₁ − 2xᵢ + xᵢ₋₁|², free ends
+// (SPEC §2; Nedelec & Foethke 2007, Eq. 9). Linear in x, so its Jacobian is exact and constant:
+// K = −(κ/ℓ³) D₂ᵀD₂ on each axis.
+#include <string_view>
+
+#include "acto/core/vector.hpp"
+#include "acto/integrate/block_stiffness.hpp"
+#include "acto/object/objects.hpp"
+
+namespace acto {
+
+struct Bending {
+  static constexpr std::string_view name = "Bending";
+
+  template <int Dim>
+  void add_force(const Objects<Dim>& objects, Coordinates& f) const {
+    apply(objects, objects.positions(), f);
+  }
+  template <int Dim>
+  void add_stiffness(const Objects<Dim>& objects, const Coordinates& v, Coordinates& out) const {
+    apply(objects, v, out);
+  }
+  template <int Dim>
+  void add_preconditioner(const Objects<Dim>& objects, BlockStiffness<Dim>& blocks) const {
+    constexpr double w[3] = {1, -2, 1};
+    for (std::size_t i = 0; i < objects.num_fibers(); ++i) {
+      const auto fiber = objects.fiber(i);
+      const double k = coefficient(fiber);
+      for (int c = 1; c < fiber.num_segments(); ++c)
+        for (int a = 0; a < 3; ++a)
+          for (int b = 0; b < 3; ++b)
+            blocks.add_isotropic(fiber.first_point() + c - 1 + a, fiber.first_point() + c - 1 + b, -k * w[a] * w[b]);
+    }
+  }
+  template <int Dim>
+  double energy(const Objects<Dim>& objects) const {
+    double e = 0;
+    for (std::size_t i = 0; i < objects.num_fibers(); ++i) {
+      const auto fiber = objects.fiber(i);
+      for (int c = 1; c < fiber.num_segments(); ++c)
+        e += 0.5 * coefficient(fiber) * (fiber.point(c - 1) - 2 * fiber.point(c) + fiber.point(c + 1)).squaredNorm();
+    }
+    return e;
+  }
+
+ private:
+  template <int Dim>
+  static double coefficient(const Fiber<Dim>& fiber) {
+    const double l = fiber.segment_length();
+    return fiber.rigidity() / (l * l * l);
+  }
+  // out += −(κ/ℓ³) D₂ᵀ D₂ u on every fiber: the force for u = x, the Jacobian product for u = v.
+  template <int Dim>
+  static void apply(const Objects<Dim>& objects, const Coordinates& u, Coordinates& out) {
+    for (std::size_t i = 0; i < objects.num_fibers(); ++i) {
+      const auto fiber = objects.fiber(i);
+      const double k = coefficient(fiber);
+      const auto first = static_cast<Eigen::Index>(fiber.first_point());
+      for (int c = 1; c < fiber.num_segments(); ++c) {
+        const Eigen::Index p = Dim * (first + c);
+        const Vec<Dim> curvature = u.template segment<Dim>(p - Dim) - 2 * u.template segment<Dim>(p) +
+                                   u.template segment<Dim>(p + Dim);
+        out.template segment<Dim>(p - Dim) -= k * curvature;
+        out.template segment<Dim>(p) += 2 * k * curvature;
+        out.template segment<Dim>(p + Dim) -= k * curvature;
+      }
+    }
+  }
+};
+
+}  // namespace acto

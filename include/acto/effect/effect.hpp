@@ -1,0 +1,54 @@
+#pragma once
+// The effect interface. An effect is a small struct holding its parameters (and, for kinetics,
+// its population); it opts into any of the hooks below by declaring the member function. The
+// scene folds over its effects at compile time: a hook an effect does not declare costs nothing.
+//
+//   static constexpr std::string_view name          for reports and error messages (required)
+//   void prepare(Objects<Dim>&, const StepContext<Dim>&)     linearise at the step's start x₀
+//   void add_force(const Objects<Dim>&, Coordinates& f) const          f += f(x₀)
+//   void add_stiffness(const Objects<Dim>&, const Coordinates& v, Coordinates& out) const
+//                                                                      out += (∂f/∂x) v
+//   void add_preconditioner(const Objects<Dim>&, BlockStiffness<Dim>&) const
+//                                          the part of ∂f/∂x inside each body, for the
+//                                          block preconditioner (optional but recommended)
+//   void add_noise(const Objects<Dim>&, const StepContext<Dim>&, Coordinates& dx) const
+//                                          random displacement of the step (Brownian)
+//   double binding_reach() const           range its kinetics search; asks for the segment grid
+//   void after_step(Objects<Dim>&, const StepContext<Dim>&)  kinetics after the mechanical step
+//   double energy(const Objects<Dim>&) const   its energy, so tests check f = −∇E
+#include <string_view>
+
+#include "acto/core/vector.hpp"
+#include "acto/integrate/block_stiffness.hpp"
+#include "acto/integrate/step_context.hpp"
+#include "acto/object/objects.hpp"
+
+namespace acto {
+
+template <class E, int Dim>
+concept Effect = requires { { E::name } -> std::convertible_to<std::string_view>; };
+
+template <class E, int Dim>
+concept has_prepare = requires(E& e, Objects<Dim>& o, const StepContext<Dim>& c) { e.prepare(o, c); };
+template <class E, int Dim>
+concept has_force = requires(const E& e, const Objects<Dim>& o, Coordinates& f) { e.add_force(o, f); };
+template <class E, int Dim>
+concept has_stiffness = requires(const E& e, const Objects<Dim>& o, const Coordinates& v, Coordinates& out) {
+  e.add_stiffness(o, v, out);
+};
+template <class E, int Dim>
+concept has_preconditioner = requires(const E& e, const Objects<Dim>& o, BlockStiffness<Dim>& b) {
+  e.add_preconditioner(o, b);
+};
+template <class E, int Dim>
+concept has_noise = requires(const E& e, const Objects<Dim>& o, const StepContext<Dim>& c, Coordinates& dx) {
+  e.add_noise(o, c, dx);
+};
+template <class E>
+concept has_binding_reach = requires(const E& e) { { e.binding_reach() } -> std::convertible_to<double>; };
+template <class E, int Dim>
+concept has_after_step = requires(E& e, Objects<Dim>& o, const StepContext<Dim>& c) { e.after_step(o, c); };
+template <class E, int Dim>
+concept has_energy = requires(const E& e, const Objects<Dim>& o) { { e.energy(o) } -> std::convertible_to<double>; };
+
+}  // namespace acto

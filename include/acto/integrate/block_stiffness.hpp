@@ -1,0 +1,50 @@
+#pragma once
+// BlockStiffness<Dim>: the part of the force Jacobian ∂f/∂x that couples points of the same
+// body, as one dense block per body. The block preconditioner inverts I − dt μP K_body for
+// each body (Nedelec & Foethke 2007, §3: per-fiber blocks).
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "acto/object/objects.hpp"
+
+namespace acto {
+
+template <int Dim>
+class BlockStiffness {
+ public:
+  /// Resizes and zeroes one block per body of `objects`.
+  void reset(const Objects<Dim>& objects) {
+    objects_ = &objects;
+    blocks_.resize(objects.bodies().size());
+    for (std::size_t b = 0; b < blocks_.size(); ++b) {
+      const auto n = static_cast<Eigen::Index>(Dim * objects.bodies()[b].num_points);
+      blocks_[b].setZero(n, n);
+    }
+  }
+  /// K(i, j) += k·I (isotropic coupling of points i and j); ignored across bodies.
+  void add_isotropic(std::size_t i, std::size_t j, double k) {
+    const std::size_t b = objects_->body_index_of(i);
+    if (objects_->body_index_of(j) != b) return;
+    const auto first = objects_->bodies()[b].first_point;
+    for (int d = 0; d < Dim; ++d)
+      blocks_[b](static_cast<Eigen::Index>(Dim * (i - first) + d), static_cast<Eigen::Index>(Dim * (j - first) + d)) += k;
+  }
+  /// K(i, j) += m; ignored across bodies.
+  void add(std::size_t i, std::size_t j, const Eigen::Matrix<double, Dim, Dim>& m) {
+    const std::size_t b = objects_->body_index_of(i);
+    if (objects_->body_index_of(j) != b) return;
+    const auto first = objects_->bodies()[b].first_point;
+    blocks_[b].template block<Dim, Dim>(static_cast<Eigen::Index>(Dim * (i - first)),
+                                        static_cast<Eigen::Index>(Dim * (j - first))) += m;
+  }
+  Eigen::MatrixXd& block(std::size_t body) { return blocks_[body]; }
+  std::size_t size() const { return blocks_.size(); }
+
+ private:
+  const Objects<Dim>* objects_ = nullptr;
+  std::vector<Eigen::MatrixXd> blocks_;
+};
+
+}  // namespace acto

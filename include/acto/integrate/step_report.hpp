@@ -1,0 +1,15 @@
+#pragma once
+// StepReport: what one integration step did.
+#include <cstdint>
+
+namespace acto {
+
+struct StepReport {
+  std::uint64_t step = 0;     ///< index of the step just taken
+  double time = 0;            ///< simulated time after it (s)
+  int iterations = 0;         ///< Krylov iterations of the linear solve
+  double residual = 0;        ///< ‖r‖∞ of the solve at exit (µm)
+  double threshold = 0;       ///< the ‖r‖∞ it had to reach (µm)
+};
+
+}  // namespace acto

@@ -1,0 +1,18 @@
+#pragma once
+// acto mechanics: objects, effects, scene and integrator.
+#include "acto/core/error.hpp"
+#include "acto/core/random.hpp"
+#include "acto/core/units.hpp"
+#include "acto/core/vector.hpp"
+#include "acto/effect/bending.hpp"
+#include "acto/effect/brownian.hpp"
+#include "acto/effect/confinement.hpp"
+#include "acto/integrate/implicit_euler.hpp"
+#include "acto/object/fiber.hpp"
+#include "acto/object/objects.hpp"
+#include "acto/object/placement.hpp"
+#include "acto/object/solid.hpp"
+#include "acto/scene.hpp"
+#include "acto/space/box.hpp"
+#include "acto/space/segment_grid.hpp"
+#include "acto/space/sphere.hpp"

@@ -1,0 +1,60 @@
+#pragma once
+// Box<Dim>: an axis-aligned rectangular box centred on the origin (the paper's cube).
+#include <string>
+
+#include "acto/core/error.hpp"
+#include "acto/core/random.hpp"
+#include "acto/core/vector.hpp"
+
+namespace acto {
+
+template <int Dim>
+class Box {
+ public:
+  /// A cube of the given side (µm).
+  explicit Box(double side) : Box(Vec<Dim>::Constant(side)) {}
+  /// A box of the given sides (µm).
+  explicit Box(const Vec<Dim>& sides) : half_(sides / 2) {
+    for (int d = 0; d < Dim; ++d) require_positive("box side " + std::to_string(d) + " (µm)", sides[d]);
+  }
+  Vec<Dim> sides() const { return 2 * half_; }
+  Vec<Dim> half_widths() const { return half_; }
+  double volume() const { return sides().prod(); }
+  /// Length of the longest segment that fits inside (the diagonal).
+  double diameter() const { return sides().norm(); }
+  bool contains(const Vec<Dim>& p, double margin = 0) const {
+    return ((p.array().abs() + margin) <= half_.array()).all();
+  }
+  /// Uniform point at least `margin` inside each face.
+  Vec<Dim> random_point(RandomStream& random, double margin = 0) const {
+    Vec<Dim> p;
+    for (int d = 0; d < Dim; ++d) p[d] = (2 * random.uniform() - 1) * std::max(0.0, half_[d] - margin);
+    return p;
+  }
+
+  /// Confinement of one point by a one-sided spring of stiffness k towards the box (SPEC §3):
+  /// each axis outside is pulled back independently. Writes the force, the stiffness matrix
+  /// ∂f/∂x, returns the energy; returns false when the point is inside.
+  bool confine(const Vec<Dim>& p, double k, Vec<Dim>& force, Eigen::Matrix<double, Dim, Dim>& stiffness,
+               double& energy) const {
+    bool outside = false;
+    force.setZero();
+    stiffness.setZero();
+    energy = 0;
+    for (int d = 0; d < Dim; ++d) {
+      const double excess = std::abs(p[d]) - half_[d];
+      if (excess > 0) {
+        outside = true;
+        force[d] = -k * (p[d] > 0 ? excess : -excess);
+        stiffness(d, d) = -k;
+        energy += 0.5 * k * excess * excess;
+      }
+    }
+    return outside;
+  }
+
+ private:
+  Vec<Dim> half_;
+};
+
+}  // namespace acto
