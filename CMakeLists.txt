@@ -13,6 +13,7 @@ option(ACTO_BUILD_EXAMPLES "Build acto's examples" ${ACTO_TOP_LEVEL})
 option(ACTO_BUILD_TOOLS "Build acto's command-line tools" ${ACTO_TOP_LEVEL})
 option(ACTO_BUILD_BENCHMARKS "Build acto's benchmarks (needs Google Benchmark)" ${ACTO_TOP_LEVEL})
 option(ACTO_WERROR "Treat warnings as errors" OFF)
+option(ACTO_ASAN "Sanitizer build: tests shrink their statistical runs" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
