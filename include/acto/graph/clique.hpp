@@ -1,0 +1,234 @@
+#pragma once
+// Exact maximum clique (the paper's clique number, §E.2) by bitset branch and bound: Tomita's
+// colouring bound (Tomita & Seki 2003, "MCQ") computed bit-parallel as in San Segundo, Rodríguez-
+// Losada & Jiménez, Comput. Oper. Res. 38, 571 (2011) ("BBMC"), vertices in degeneracy order.
+// BGL's bron_kerbosch_all_cliques enumerates every maximal clique instead (hopeless on the dense
+// 1000-filament graphs) and reports 0 for an edgeless graph, whose clique number is 1.
+#include <algorithm>
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+#include "acto/graph/detail/bit_matrix.hpp"
+#include "acto/graph/network_graph.hpp"
+
+namespace acto {
+
+namespace detail {
+
+/// Matula–Beck peeling: vertices by non-decreasing removal degree (bucket queue, O(n + m)).
+/// Also returns each vertex's core number and a clique lower bound: when the remaining graph has
+/// min degree = size − 1 it is a clique.
+struct Degeneracy {
+  std::vector<std::uint32_t> order;  // removal order
+  std::vector<std::uint32_t> core;
+  std::size_t clique_bound = 0;
+};
+inline Degeneracy degeneracy(const NetworkGraph& g) {
+  const std::size_t n = g.vertex_count();
+  Degeneracy d;
+  d.core.assign(n, 0);
+  std::vector<std::uint32_t> deg(n), pos(n), vert(n);
+  std::size_t max_deg = 0;
+  for (std::size_t v = 0; v < n; ++v) {
+    deg[v] = std::uint32_t(g.degree_of(v));
+    max_deg = std::max<std::size_t>(max_deg, deg[v]);
+  }
+  std::vector<std::uint32_t> bin(max_deg + 2, 0);
+  for (std::size_t v = 0; v < n; ++v) ++bin[deg[v] + 1];
+  for (std::size_t k = 1; k < bin.size(); ++k) bin[k] += bin[k - 1];
+  std::vector<std::uint32_t> start(bin.begin(), bin.end());
+  for (std::size_t v = 0; v < n; ++v) {
+    pos[v] = start[deg[v]]++;
+    vert[pos[v]] = std::uint32_t(v);
+  }
+  // bin[k] = first position of degree-k vertices in `vert`.
+  std::uint32_t k_core = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto v = vert[i];
+    k_core = std::max(k_core, deg[v]);
+    d.core[v] = k_core;
+    if (d.clique_bound == 0 && deg[v] + 1 == n - i) d.clique_bound = n - i;
+    for (auto u : g.neighbors(v)) {
+      if (pos[u] <= i) continue;
+      // move u from its degree bucket to the one below: swap with that bucket's first vertex
+      const auto du = deg[u];
+      const std::uint32_t first = std::max<std::uint32_t>(bin[du], std::uint32_t(i + 1));
+      const auto w = vert[first];
+      if (w != u) {
+        std::swap(vert[first], vert[pos[u]]);
+        pos[w] = pos[u];
+        pos[u] = first;
+      }
+      bin[du] = first + 1;
+      --deg[u];
+    }
+  }
+  d.order = std::move(vert);
+  return d;
+}
+
+/// BBMC on a bit matrix whose vertex numbering is the branching order (best candidates first).
+class MaxCliqueSearch {
+ public:
+  explicit MaxCliqueSearch(const BitMatrix& adj) : adj_(adj), W_(adj.words()) {}
+
+  /// Largest clique containing `prefix` (already a clique, size `prefix_size`) within `candidates`;
+  /// improves `best` (a size) and returns whether it did.
+  bool run(const std::vector<std::uint64_t>& candidates, std::size_t prefix_size, std::size_t& best) {
+    best_ = best;
+    improved_ = false;
+    current_.clear();
+    level(0).P = candidates;
+    expand(prefix_size, 0);
+    best = best_;
+    return improved_;
+  }
+  /// Vertices (bit indices) of the last improving clique, without the prefix.
+  const std::vector<std::uint32_t>& clique() const { return clique_; }
+
+ private:
+  struct Level {
+    std::vector<std::uint64_t> P;  // candidates: common neighbours of the current clique
+    std::vector<std::uint32_t> vertex, colour;
+    std::vector<std::uint64_t> uncoloured, q;
+  };
+  // A deque keeps references to existing levels valid while deeper ones are added.
+  Level& level(std::size_t depth) {
+    while (levels_.size() <= depth) levels_.emplace_back();
+    return levels_[depth];
+  }
+  void expand(std::size_t size, std::size_t depth) {
+    Level& L = level(depth);
+    Level& child = level(depth + 1);
+    colour_sort(L.P, size, L);
+    child.P.resize(W_);
+    for (std::size_t i = L.vertex.size(); i-- > 0;) {
+      if (size + L.colour[i] <= best_) return;
+      const auto v = L.vertex[i];
+      const std::uint64_t* row = adj_.row(v);
+      bool any = false;
+      for (std::size_t k = 0; k < W_; ++k) any |= (child.P[k] = L.P[k] & row[k]) != 0;
+      current_.push_back(v);
+      if (!any) {
+        if (size + 1 > best_) {
+          best_ = size + 1;
+          clique_ = current_;
+          improved_ = true;
+        }
+      } else {
+        expand(size + 1, depth + 1);
+      }
+      current_.pop_back();
+      L.P[v >> 6] &= ~(std::uint64_t(1) << (v & 63));
+    }
+  }
+  // Greedy sequential colouring, one colour class per sweep of the candidate bits; only vertices
+  // whose colour could still beat `best_` are kept as branching candidates (ascending colour).
+  void colour_sort(const std::vector<std::uint64_t>& P, std::size_t size, Level& L) {
+    L.vertex.clear();
+    L.colour.clear();
+    L.uncoloured = P;
+    L.q.resize(W_);
+    const std::size_t kmin = best_ >= size ? best_ - size + 1 : 1;
+    std::uint32_t k = 0;
+    std::size_t left = 0;
+    for (auto w : P) left += std::size_t(std::popcount(w));
+    while (left > 0) {
+      ++k;
+      L.q = L.uncoloured;
+      for (std::size_t word = 0; word < W_; ++word) {
+        while (L.q[word]) {
+          const std::size_t v = (word << 6) | std::size_t(std::countr_zero(L.q[word]));
+          const std::uint64_t* row = adj_.row(v);
+          L.q[word] &= L.q[word] - 1;
+          for (std::size_t j = word; j < W_; ++j) L.q[j] &= ~row[j];
+          L.uncoloured[word] &= ~(std::uint64_t(1) << (v & 63));
+          --left;
+          if (k >= kmin) {
+            L.vertex.push_back(std::uint32_t(v));
+            L.colour.push_back(k);
+          }
+        }
+      }
+    }
+  }
+
+  const BitMatrix& adj_;
+  std::size_t W_;
+  std::size_t best_ = 0;
+  bool improved_ = false;
+  std::vector<std::uint32_t> current_, clique_;
+  std::deque<Level> levels_;
+};
+
+/// A maximum clique of g (vertex ids, ascending).
+inline std::vector<std::uint32_t> maximum_clique(const NetworkGraph& g) {
+  const std::size_t n = g.vertex_count();
+  if (n == 0) return {};
+  if (g.edge_count() == 0) return {0};
+  const Degeneracy d = degeneracy(g);
+  std::vector<std::uint32_t> best_clique;
+  std::size_t best = 0;
+  if (n <= BitMatrix::max_vertices) {
+    // One search on the whole graph, renumbered so that the last-peeled (densest core) come first.
+    std::vector<std::uint32_t> old_of(d.order.rbegin(), d.order.rend()), new_of(n);
+    for (std::size_t i = 0; i < n; ++i) new_of[old_of[i]] = std::uint32_t(i);
+    BitMatrix adj(n, BitMatrix::words_for(n));
+    for (std::size_t v = 0; v < n; ++v)
+      for (auto u : g.neighbors(v)) adj.set(new_of[v], new_of[u]);
+    std::vector<std::uint64_t> all(adj.words(), ~std::uint64_t(0));
+    if (n % 64) all.back() = (std::uint64_t(1) << (n % 64)) - 1;
+    MaxCliqueSearch search(adj);
+    search.run(all, 0, best);
+    for (auto v : search.clique()) best_clique.push_back(old_of[v]);
+  } else {
+    // Large sparse graphs: the clique of each vertex among its later neighbours in the
+    // degeneracy order, each in a small local bit matrix (size <= core number).
+    std::vector<std::uint32_t> pos(n), local(n, UINT32_MAX);
+    for (std::size_t i = 0; i < n; ++i) pos[d.order[i]] = std::uint32_t(i);
+    best = 1;
+    best_clique = {d.order[0]};
+    for (std::size_t i = n; i-- > 0;) {
+      const auto v = d.order[i];
+      if (d.core[v] + 1 <= best) continue;
+      std::vector<std::uint32_t> P;
+      for (auto u : g.neighbors(v))
+        if (pos[u] > i) P.push_back(u);
+      if (P.size() + 1 <= best) continue;
+      std::sort(P.begin(), P.end(), [&](auto a, auto b) { return pos[a] > pos[b]; });
+      for (std::size_t k = 0; k < P.size(); ++k) local[P[k]] = std::uint32_t(k);
+      BitMatrix adj(P.size(), BitMatrix::words_for(P.size()));
+      for (std::size_t k = 0; k < P.size(); ++k)
+        for (auto u : g.neighbors(P[k]))
+          if (local[u] != UINT32_MAX) adj.set(k, local[u]);
+      std::vector<std::uint64_t> all(adj.words(), ~std::uint64_t(0));
+      if (P.size() % 64) all.back() = (std::uint64_t(1) << (P.size() % 64)) - 1;
+      MaxCliqueSearch search(adj);
+      if (search.run(all, 1, best)) {
+        best_clique = {v};
+        for (auto k : search.clique()) best_clique.push_back(P[k]);
+      }
+      for (auto u : P) local[u] = UINT32_MAX;
+    }
+  }
+  std::sort(best_clique.begin(), best_clique.end());
+  return best_clique;
+}
+}  // namespace detail
+
+/// Vertices (by vertex_index) of one maximum clique; empty for the empty graph.
+template <class Graph>
+std::vector<std::uint32_t> maximum_clique(const Graph& graph) {
+  return detail::maximum_clique(detail::to_network_graph(graph));
+}
+
+/// Size of a maximum clique: 0 for the empty graph, 1 for an edgeless one.
+template <class Graph>
+std::size_t clique_number(const Graph& graph) {
+  return detail::maximum_clique(detail::to_network_graph(graph)).size();
+}
+
+}  // namespace acto

@@ -1,0 +1,244 @@
+#pragma once
+// Communities by greedy modularity maximisation, the heap-based algorithm of Clauset, Newman &
+// Moore, Phys. Rev. E 70, 066111 (2004) (paper §E.2 (i), its ref. 36). Start from singletons;
+// repeatedly merge the pair of adjacent communities with the largest ΔQ while ΔQ >= 0.
+//   ΔQ_ij = 2 (e_ij − a_i a_j) initially (1/(2m) − k_i k_j/(2m)² per side), and on merging i into j
+//   ΔQ'_jk = ΔQ_ik + ΔQ_jk (k adjacent to both), ΔQ_ik − 2 a_j a_k (i only), ΔQ_jk − 2 a_i a_k
+//   (j only), a_j' = a_i + a_j  (CNM Eqs. 10a–c).
+// Each community keeps its ΔQ row sorted by neighbour with the row maximum cached; a lazy global
+// max-heap holds the row maxima. Ties go to the pair with the lowest community ids, the lower one
+// merged into the higher, with NetworkX's floating-point expressions, so that NetworkX's
+// greedy_modularity_communities and this give the same partition.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <queue>
+#include <vector>
+
+#include "acto/graph/network_graph.hpp"
+
+namespace acto {
+
+/// A partition of the vertices into communities and its modularity.
+struct Communities {
+  std::vector<std::uint32_t> membership;  ///< community of each vertex, 0..count-1 by lowest vertex
+  std::size_t count = 0;                  ///< number of communities (isolated vertices are singletons)
+  double modularity = 0;                  ///< Newman's Q of the partition; NaN without edges
+};
+
+namespace detail {
+
+/// Q = Σ_c [ L_c/m − (d_c/2m)² ] (L_c: edges inside c, d_c: total degree of c).
+inline double modularity_of(const NetworkGraph& g, const std::vector<std::uint32_t>& membership, std::size_t count) {
+  const double m = double(g.edge_count());
+  if (m == 0) return std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> inside(count, 0.0), total(count, 0.0);
+  for (std::size_t v = 0; v < g.vertex_count(); ++v) {
+    total[membership[v]] += double(g.degree_of(v));
+    for (auto u : g.neighbors(v))
+      if (membership[u] == membership[v]) inside[membership[v]] += 0.5;
+  }
+  double q = 0;
+  for (std::size_t c = 0; c < count; ++c) q += inside[c] / m - (total[c] / (2 * m)) * (total[c] / (2 * m));
+  return q;
+}
+
+/// Relabels arbitrary labels to 0..count-1 in order of their lowest vertex.
+inline std::size_t compact_labels(std::vector<std::uint32_t>& label) {
+  std::vector<std::uint32_t> map(label.size(), UINT32_MAX);
+  std::uint32_t next = 0;
+  for (auto& l : label) {
+    if (map[l] == UINT32_MAX) map[l] = next++;
+    l = map[l];
+  }
+  return next;
+}
+
+class CnmMerger {
+ public:
+  explicit CnmMerger(const NetworkGraph& g) : n_(g.vertex_count()), rows_(n_), a_(n_), best_(n_), version_(n_, 0) {
+    const double q0 = 1.0 / double(g.edge_count());
+    for (std::size_t v = 0; v < n_; ++v) a_[v] = double(g.degree_of(v)) * q0 * 0.5;
+    for (std::size_t v = 0; v < n_; ++v) {
+      auto& row = rows_[v];
+      row.reserve(g.degree_of(v));
+      for (auto u : g.neighbors(v)) {
+        const double p = a_[v] * a_[u];
+        row.push_back({u, q0 * 1.0 - (p + p)});
+      }
+      rescan(std::uint32_t(v));
+    }
+  }
+
+  /// Runs the merges; returns each vertex's final community (a surviving vertex id).
+  std::vector<std::uint32_t> run() {
+    std::vector<std::uint32_t> parent(n_);
+    for (std::size_t v = 0; v < n_; ++v) parent[v] = std::uint32_t(v);
+    while (!heap_.empty()) {
+      const HeapEntry top = heap_.top();
+      heap_.pop();
+      if (top.version != version_[top.row]) continue;  // stale
+      if (top.dq < 0) break;
+      merge(top.row, top.key);
+      parent[top.row] = top.key;
+    }
+    for (std::size_t v = 0; v < n_; ++v) {  // resolve chains (each vertex merged once)
+      std::uint32_t r = std::uint32_t(v);
+      while (parent[r] != r) r = parent[r];
+      parent[v] = r;
+    }
+    return parent;
+  }
+
+ private:
+  struct Entry {
+    std::uint32_t key;
+    double dq;
+  };
+  struct Best {
+    double dq = -std::numeric_limits<double>::infinity();
+    std::uint32_t key = UINT32_MAX;
+  };
+  struct HeapEntry {
+    double dq;
+    std::uint32_t row, key;
+    std::uint64_t version;
+    // priority_queue keeps the largest: larger dq, then smaller row, then smaller key
+    friend bool operator<(const HeapEntry& x, const HeapEntry& y) {
+      if (x.dq != y.dq) return x.dq < y.dq;
+      if (x.row != y.row) return x.row > y.row;
+      return x.key > y.key;
+    }
+  };
+  static bool better(double dq, std::uint32_t key, const Best& b) { return dq > b.dq || (dq == b.dq && key < b.key); }
+
+  void publish(std::uint32_t r, Best b) {
+    best_[r] = b;
+    ++version_[r];
+    if (b.key != UINT32_MAX) heap_.push({b.dq, r, b.key, version_[r]});
+  }
+  void rescan(std::uint32_t r) {
+    Best b;
+    for (const auto& e : rows_[r])
+      if (better(e.dq, e.key, b)) b = {e.dq, e.key};
+    publish(r, b);
+  }
+  static Entry* find(std::vector<Entry>& row, std::uint32_t key) {
+    auto it = std::lower_bound(row.begin(), row.end(), key, [](const Entry& e, std::uint32_t k) { return e.key < k; });
+    return (it != row.end() && it->key == key) ? &*it : nullptr;
+  }
+
+  // Merge community u into v (u disappears).
+  void merge(std::uint32_t u, std::uint32_t v) {
+    auto& ru = rows_[u];
+    auto& rv = rows_[v];
+    merged_.clear();
+    std::size_t i = 0, j = 0;
+    auto cross = [&](std::uint32_t x, std::uint32_t w) {
+      const double p = a_[x] * a_[w];
+      return p + p;
+    };
+    while (i < ru.size() || j < rv.size()) {
+      if (i < ru.size() && ru[i].key == v) {
+        ++i;
+        continue;
+      }
+      if (j < rv.size() && rv[j].key == u) {
+        ++j;
+        continue;
+      }
+      if (j == rv.size() || (i < ru.size() && ru[i].key < rv[j].key)) {
+        merged_.push_back({ru[i].key, ru[i].dq - cross(v, ru[i].key)});
+        ++i;
+      } else if (i == ru.size() || rv[j].key < ru[i].key) {
+        merged_.push_back({rv[j].key, rv[j].dq - cross(u, rv[j].key)});
+        ++j;
+      } else {
+        merged_.push_back({rv[j].key, rv[j].dq + ru[i].dq});
+        ++i;
+        ++j;
+      }
+    }
+    for (const auto& e : merged_) update_neighbour_row(e.key, u, v, e.dq);
+    rv.assign(merged_.begin(), merged_.end());
+    ru.clear();
+    ru.shrink_to_fit();
+    a_[v] += a_[u];
+    a_[u] = 0;
+    publish(u, Best{});
+    rescan(v);
+  }
+
+  // In row w: drop the entry of u, set the entry of v to dq, and keep the row maximum right.
+  void update_neighbour_row(std::uint32_t w, std::uint32_t u, std::uint32_t v, double dq) {
+    auto& row = rows_[w];
+    Entry* eu = find(row, u);
+    Entry* ev = find(row, v);
+    if (ev) {
+      ev->dq = dq;
+      if (eu) row.erase(row.begin() + (eu - row.data()));
+    } else {
+      // u's entry becomes v's: move it to v's sorted place
+      eu->key = v;
+      eu->dq = dq;
+      auto it = row.begin() + (eu - row.data());
+      if (u < v) {
+        auto to = std::lower_bound(it + 1, row.end(), v, [](const Entry& e, std::uint32_t k) { return e.key < k; });
+        std::rotate(it, it + 1, to);
+      } else {
+        auto to = std::lower_bound(row.begin(), it, v, [](const Entry& e, std::uint32_t k) { return e.key < k; });
+        std::rotate(to, it, it + 1);
+      }
+    }
+    const Best old = best_[w];
+    if (old.key == u || (old.key == v && dq < old.dq))
+      rescan(w);
+    else if (better(dq, v, old))
+      publish(w, Best{dq, v});
+  }
+
+  std::size_t n_;
+  std::vector<std::vector<Entry>> rows_;
+  std::vector<double> a_;
+  std::vector<Best> best_;
+  std::vector<std::uint64_t> version_;
+  std::priority_queue<HeapEntry> heap_;
+  std::vector<Entry> merged_;
+};
+
+inline Communities cnm_communities(const NetworkGraph& g) {
+  Communities c;
+  const std::size_t n = g.vertex_count();
+  if (g.edge_count() == 0) {
+    c.membership.resize(n);
+    for (std::size_t v = 0; v < n; ++v) c.membership[v] = std::uint32_t(v);
+    c.count = n;
+    c.modularity = std::numeric_limits<double>::quiet_NaN();
+    return c;
+  }
+  c.membership = CnmMerger(g).run();
+  c.count = compact_labels(c.membership);
+  c.modularity = modularity_of(g, c.membership, c.count);
+  return c;
+}
+}  // namespace detail
+
+/// CNM greedy modularity communities of any undirected BGL graph (membership by vertex_index).
+template <class Graph>
+Communities cnm_communities(const Graph& graph) {
+  return detail::cnm_communities(detail::to_network_graph(graph));
+}
+
+/// Newman's modularity Q of a partition given as a community label per vertex (by vertex_index).
+template <class Graph>
+double modularity(const Graph& graph, std::vector<std::uint32_t> membership) {
+  const auto& g = detail::to_network_graph(graph);
+  if (membership.size() != g.vertex_count())
+    throw_parameter("membership.size()", membership.size(), "num_vertices = " + std::to_string(g.vertex_count()));
+  const std::size_t count = detail::compact_labels(membership);
+  return detail::modularity_of(g, membership, count);
+}
+
+}  // namespace acto
