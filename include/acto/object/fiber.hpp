@@ -36,12 +36,13 @@ struct FiberParameters {
 };
 
 /// Total drag of a fiber (pN·s/µm): orientation-averaged cylinder of Tirado & García de la Torre
-/// (J. Chem. Phys. 71, 2581, 1979) as Cytosim uses it, with a sphere floor:
-/// ξ = π η max(6r, 3L / (ln(L/2r) + 0.32)). Shared equally by its points.
+/// (J. Chem. Phys. 71, 2581, 1979) as Cytosim uses it, ξ = π η 3L / (ln(L/2r) + 0.32). That
+/// expression has its minimum 6πη·(L/2) at L/2r = e^0.68 and grows again (unphysically) below;
+/// there a sphere of radius max(r, L/2) takes over, continuously. Shared equally by its points.
 inline double fiber_drag(double length, double radius, double viscosity) {
-  const double cylinder = 3 * length / (std::log(length / (2 * radius)) + 0.32);
-  const double value = units::pi * viscosity * std::max(6 * radius, cylinder);
-  return value;
+  const double aspect = length / (2 * radius);
+  if (aspect < std::exp(0.68)) return 6 * units::pi * viscosity * std::max(radius, length / 2);
+  return units::pi * viscosity * 3 * length / (std::log(aspect) + 0.32);
 }
 
 namespace detail {

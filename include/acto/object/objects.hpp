@@ -281,8 +281,9 @@ class Objects {
     for (int j = 0; j <= n; ++j)
       for (int d = 0; d < Dim; ++d) {
         double t = force[Dim * j + d];
-        if (j > 0) t += lambda[j - 1] * f.direction[Dim * (j - 1) + d];
-        if (j < n) t -= lambda[j] * f.direction[Dim * j + d];
+        // (Jᵀλ)ⱼ = λⱼ₋₁ tⱼ₋₁ − λⱼ tⱼ
+        if (j > 0) t -= lambda[j - 1] * f.direction[Dim * (j - 1) + d];
+        if (j < n) t += lambda[j] * f.direction[Dim * j + d];
         v[Dim * j + d] = mu * t;
       }
   }

@@ -1,0 +1,50 @@
+// The same seed gives the same trajectory, bit for bit; another seed another one.
+#include <catch2/catch.hpp>
+
+#include <acto/mechanics.hpp>
+
+using namespace acto;
+
+namespace {
+Coordinates run(std::uint64_t seed, int steps) {
+  Scene<3, Bending, Confinement<Box<3>>, Brownian> scene({.medium = {}, .seed = seed}, Bending{},
+                                                          Confinement<Box<3>>(Box<3>(1.0), 100.0), Brownian{});
+  place_fibers(scene.objects(), 50, FiberParameters{}, Box<3>(1.0), seed);
+  ImplicitEuler integrator({.dt = 0.004});
+  for (int i = 0; i < steps; ++i) integrator.step(scene);
+  CHECK(scene.step_count() == static_cast<std::uint64_t>(steps));
+  CHECK(scene.time() == Approx(0.004 * steps));
+  return scene.objects().positions();
+}
+}  // namespace
+
+TEST_CASE("same seed, same trajectory bit for bit", "[unit][random]") {
+  const Coordinates a = run(42, 30), b = run(42, 30), c = run(43, 30);
+  REQUIRE(a.size() == b.size());
+  CHECK(std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0);
+  CHECK((a - c).norm() > 1e-3);
+}
+
+TEST_CASE("random streams: independent names give independent draws, moments are right", "[unit][random]") {
+  RandomStream a(1, 0, 5, 0), b(1, 0, 5, 1), c(1, 1, 5, 0), a2(1, 0, 5, 0);
+  CHECK(a.next_u64() != b.next_u64());
+  CHECK(a2.next_u64() != c.next_u64());
+  RandomStream r(9, 3, 2, 1);
+  const int n = 200000;
+  double s = 0, s2 = 0, e = 0, u = 0;
+  for (int i = 0; i < n; ++i) {
+    const double g = r.gaussian();
+    s += g;
+    s2 += g * g;
+    e += r.exponential();
+    u += r.uniform();
+  }
+  // Standard errors: 1/√n = 0.0022 for the means, √(2/n) = 0.0032 for the variance.
+  CHECK(std::abs(s / n) < 0.011);
+  CHECK(std::abs(s2 / n - 1) < 0.016);
+  CHECK(std::abs(e / n - 1) < 0.011);
+  CHECK(std::abs(u / n - 0.5) < 0.0033);
+  std::uint64_t total = 0;
+  for (int i = 0; i < 20000; ++i) total += r.poisson(3.5);
+  CHECK(std::abs(static_cast<double>(total) / 20000 - 3.5) < 0.06);  // σ/√n = 0.013
+}
