@@ -15,7 +15,9 @@
 // meets a filament first, and a free multilinker translates √(2Dτ) ≈ 24 nm per step anyway.
 // Where orientation statistics matter, use dt ≲ 0.05 / D_r (see tests/physics/test_solid_diffusion).
 #include <array>
+#include <cmath>
 #include <cstddef>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -45,8 +47,9 @@ class MultilinkerSolid {
   /// Adds a multilinker centred at `centre`, anchors rotated by `rotation` (a proper rotation),
   /// sphere radius `radius` (µm). Returns its view.
   template <int Dim>
-  static MultilinkerSolid add(Objects<Dim>& objects, const Vec<Dim>& centre,
-                              const Eigen::Matrix<double, Dim, Dim>& rotation = Eigen::Matrix<double, Dim, Dim>::Identity(),
+  static MultilinkerSolid add(Objects<Dim>& objects, const std::type_identity_t<Vec<Dim>>& centre,
+                              const std::type_identity_t<Eigen::Matrix<double, Dim, Dim>>& rotation =
+                                  Eigen::Matrix<double, Dim, Dim>::Identity(),
                               double radius = default_radius) {
     require_positive("multilinker radius (µm)", radius);
     if (!centre.allFinite()) throw error("multilinker centre is not finite");

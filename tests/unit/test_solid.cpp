@@ -1,0 +1,100 @@
+// Solid<Dim> and MultilinkerSolid<V>: construction, drag, rigid mobility, exact shape.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "acto/effect/brownian.hpp"
+#include "acto/effect/confinement.hpp"
+#include "acto/integrate/implicit_euler.hpp"
+#include "acto/object/multilinker_solid.hpp"
+#include "acto/scene.hpp"
+#include "acto/space/box.hpp"
+
+using acto::Vec3;
+
+TEST_CASE("Solid: invalid construction throws acto::error naming the parameter", "[solid]") {
+  acto::Objects<3> o;
+  CHECK_THROWS_WITH(o.add_solid({Vec3::Zero()}, {}), Catch::Contains("radii"));
+  CHECK_THROWS_WITH(o.add_solid({Vec3::Zero()}, {-1.0}), Catch::Contains("radius"));
+  CHECK_THROWS_WITH(o.add_solid({Vec3::Zero(), Vec3::Ones()}, {0.0, 0.0}), Catch::Contains("sum of solid point radii"));
+  CHECK_THROWS_WITH(o.add_solid({Vec3::Constant(NAN)}, {1.0}), Catch::Contains("solid point"));
+}
+
+TEST_CASE("MultilinkerSolid: anchors on the sphere, Stokes drag of the centre", "[solid][multilinker]") {
+  acto::Objects<3> o;
+  const Vec3 c(0.1, -0.2, 0.3);
+  const auto m = acto::MultilinkerSolid<6>::add(o, c);
+  const auto s = o.solid(m.solid());
+  REQUIRE(s.num_points() == 7);
+  CHECK((Vec3(o.point(m.centre_point())) - c).norm() < 1e-15);
+  CHECK(o.confined(m.centre_point()));
+  for (int a = 0; a < 6; ++a) {
+    CHECK((Vec3(o.point(m.anchor_point(a))) - c).norm() == Approx(0.006));
+    CHECK_FALSE(o.confined(m.anchor_point(a)));
+  }
+  const double eta = o.medium().viscosity, r = 0.006;
+  CHECK(s.drag_translation() == Approx(6 * acto::units::pi * eta * r));
+  CHECK(s.drag_translation() == Approx(0.0565).epsilon(1e-3));  // SPEC §1
+  CHECK(s.drag_rotation() == Approx(8 * acto::units::pi * eta * r * r * r));
+  CHECK((s.centre() - c).norm() < 1e-15);
+}
+
+TEST_CASE("MultilinkerSolid: invalid parameters throw, naming them", "[solid][multilinker]") {
+  acto::Objects<3> o;
+  CHECK_THROWS_WITH(acto::MultilinkerSolid<3>::add(o, Vec3::Zero(), Eigen::Matrix3d::Identity(), 0.0),
+                    Catch::Contains("multilinker radius"));
+  CHECK_THROWS_WITH(acto::MultilinkerSolid<3>::add(o, Vec3::Constant(INFINITY)), Catch::Contains("centre"));
+  CHECK_THROWS_WITH(acto::MultilinkerSolid<3>::add(o, Vec3::Zero(), Eigen::Matrix3d::Identity() * 2), Catch::Contains("rotation"));
+  CHECK(o.num_solids() == 0);
+}
+
+TEST_CASE("Solid mobility is a rigid motion from total force and torque", "[solid]") {
+  acto::Objects<3> o;
+  const auto m = acto::MultilinkerSolid<6>::add(o, Vec3::Zero());
+  o.prepare();
+  const auto s = o.solid(m.solid());
+  acto::Coordinates f = acto::Coordinates::Zero(static_cast<Eigen::Index>(3 * o.num_points())), v(f.size());
+  // Tangential force F on anchor 0 (at +R x̂): translation F/ξₜ, rotation ω = R F / ξᵣ about z.
+  const Vec3 anchor = o.point(m.anchor_point(0));
+  const Vec3 force(0, 1, 0);
+  f.segment<3>(3 * static_cast<Eigen::Index>(m.anchor_point(0))) = force;
+  o.apply_mobility(f, v);
+  const Vec3 torque = anchor.cross(force);
+  for (std::size_t i = 0; i < s.num_points(); ++i) {
+    const Vec3 expect = force / s.drag_translation() + (torque / s.drag_rotation()).cross(Vec3(s.point(i)));
+    CHECK((Vec3(v.segment<3>(3 * static_cast<Eigen::Index>(i))) - expect).norm() < 1e-9 * expect.norm());
+  }
+}
+
+namespace {
+template <int Dim>
+void check_shape_preserved() {
+  using V = acto::Vec<Dim>;
+  acto::Scene<Dim, acto::Brownian, acto::Confinement<acto::Box<Dim>>> scene(
+      {.medium = {}, .seed = 7}, acto::Brownian{}, acto::Confinement<acto::Box<Dim>>(acto::Box<Dim>(0.3), 100));
+  acto::RandomStream random(3, 0, 0, 0);
+  for (int s = 0; s < 20; ++s) {
+    std::vector<V> points;
+    std::vector<double> radii;
+    for (int i = 0; i < 5; ++i) {
+      V p;
+      for (int d = 0; d < Dim; ++d) p[d] = 0.2 * random.uniform() - 0.1;
+      points.push_back(p + V::Constant(0.14));  // partly outside: confinement pushes on it
+      radii.push_back(i % 2 ? 0.0 : 0.002 + 0.01 * random.uniform());
+    }
+    scene.objects().add_solid(points, radii);
+  }
+  acto::ImplicitEuler integrate({.dt = 0.004});
+  const double size = 0.2;
+  double worst = 0;
+  for (int step = 0; step < 200; ++step) {
+    integrate.step(scene);
+    worst = std::max(worst, scene.objects().max_shape_error() / size);
+  }
+  INFO("largest relative shape error " << worst);
+  CHECK(worst < 1e-9);
+}
+}  // namespace
+
+TEST_CASE("Solid shape is preserved to 1e-9 after every step (3D)", "[solid]") { check_shape_preserved<3>(); }
+TEST_CASE("Solid shape is preserved to 1e-9 after every step (2D)", "[solid]") { check_shape_preserved<2>(); }
