@@ -16,3 +16,4 @@
 #include "acto/space/box.hpp"
 #include "acto/space/segment_grid.hpp"
 #include "acto/space/sphere.hpp"
+#include "acto/abp.hpp"

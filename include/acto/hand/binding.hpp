@@ -1,0 +1,137 @@
+#pragma once
+// The binding and unbinding rules of a hand, as Cytosim applies them (SPEC §3), shared by
+// couples and singles.
+//
+// Binding: a free hand at p with range r gathers every fiber segment whose orthogonal
+// projection of p falls on it at distance ≤ r ("candidates"), nearest first; each is tested
+// with p_bind = 1 − exp(−kon τ) and the first success binds at the projection. With k
+// candidates the per-step probability is 1 − (1 − p_bind)^k. The binding region of a fiber is
+// thus a chain of open cylinders: a point beyond an end is not captured, and a vertex belongs
+// to the segment that starts there (the last vertex to the last segment), so a straight fiber
+// counts each point once.
+//
+// Unbinding: a bound hand holds a counter drawn from Exp(1), decreased by koff(f) τ each step;
+// it detaches when the counter drops below zero. Over steps of constant rate this is the exact
+// exponential law, sampled without a draw per step.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "acto/core/random.hpp"
+#include "acto/core/vector.hpp"
+#include "acto/object/objects.hpp"
+#include "acto/space/segment_grid.hpp"
+
+namespace acto {
+
+/// A segment within reach of a free hand, and where the hand would bind on it.
+struct BindingCandidate {
+  std::uint32_t fiber = 0;
+  std::uint32_t segment = 0;
+  double abscissa = 0;   ///< µm from the minus end: the orthogonal projection
+  double distance2 = 0;  ///< squared distance to it (µm²)
+
+  friend bool operator==(const BindingCandidate&, const BindingCandidate&) = default;
+};
+
+/// Where a binding attempt succeeded.
+struct BindingSite {
+  std::uint32_t fiber = 0;
+  double abscissa = 0;
+};
+
+/// Per-step binding probability of one candidate, 1 − exp(−kon τ).
+inline double binding_probability(double binding_rate, double dt) { return -std::expm1(-binding_rate * dt); }
+
+/// A fresh unbinding counter, Exp(1).
+inline double draw_unbinding_counter(RandomStream& random) { return random.exponential(); }
+
+/// Spends one step of the counter at rate koff (1/s); true when the hand detaches.
+inline bool spend_unbinding_counter(double& counter, double rate, double dt) {
+  counter -= rate * dt;
+  return counter < 0;
+}
+
+/// Accepts every site (no exclusion).
+struct AcceptAnySite {
+  bool operator()(std::uint32_t, double) const { return true; }
+};
+
+namespace detail {
+// The candidate test for one segment (see the file comment); appends it if in range.
+template <int Dim, class Accept>
+void test_segment(const Fiber<Dim>& fiber, std::uint32_t f, std::uint32_t s, const Vec<Dim>& p, double range2,
+                  Accept& accept, std::vector<BindingCandidate>& out) {
+  const int segment = static_cast<int>(s);
+  const Vec<Dim> a = fiber.point(segment);
+  const Vec<Dim> ab = fiber.point(segment + 1) - a;
+  const double len2 = ab.squaredNorm();
+  const double u = (p - a).dot(ab) / len2;
+  const bool last = segment + 1 == fiber.num_segments();
+  if (!(u >= 0 && (u < 1 || (last && u <= 1)))) return;
+  const double d2 = (a + u * ab - p).squaredNorm();
+  if (!(d2 <= range2)) return;
+  const double abscissa = std::min((segment + u) * fiber.segment_length(), fiber.length());
+  if (!accept(f, abscissa)) return;
+  out.push_back({f, s, abscissa, d2});
+}
+inline void sort_candidates(std::vector<BindingCandidate>& out) {
+  // Nearest first; ties broken by (fiber, segment) so the order never depends on the grid.
+  std::sort(out.begin(), out.end(), [](const BindingCandidate& x, const BindingCandidate& y) {
+    if (x.distance2 != y.distance2) return x.distance2 < y.distance2;
+    if (x.fiber != y.fiber) return x.fiber < y.fiber;
+    return x.segment < y.segment;
+  });
+}
+}  // namespace detail
+
+/// The candidates of a hand at p with range r, nearest first, through the segment grid (whose
+/// reach must be ≥ r). accept(fiber, abscissa) may exclude sites (e.g. a couple's min_loop).
+template <int Dim, class Accept = AcceptAnySite>
+void binding_candidates(const Objects<Dim>& objects, const SegmentGrid<Dim>& grid, const Vec<Dim>& p, double range,
+                        std::vector<BindingCandidate>& out, Accept accept = {}) {
+  out.clear();
+  if (range > grid.reach())
+    throw_parameter("binding range (µm)", range, "<= the segment grid's reach " + detail::to_text(grid.reach()));
+  const double range2 = range * range;
+  grid.for_each_candidate(p, [&](SegmentRef ref) {
+    detail::test_segment(objects.fiber(ref.fiber), ref.fiber, ref.segment, p, range2, accept, out);
+  });
+  detail::sort_candidates(out);
+}
+
+/// The same candidates by scanning every segment: the reference the grid is tested against.
+template <int Dim, class Accept = AcceptAnySite>
+void binding_candidates_brute_force(const Objects<Dim>& objects, const Vec<Dim>& p, double range,
+                                    std::vector<BindingCandidate>& out, Accept accept = {}) {
+  out.clear();
+  const double range2 = range * range;
+  for (std::size_t f = 0; f < objects.num_fibers(); ++f) {
+    const auto fiber = objects.fiber(f);
+    for (int s = 0; s < fiber.num_segments(); ++s)
+      detail::test_segment(fiber, static_cast<std::uint32_t>(f), static_cast<std::uint32_t>(s), p, range2, accept, out);
+  }
+  detail::sort_candidates(out);
+}
+
+/// Tests the candidates in order, each with `probability`; the first success is the site.
+inline std::optional<BindingSite> choose_binding_site(const std::vector<BindingCandidate>& candidates,
+                                                      double probability, RandomStream& random) {
+  for (const auto& c : candidates)
+    if (random.uniform() < probability) return BindingSite{c.fiber, c.abscissa};
+  return std::nullopt;
+}
+
+/// One binding attempt of a free hand at p (range r, per-candidate probability): Cytosim's rule.
+/// `scratch` holds the candidates (reused to avoid allocation).
+template <int Dim, class Accept = AcceptAnySite>
+std::optional<BindingSite> attempt_binding(const Objects<Dim>& objects, const SegmentGrid<Dim>& grid, const Vec<Dim>& p,
+                                           double range, double probability, RandomStream& random,
+                                           std::vector<BindingCandidate>& scratch, Accept accept = {}) {
+  binding_candidates(objects, grid, p, range, scratch, accept);
+  return choose_binding_site(scratch, probability, random);
+}
+
+}  // namespace acto

@@ -1,0 +1,122 @@
+#pragma once
+// LinkSpring: a Hookean spring between two interpolated points (SPEC §3), the link of a couple
+// and of a single (a solid anchor is an Interpolation of weight 0).
+//
+// With d = x_b − x_a, E = ½ k (|d| − L0)² and the force on a is f_a = k (|d| − L0) d/|d| (on b,
+// −f_a), spread on the flanking points by the interpolation weights. Linearised for the
+// implicit solve, ∂f_a/∂d = G with G = k I for L0 = 0 (isotropic) and, for L0 > 0,
+// G = k [n nᵀ + (1 − L0/|d|)(I − n nᵀ)], n = d/|d| (the exact Jacobian when stretched). When
+// compressed (|d| < L0) the transverse term would be negative and destabilise the step, so it
+// is dropped (G = k n nᵀ): the force stays exact, only the implicit correction is approximate.
+// Writing d = Σ c_m x_m over the (up to) four flanking points, c = (−(1−w_a), −w_a, 1−w_b, w_b),
+// the force on point m is f_m = −c_m f_a and ∂f_m/∂x_n = −c_m c_n G.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+
+#include <Eigen/Core>
+
+#include "acto/core/vector.hpp"
+#include "acto/integrate/block_stiffness.hpp"
+#include "acto/object/interpolation.hpp"
+
+namespace acto {
+
+struct LinkSpring {
+  Interpolation a{};        ///< first end
+  Interpolation b{};        ///< second end
+  double stiffness = 0;     ///< k (pN/µm)
+  double rest_length = 0;   ///< L0 (µm), ≥ 0
+
+  /// d = x_b − x_a (µm).
+  template <int Dim, class Derived>
+  Vec<Dim> extension(const Eigen::MatrixBase<Derived>& x) const {
+    return b.position<Dim>(x) - a.position<Dim>(x);
+  }
+  /// Force the spring exerts on end a (pN); end b feels the opposite.
+  template <int Dim, class Derived>
+  Vec<Dim> force_on_a(const Eigen::MatrixBase<Derived>& x) const {
+    const Vec<Dim> d = extension<Dim>(x);
+    if (rest_length == 0) return stiffness * d;
+    const double len = d.norm();
+    if (!(len > 0)) return Vec<Dim>::Zero();  // direction undefined: no preferred push
+    return (stiffness * (len - rest_length) / len) * d;
+  }
+  /// Elastic energy (pN·µm).
+  template <int Dim, class Derived>
+  double energy(const Eigen::MatrixBase<Derived>& x) const {
+    const Vec<Dim> d = extension<Dim>(x);
+    const double stretch = rest_length == 0 ? d.norm() : d.norm() - rest_length;
+    return 0.5 * stiffness * stretch * stretch;
+  }
+  /// f += forces on the flanking points.
+  template <int Dim>
+  void add_force(const Coordinates& x, Coordinates& f) const {
+    spread<Dim>(force_on_a<Dim>(x), f);
+  }
+  /// G = ∂f_a/∂d at x, column-major Dim×Dim into g (only needed when rest_length > 0).
+  template <int Dim>
+  void tangent(const Coordinates& x, double* g) const {
+    Eigen::Map<Eigen::Matrix<double, Dim, Dim>> m(g);
+    if (rest_length == 0) {
+      m = stiffness * Eigen::Matrix<double, Dim, Dim>::Identity();
+      return;
+    }
+    const Vec<Dim> d = extension<Dim>(x);
+    const double len = d.norm();
+    if (!(len > 0)) {
+      m.setZero();
+      return;
+    }
+    const Vec<Dim> n = d / len;
+    const double transverse = std::max(0.0, 1 - rest_length / len);
+    m = stiffness * (n * n.transpose() + transverse * (Eigen::Matrix<double, Dim, Dim>::Identity() - n * n.transpose()));
+  }
+  /// out += (∂f/∂x) v, isotropic (rest_length = 0: G = k I).
+  template <int Dim>
+  void add_stiffness(const Coordinates& v, Coordinates& out) const {
+    spread<Dim>(stiffness * extension<Dim>(v), out);
+  }
+  /// out += (∂f/∂x) v with the tangent G from tangent().
+  template <int Dim>
+  void add_stiffness(const double* g, const Coordinates& v, Coordinates& out) const {
+    spread<Dim>(Eigen::Map<const Eigen::Matrix<double, Dim, Dim>>(g) * extension<Dim>(v), out);
+  }
+  /// K(m, n) += −c_m c_n k I into the blocks (terms across bodies are ignored by BlockStiffness).
+  template <int Dim>
+  void add_preconditioner(BlockStiffness<Dim>& blocks) const {
+    const auto ends = coefficients();
+    for (const auto& [i, ci] : ends)
+      for (const auto& [j, cj] : ends)
+        if (ci != 0 && cj != 0) blocks.add_isotropic(i, j, -ci * cj * stiffness);
+  }
+  /// K(m, n) += −c_m c_n G.
+  template <int Dim>
+  void add_preconditioner(const double* g, BlockStiffness<Dim>& blocks) const {
+    const Eigen::Map<const Eigen::Matrix<double, Dim, Dim>> m(g);
+    const auto ends = coefficients();
+    for (const auto& [i, ci] : ends)
+      for (const auto& [j, cj] : ends)
+        if (ci != 0 && cj != 0) blocks.add(i, j, (-ci * cj) * m);
+  }
+
+ private:
+  struct Term {
+    std::size_t point;
+    double c;
+  };
+  // d = Σ c_m x_m; a zero coefficient marks a point that must not be touched (it may not exist).
+  std::array<Term, 4> coefficients() const {
+    return {Term{a.point, -(1 - a.weight)}, Term{a.point + 1, -a.weight}, Term{b.point, 1 - b.weight},
+            Term{b.point + 1, b.weight}};
+  }
+  // Adds fa on end a and −fa on end b, spread on the flanking points: f_m = −c_m fa.
+  template <int Dim>
+  void spread(const Vec<Dim>& fa, Coordinates& f) const {
+    for (const auto& [m, c] : coefficients())
+      if (c != 0) f.template segment<Dim>(static_cast<Eigen::Index>(Dim * m)) -= c * fa;
+  }
+};
+
+}  // namespace acto
