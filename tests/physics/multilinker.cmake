@@ -1,0 +1,1 @@
+acto_test(test_solid_diffusion LABEL physics SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_solid_diffusion.cpp)
