@@ -1,0 +1,138 @@
+// Steric repulsion (SPEC §3): grid against brute force, f = −∇E, separation of overlapping
+// spheres and crossing segments, finite forces on degenerate geometry, parameter checks.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "acto/effect/bending.hpp"
+#include "acto/effect/brownian.hpp"
+#include "acto/effect/steric.hpp"
+#include "acto/integrate/implicit_euler.hpp"
+#include "acto/object/multilinker_solid.hpp"
+#include "acto/scene.hpp"
+
+using acto::Vec3;
+
+namespace {
+acto::FiberParameters short_fiber() { return {.length = 0.3, .segmentation = 0.1, .rigidity = 0.075, .radius = 0.0125}; }
+
+template <class Scene>
+void fill_random(Scene& scene, int spheres, int fibers, double side, std::uint64_t seed) {
+  acto::RandomStream random(seed, 0, 0, 0);
+  auto point = [&] { return Vec3(side * random.uniform(), side * random.uniform(), side * random.uniform()); };
+  for (int i = 0; i < spheres; ++i) acto::MultilinkerSolid<3>::add(scene.objects(), point());
+  for (int i = 0; i < fibers; ++i)
+    scene.objects().add_fiber(short_fiber(), point(), Vec3(random.gaussian(), random.gaussian(), random.gaussian()));
+}
+}  // namespace
+
+TEST_CASE("Steric grid finds the same candidate pairs as brute force", "[physics][steric]") {
+  for (bool fibers : {false, true}) {
+    acto::Scene<3, acto::Steric> scene({}, acto::Steric({.range = 0.003, .fibers = fibers}));
+    fill_random(scene, 1500, fibers ? 150 : 0, fibers ? 1.0 : 0.25, 5);
+    const auto& steric = scene.effect<acto::Steric>();
+    const auto grid = steric.candidate_pairs(scene.objects(), false);
+    const auto brute = steric.candidate_pairs(scene.objects(), true);
+    INFO("fibers " << fibers << ": " << brute.size() << " pairs");
+    CHECK(brute.size() > 50);
+    CHECK(grid == brute);
+  }
+}
+
+TEST_CASE("Steric force is minus the gradient of its energy", "[physics][steric]") {
+  // Pull zone on (range, k₋) so every branch is exercised; generic positions near contact.
+  acto::Scene<3, acto::Steric> scene({}, acto::Steric({.push_stiffness = 500, .pull_stiffness = 100, .range = 0.01,
+                                                       .fibers = true, .fiber_radius = 0.01}));
+  auto& o = scene.objects();
+  acto::MultilinkerSolid<3>::add(o, Vec3(0.001, 0.002, 0.0));
+  acto::MultilinkerSolid<3>::add(o, Vec3(0.0093, -0.0021, 0.004));
+  acto::MultilinkerSolid<3>::add(o, Vec3(0.02, 0.012, -0.003));
+  o.add_fiber(short_fiber(), Vec3(-0.1, 0.021, 0.003), Vec3(1, 0.1, 0.05));
+  o.add_fiber(short_fiber(), Vec3(0.05, -0.1, 0.031), Vec3(0.1, 1, -0.2));
+  o.add_fiber(short_fiber(), Vec3(0.04, -0.1, 0.047), Vec3(0.05, 1, 0.3));
+  auto& steric = scene.effect<acto::Steric>();
+  steric.prepare(o, scene.context(0.004, 16));
+  REQUIRE(steric.contacts<3>().size() >= 4);
+  acto::Coordinates f = acto::Coordinates::Zero(o.positions().size());
+  steric.add_force(o, f);
+  const double h = 1e-7;
+  double worst = 0, scale = f.lpNorm<Eigen::Infinity>();
+  for (Eigen::Index i = 0; i < f.size(); ++i) {
+    const double x = o.positions()[i];
+    o.positions()[i] = x + h;
+    const double ep = steric.energy(o);
+    o.positions()[i] = x - h;
+    const double em = steric.energy(o);
+    o.positions()[i] = x;
+    worst = std::max(worst, std::abs(f[i] + (ep - em) / (2 * h)));
+  }
+  INFO("largest |f + ∇E| = " << worst << " pN, |f|∞ = " << scale);
+  CHECK(worst < 1e-5 * scale);
+}
+
+TEST_CASE("Two overlapping spheres separate to contact", "[physics][steric]") {
+  acto::Scene<3, acto::Steric> scene({}, acto::Steric{});
+  const auto a = acto::MultilinkerSolid<6>::add(scene.objects(), Vec3(0, 0, 0));
+  const auto b = acto::MultilinkerSolid<6>::add(scene.objects(), Vec3(0.004, 0.001, 0));
+  acto::ImplicitEuler integrate({.dt = 0.004});
+  for (int s = 0; s < 20; ++s) integrate.step(scene);
+  const double d = (Vec3(scene.objects().point(a.centre_point())) - Vec3(scene.objects().point(b.centre_point()))).norm();
+  // Without noise the overlap decays by 1/(1 + τ·2k/ξ) ≈ 1/72 per step: gone to rounding.
+  CHECK(d >= 0.012 - 1e-9);
+  CHECK(d <= 0.012 + 1e-9);
+}
+
+TEST_CASE("Overlapping spheres with noise stay within the stiffness-limited tolerance", "[physics][steric]") {
+  acto::Scene<3, acto::Steric, acto::Brownian> scene({.medium = {}, .seed = 3}, acto::Steric{}, acto::Brownian{});
+  const auto a = acto::MultilinkerSolid<6>::add(scene.objects(), Vec3(0, 0, 0));
+  const auto b = acto::MultilinkerSolid<6>::add(scene.objects(), Vec3(0.001, 0, 0));
+  acto::ImplicitEuler integrate({.dt = 0.004});
+  integrate.step(scene);
+  const double d = (Vec3(scene.objects().point(a.centre_point())) - Vec3(scene.objects().point(b.centre_point()))).norm();
+  // One step removes the overlap up to the noise; thermal overlap scale √(kT/k) ≈ 2.9 nm: 4×.
+  CHECK(d >= 0.012 - 4 * std::sqrt(0.0042 / 500));
+}
+
+TEST_CASE("Two crossing segments separate to the contact distance", "[physics][steric]") {
+  // The fibers cross exactly (d = 0): the direction comes from the segments' cross product.
+  acto::Scene<3, acto::Steric, acto::Bending> scene({}, acto::Steric({.fibers = true}), acto::Bending{});
+  auto& o = scene.objects();
+  const auto f1 = o.add_fiber(short_fiber(), Vec3(-0.15, 0, 0), Vec3(1, 0, 0));
+  const auto f2 = o.add_fiber(short_fiber(), Vec3(0.0, -0.15, 0), Vec3(0, 1, 0));
+  acto::ImplicitEuler integrate({.dt = 0.004});
+  for (int s = 0; s < 50; ++s) integrate.step(scene);
+  const Vec3 p = o.fiber(f1).position(0.15), q = o.fiber(f2).position(0.15);
+  INFO("separation " << (p - q).norm());
+  CHECK((p - q).allFinite());
+  CHECK((p - q).norm() >= 0.025 - 1e-6);
+  CHECK(std::abs((p - q)[2]) > 0.02);  // pushed apart along z, not sliding in the plane
+}
+
+TEST_CASE("Coincident segments and coincident centres give finite forces", "[physics][steric]") {
+  acto::Scene<3, acto::Steric> scene({}, acto::Steric({.fibers = true}));
+  auto& o = scene.objects();
+  o.add_fiber(short_fiber(), Vec3(0, 0, 0), Vec3(1, 0, 0));
+  o.add_fiber(short_fiber(), Vec3(0, 0, 0), Vec3(1, 0, 0));
+  acto::MultilinkerSolid<2>::add(o, Vec3(0, 0.5, 0));
+  acto::MultilinkerSolid<2>::add(o, Vec3(0, 0.5, 0));
+  auto& steric = scene.effect<acto::Steric>();
+  steric.prepare(o, scene.context(0.004, 16));
+  CHECK(steric.contacts<3>().size() >= 4);
+  acto::Coordinates f = acto::Coordinates::Zero(o.positions().size());
+  steric.add_force(o, f);
+  CHECK(f.allFinite());
+  CHECK(f.norm() > 0);
+  for (const auto& c : steric.contacts<3>()) CHECK(c.force.norm() == Approx(500 * (c.point[1] == c.point[0] ? 0.012 : 0.025)));
+  acto::ImplicitEuler integrate({.dt = 0.004});
+  for (int s = 0; s < 30; ++s) integrate.step(scene);
+  CHECK(o.positions().allFinite());
+  CHECK(steric.energy(o) < 1e-12);
+}
+
+TEST_CASE("Steric rejects invalid parameters, naming them", "[physics][steric]") {
+  CHECK_THROWS_WITH(acto::Steric({.push_stiffness = 0}), Catch::Contains("push_stiffness"));
+  CHECK_THROWS_WITH(acto::Steric({.pull_stiffness = -1}), Catch::Contains("pull_stiffness"));
+  CHECK_THROWS_WITH(acto::Steric({.range = NAN}), Catch::Contains("range"));
+  CHECK_THROWS_WITH(acto::Steric({.fiber_radius = 0}), Catch::Contains("fiber_radius"));
+  CHECK_THROWS_AS(acto::NeighbourGrid<3>().rebuild({}, -1.0), acto::error);
+}
