@@ -20,72 +20,103 @@ namespace acto {
 
 namespace detail {
 
-/// In-place radix-2 transform; a.size() must be a power of two. sign = −1 forward, +1 inverse
-/// (unscaled).
-inline void fft_radix2(std::vector<std::complex<double>>& a, int sign) {
-  const std::size_t n = a.size();
-  if (n < 2) return;
-  for (std::size_t i = 1, j = 0; i < n; ++i) {  // bit-reversal permutation
-    std::size_t bit = n >> 1;
-    for (; j & bit; bit >>= 1) j ^= bit;
-    j ^= bit;
-    if (i < j) std::swap(a[i], a[j]);
+/// a·b without the C99 Annex G NaN/inf recovery that makes std::complex's operator* a library call.
+inline std::complex<double> complex_mul(std::complex<double> a, std::complex<double> b) {
+  return {a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real()};
+}
+
+/// Iterative radix-2 transform of one power-of-two length, twiddles computed once.
+class Radix2Plan {
+ public:
+  explicit Radix2Plan(std::size_t n) : n_(n), twiddle_(n / 2) {
+    for (std::size_t k = 0; k < n / 2; ++k)
+      twiddle_[k] = std::polar(1.0, -2.0 * std::numbers::pi * static_cast<double>(k) /
+                                        static_cast<double>(n));
   }
-  std::vector<std::complex<double>> twiddle(n / 2);
-  for (std::size_t k = 0; k < n / 2; ++k)
-    twiddle[k] = std::polar(1.0, sign * 2.0 * std::numbers::pi * static_cast<double>(k) /
-                                     static_cast<double>(n));
-  for (std::size_t len = 2; len <= n; len <<= 1) {
-    const std::size_t half = len / 2, stride = n / len;
-    for (std::size_t start = 0; start < n; start += len) {
-      for (std::size_t j = 0; j < half; ++j) {
-        const std::complex<double> u = a[start + j];
-        const std::complex<double> v = a[start + j + half] * twiddle[j * stride];
-        a[start + j] = u + v;
-        a[start + j + half] = u - v;
+  /// In place, a.size() == n: forward (e^{−2πi jk/n}) or inverse (e^{+…}, unscaled).
+  void transform(std::vector<std::complex<double>>& a, bool inverse) const {
+    if (n_ < 2) return;
+    for (std::size_t i = 1, j = 0; i < n_; ++i) {  // bit-reversal permutation
+      std::size_t bit = n_ >> 1;
+      for (; j & bit; bit >>= 1) j ^= bit;
+      j ^= bit;
+      if (i < j) std::swap(a[i], a[j]);
+    }
+    for (std::size_t len = 2; len <= n_; len <<= 1) {
+      const std::size_t half = len / 2, stride = n_ / len;
+      for (std::size_t start = 0; start < n_; start += len) {
+        for (std::size_t j = 0; j < half; ++j) {
+          const std::complex<double> w = inverse ? std::conj(twiddle_[j * stride]) : twiddle_[j * stride];
+          const std::complex<double> u = a[start + j];
+          const std::complex<double> v = complex_mul(a[start + j + half], w);
+          a[start + j] = u + v;
+          a[start + j + half] = u - v;
+        }
       }
     }
   }
-}
 
-/// Bluestein's chirp-z forward transform of any length.
-inline std::vector<std::complex<double>> fft_bluestein(std::span<const std::complex<double>> x) {
-  const std::size_t n = x.size();
-  std::size_t m = 1;
-  while (m < 2 * n - 1) m <<= 1;
-  // chirp c_k = exp(−iπ k²/n), with k² reduced mod 2n exactly
-  std::vector<std::complex<double>> chirp(n);
-  const std::uint64_t period = 2 * static_cast<std::uint64_t>(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::uint64_t k2 = (static_cast<std::uint64_t>(k) * k) % period;
-    chirp[k] = std::polar(1.0, -std::numbers::pi * static_cast<double>(k2) / static_cast<double>(n));
+ private:
+  std::size_t n_;
+  std::vector<std::complex<double>> twiddle_;
+};
+
+/// Forward DFT of one length n ≥ 1, reusable: radix-2 for powers of two, else Bluestein over a
+/// radix-2 length m ≥ 2n − 1 with the chirp and the chirp filter's spectrum computed once.
+class FftPlan {
+ public:
+  explicit FftPlan(std::size_t n) : n_(n), m_(padded_length(n)), radix2_(m_) {
+    if (n == 0) throw_parameter("fft length", n, ">= 1");
+    if (m_ == n_) return;
+    // chirp c_k = exp(−iπ k²/n), with k² reduced mod 2n exactly
+    chirp_.resize(n);
+    const std::uint64_t period = 2 * static_cast<std::uint64_t>(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint64_t k2 = (static_cast<std::uint64_t>(k) * k) % period;
+      chirp_[k] = std::polar(1.0, -std::numbers::pi * static_cast<double>(k2) / static_cast<double>(n));
+    }
+    filter_.assign(m_, {});
+    filter_[0] = std::conj(chirp_[0]);
+    for (std::size_t k = 1; k < n; ++k) filter_[k] = filter_[m_ - k] = std::conj(chirp_[k]);
+    radix2_.transform(filter_, false);
   }
-  std::vector<std::complex<double>> a(m), b(m);
-  for (std::size_t k = 0; k < n; ++k) a[k] = x[k] * chirp[k];
-  b[0] = std::conj(chirp[0]);
-  for (std::size_t k = 1; k < n; ++k) b[k] = b[m - k] = std::conj(chirp[k]);
-  fft_radix2(a, -1);
-  fft_radix2(b, -1);
-  for (std::size_t k = 0; k < m; ++k) a[k] *= b[k];
-  fft_radix2(a, +1);
-  std::vector<std::complex<double>> out(n);
-  const double scale = 1.0 / static_cast<double>(m);
-  for (std::size_t k = 0; k < n; ++k) out[k] = a[k] * scale * chirp[k];
-  return out;
-}
+  /// X_k = Σ_j x_j e^{−2πi jk/n} of x (size n).
+  std::vector<std::complex<double>> forward(std::span<const std::complex<double>> x) const {
+    if (m_ == n_) {
+      std::vector<std::complex<double>> a(x.begin(), x.end());
+      radix2_.transform(a, false);
+      return a;
+    }
+    std::vector<std::complex<double>> a(m_);
+    for (std::size_t k = 0; k < n_; ++k) a[k] = complex_mul(x[k], chirp_[k]);
+    radix2_.transform(a, false);
+    for (std::size_t k = 0; k < m_; ++k) a[k] = complex_mul(a[k], filter_[k]);
+    radix2_.transform(a, true);
+    const double scale = 1.0 / static_cast<double>(m_);
+    std::vector<std::complex<double>> out(n_);
+    for (std::size_t k = 0; k < n_; ++k) out[k] = complex_mul(a[k], chirp_[k]) * scale;
+    return out;
+  }
+  /// Transform length n.
+  std::size_t size() const { return n_; }
+
+ private:
+  static std::size_t padded_length(std::size_t n) {
+    if (n == 0 || (n & (n - 1)) == 0) return n;
+    std::size_t m = 1;
+    while (m < 2 * n - 1) m <<= 1;
+    return m;
+  }
+  std::size_t n_, m_;
+  Radix2Plan radix2_;
+  std::vector<std::complex<double>> chirp_, filter_;
+};
 
 }  // namespace detail
 
 /// Forward DFT of x (any length ≥ 1), unscaled: X_k = Σ_j x_j exp(−2πi jk/n).
 inline std::vector<std::complex<double>> fft(std::span<const std::complex<double>> x) {
-  const std::size_t n = x.size();
-  if (n == 0) throw_parameter("fft length", n, ">= 1");
-  if ((n & (n - 1)) == 0) {
-    std::vector<std::complex<double>> a(x.begin(), x.end());
-    detail::fft_radix2(a, -1);
-    return a;
-  }
-  return detail::fft_bluestein(x);
+  return detail::FftPlan(x.size()).forward(x);
 }
 
 /// Inverse DFT of X (any length ≥ 1), scaled by 1/n so that ifft(fft(x)) = x.

@@ -133,12 +133,13 @@ inline Spectrum welch(std::span<const double> signal, const WelchOptions& option
   out.power.assign(bins, 0.0);
   std::vector<double> segment(nperseg);
   std::vector<std::complex<double>> buffer(nfft);
+  const detail::FftPlan plan(nfft);
   for (std::size_t s = 0; s < segments; ++s) {
     const std::size_t start = s * step;
     for (std::size_t j = 0; j < nperseg; ++j) segment[j] = signal[start + j];
     detail::detrend_segment(segment, options.detrend);
     for (std::size_t j = 0; j < nfft; ++j) buffer[j] = j < nperseg ? segment[j] * w[j] : 0.0;
-    const std::vector<std::complex<double>> spectrum = fft(buffer);
+    const std::vector<std::complex<double>> spectrum = plan.forward(buffer);
     for (std::size_t k = 0; k < bins; ++k) out.power[k] += std::norm(spectrum[k]);
   }
   const std::size_t last_doubled = nfft % 2 ? bins : bins - 1;  // Nyquist bin only for even nfft
