@@ -106,6 +106,12 @@ TEST_CASE("stats/spectrum: a sine peaks at its frequency with its power") {
   }
 }
 
+TEST_CASE("stats/spectrum: a one-sample signal has one zero bin as scipy") {
+  const acto::Spectrum p = acto::welch(std::vector<double>{3.0}, {.fs = 2.0});
+  CHECK(p.frequencies == std::vector<double>{0.0});
+  CHECK(p.power == std::vector<double>{0.0});
+}
+
 TEST_CASE("stats/spectrum: bad input throws naming the parameter") {
   const std::vector<double> x(100, 1.0);
   REQUIRE_THROWS_AS(acto::welch(std::vector<double>{}), acto::error);

@@ -66,7 +66,7 @@ namespace detail {
 /// Window of length n.
 inline std::vector<double> spectral_window(SpectralWindow kind, std::size_t n) {
   std::vector<double> w(n, 1.0);
-  if (kind == SpectralWindow::hann) {
+  if (kind == SpectralWindow::hann && n > 1) {  // SciPy's window of length 1 is [1]
     // periodic Hann as SciPy builds it: 0.5 + 0.5 cos(−π + 2πj/n)
     const double step = 2.0 * std::numbers::pi / static_cast<double>(n);
     for (std::size_t j = 0; j < n; ++j)
