@@ -1,0 +1,1 @@
+acto_test(test_couples LABEL physics SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_couples.cpp)
