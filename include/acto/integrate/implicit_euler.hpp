@@ -2,7 +2,11 @@
 // ImplicitEuler: one step of the constrained overdamped Langevin equation dx = μP f dt + P dB,
 // linearised backward Euler (Nedelec & Foethke, New J. Phys. 9, 427, 2007; SPEC §2):
 //
-//     (I − τ μP K) Δx = τ μP f(x₀) + Δx_noise,     K = ∂f/∂x at x₀,
+//     (I − θ τ μP K) Δx = τ μP f(x₀) + Δx_noise,     K = ∂f/∂x at x₀,
+//
+// θ = 1 is Cytosim's backward Euler (L-stable; it damps the thermal fluctuations of a mode of
+// rate λ by 1/(1 + λτ/2)); θ = ½ is the trapezoidal rule (A-stable; for linear forces it
+// samples the exact equilibrium variance at any τ, but stiff modes decay by alternating sign).
 //
 // solved matrix-free by BiCGStab with one dense block per body (I − τ μP K_body)⁻¹ as
 // preconditioner; then segment lengths and solid shapes are restored exactly and the effects'
@@ -31,6 +35,7 @@ struct IntegratorParameters {
   double tolerance = 0.05;        ///< ‖r‖∞ ≤ tolerance × smallest Brownian step (SPEC §2)
   int max_iterations = 1000;      ///< Krylov iteration limit; exceeded → acto::error
   Preconditioner preconditioner = Preconditioner::block;
+  double theta = 1.0;             ///< implicitness: 1 backward Euler (Cytosim), ½ trapezoidal
   /// Without noise there is no Brownian scale: the threshold is tolerance × ‖rhs‖∞, floored here.
   double deterministic_floor = 1e-15;
 
@@ -38,6 +43,7 @@ struct IntegratorParameters {
     require_positive("dt (s)", dt);
     require_positive("tolerance", tolerance);
     if (max_iterations < 1) throw_parameter("max_iterations", max_iterations, ">= 1");
+    if (!(theta >= 0.5 && theta <= 1)) throw_parameter("theta", theta, "[0.5, 1] (unconditionally stable range)");
   }
 };
 
@@ -88,7 +94,7 @@ class ImplicitEuler {
       });
       out.resize(n);
       objects.apply_mobility(work_, out);
-      out = v - dt * out;
+      out = v - (p_.theta * dt) * out;
     };
     auto precondition = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
       if (p_.preconditioner == Preconditioner::none) {
@@ -145,7 +151,7 @@ class ImplicitEuler {
       // B = I − τ μP K: μP applied to each column of K.
       for (Eigen::Index c = 0; c < size; ++c) {
         objects.apply_body_mobility(b, k.col(c).data(), column_.data());
-        matrix_.col(c) = -p_.dt * column_;
+        matrix_.col(c) = -(p_.theta * p_.dt) * column_;
         matrix_(c, c) += 1;
       }
       lu_[b].compute(matrix_);
