@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdlib>
 
 #include "acto/effect/bending.hpp"
 #include "acto/effect/brownian.hpp"
@@ -10,6 +11,8 @@
 #include "acto/integrate/implicit_euler.hpp"
 #include "acto/object/multilinker_solid.hpp"
 #include "acto/scene.hpp"
+
+#include "../support/finite_difference.hpp"
 
 using acto::Vec3;
 
@@ -53,21 +56,16 @@ TEST_CASE("Steric force is minus the gradient of its energy", "[physics][steric]
   auto& steric = scene.effect<acto::Steric>();
   steric.prepare(o, scene.context(0.004, 16));
   REQUIRE(steric.contacts<3>().size() >= 4);
-  acto::Coordinates f = acto::Coordinates::Zero(o.positions().size());
-  steric.add_force(o, f);
-  const double h = 1e-7;
-  double worst = 0, scale = f.lpNorm<Eigen::Infinity>();
-  for (Eigen::Index i = 0; i < f.size(); ++i) {
-    const double x = o.positions()[i];
-    o.positions()[i] = x + h;
-    const double ep = steric.energy(o);
-    o.positions()[i] = x - h;
-    const double em = steric.energy(o);
-    o.positions()[i] = x;
-    worst = std::max(worst, std::abs(f[i] + (ep - em) / (2 * h)));
+  // Along random directions: f·u = −dE/du (the stiffness drops the compressed transverse
+  // term by design, so only the force is checked here).
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    std::srand(seed);
+    const acto::Coordinates u = acto::Coordinates::Random(o.positions().size());
+    const auto check = acto::testing::check_gradient(steric, o, u, 1e-7);
+    INFO("direction " << seed << ": f·u = " << check.force_along << ", relative error " << check.force_error);
+    CHECK(std::abs(check.force_along) > 1e-3);
+    CHECK(check.force_error < 1e-6);
   }
-  INFO("largest |f + ∇E| = " << worst << " pN, |f|∞ = " << scale);
-  CHECK(worst < 1e-5 * scale);
 }
 
 TEST_CASE("Two overlapping spheres separate to contact", "[physics][steric]") {

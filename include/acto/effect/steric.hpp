@@ -58,6 +58,9 @@ struct StericContact {
   std::array<std::size_t, 4> point{};
   std::array<double, 4> c{};
   Vec<Dim> force = Vec<Dim>::Zero();                          ///< on the first element (pN)
+  Vec<Dim> direction = Vec<Dim>::Zero();                      ///< n, kept for degenerate geometry
+  double contact = 0;                                         ///< d0 (µm)
+  double stiffness = 0;                                       ///< k₊ or k₋ (pN/µm)
   Eigen::Matrix<double, Dim, Dim> jacobian = Eigen::Matrix<double, Dim, Dim>::Zero();  ///< ∂force/∂δ
   double energy = 0;
 };
@@ -74,11 +77,19 @@ class Steric {
   void prepare(Objects<Dim>& objects, const StepContext<Dim>&) {
     find_contacts(objects, own_contacts<Dim>());
   }
+  /// Forces of the contacts found by prepare(), at the current positions with the closest-point
+  /// fractions held (exact at the prepared positions, consistent with the stiffness nearby).
   template <int Dim>
-  void add_force(const Objects<Dim>&, Coordinates& f) const {
-    for (const auto& k : contacts<Dim>())
+  void add_force(const Objects<Dim>& objects, Coordinates& f) const {
+    for (const auto& k : contacts<Dim>()) {
+      Vec<Dim> delta = Vec<Dim>::Zero();
       for (std::size_t m = 0; m < 4; ++m)
-        if (k.c[m] != 0) f.template segment<Dim>(static_cast<Eigen::Index>(Dim * k.point[m])) += k.c[m] * k.force;
+        if (k.c[m] != 0) delta += k.c[m] * Vec<Dim>(objects.point(k.point[m]));
+      const double d = delta.norm();
+      const Vec<Dim> force = k.stiffness * (k.contact - d) * (d > 1e-9 * k.contact ? Vec<Dim>(delta / d) : k.direction);
+      for (std::size_t m = 0; m < 4; ++m)
+        if (k.c[m] != 0) f.template segment<Dim>(static_cast<Eigen::Index>(Dim * k.point[m])) += k.c[m] * force;
+    }
   }
   template <int Dim>
   void add_stiffness(const Objects<Dim>&, const Coordinates& v, Coordinates& out) const {
@@ -293,6 +304,9 @@ class Steric {
     contact.point = {sc.points[i][0], sc.points[i][1], sc.points[j][0], sc.points[j][1]};
     contact.c = {seg_i ? 1 - s : 1.0, seg_i ? s : 0.0, seg_j ? -(1 - t) : -1.0, seg_j ? -t : 0.0};
     contact.force = k * (d0 - d) * n;
+    contact.direction = n;
+    contact.contact = d0;
+    contact.stiffness = k;
     const auto nn = (n * n.transpose()).eval();
     const double transverse = d > d0 ? 1 - d0 / d : 0.0;
     contact.jacobian = -k * (nn + transverse * (Eigen::Matrix<double, Dim, Dim>::Identity() - nn));

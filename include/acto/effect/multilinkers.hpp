@@ -1,0 +1,297 @@
+#pragma once
+// Multilinkers<V, Hand>: a population of multilinkers (CaMKII-like, SPEC §1): each a rigid
+// sphere MultilinkerSolid<V> carrying V grafted singles, one per anchor (stiffness 200 pN/µm,
+// hand kon 5 /s, range 6 nm, koff 0.1 /s in the paper). A multilinker bound to k different
+// filaments links all k of them (bound_filaments, linked_pairs: the gelation analysis).
+//
+// Mechanics: every bound single is a LinkSpring (rest length 0) between its anchor and its
+// hand, implicit in the solve. Its preconditioner terms are the anchor's self term −k I on the
+// solid's block and the hand's −k w wᵀ on its fiber's block; with τμk ≈ 14 for a 0.0565 pN·s/µm
+// sphere this is what keeps BiCGStab's iteration count low.
+//
+// Kinetics, after each mechanical step, from the link forces at the new positions; each
+// multilinker draws from its own random stream (index = multilinker), its anchors in order, so
+// the outcome does not depend on the visiting order. Each hand makes at most one transition
+// per step: a bound hand spends its Exp(1) counter at koff(|f|) τ and detaches below 0 (else it
+// acts: a binder stays put); a free hand tests the segments within its range from its anchor
+// by Cytosim's rule (hand/binding.hpp). Hands of one multilinker may bind the same fiber
+// (Cytosim's singles know nothing of each other).
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "acto/core/error.hpp"
+#include "acto/core/random.hpp"
+#include "acto/core/units.hpp"
+#include "acto/core/vector.hpp"
+#include "acto/hand/binding.hpp"
+#include "acto/hand/hand.hpp"
+#include "acto/integrate/block_stiffness.hpp"
+#include "acto/integrate/step_context.hpp"
+#include "acto/link/link_spring.hpp"
+#include "acto/link/single.hpp"
+#include "acto/object/multilinker_solid.hpp"
+#include "acto/object/objects.hpp"
+
+namespace acto {
+
+/// What a user sets for a population of multilinkers (beyond its hand).
+struct MultilinkersParameters {
+  double stiffness = 200;                                   ///< single link stiffness (pN/µm)
+  double radius = MultilinkerSolid<1>::default_radius;      ///< sphere radius (µm)
+
+  void validate() const {
+    require_positive("Multilinkers stiffness (pN/µm)", stiffness);
+    require_positive("Multilinkers radius (µm)", radius);
+  }
+};
+
+/// Multilinkers in each state.
+struct MultilinkerCounts {
+  std::size_t multilinkers = 0;
+  std::size_t free_hands = 0;
+  std::size_t bound_hands = 0;
+  /// by_filaments[k]: multilinkers bound to exactly k distinct filaments (k = 0…V).
+  std::vector<std::size_t> by_filaments;
+};
+
+template <int V, class HandT = Hand<Binder>>
+  requires is_hand<HandT>
+class Multilinkers {
+ public:
+  static constexpr std::string_view name = "Multilinkers";
+  static constexpr int valency = V;
+  using hand_type = HandT;
+  using solid_type = MultilinkerSolid<V>;
+
+  explicit Multilinkers(MultilinkersParameters parameters = {}, HandT hand = paper_multilinker_hand())
+      : p_(parameters), hand_(hand) {
+    p_.validate();
+    hand_.validate("Multilinkers hand");
+  }
+
+  // ---- population -----------------------------------------------------------------------------
+  /// Adds one multilinker at `centre` with anchors turned by `rotation`; returns its index.
+  template <int Dim>
+  std::size_t add(Objects<Dim>& objects, const std::type_identity_t<Vec<Dim>>& centre,
+                  const std::type_identity_t<Eigen::Matrix<double, Dim, Dim>>& rotation =
+                      Eigen::Matrix<double, Dim, Dim>::Identity()) {
+    check_dimension(Dim);
+    const auto m = solid_type::add(objects, centre, rotation, p_.radius);
+    solids_.push_back(m);
+    for (int a = 0; a < V; ++a) singles_.push_back(SingleState{m.anchor_point(a), HandState{}});
+    return solids_.size() - 1;
+  }
+  /// Adds `count` multilinkers, centres uniform in `shape` (at least one radius inside), uniformly
+  /// random orientations, all hands free. Same seed, same placement. Returns the first index.
+  template <int Dim, class Shape>
+  std::size_t place(Objects<Dim>& objects, std::size_t count, const Shape& shape, std::uint64_t seed) {
+    const std::size_t first = solids_.size();
+    // setup channel, index 'ML': apart from place_fibers' stream (index 0).
+    RandomStream random(seed, 0, channel::setup, 0x4d4cu);
+    for (std::size_t i = 0; i < count; ++i) {
+      const Vec<Dim> centre = shape.random_point(random, p_.radius);
+      add(objects, centre, random_rotation<Dim>(random));
+    }
+    return first;
+  }
+
+  // ---- observables ------------------------------------------------------------------------------
+  const MultilinkersParameters& parameters() const { return p_; }
+  const HandT& hand() const { return hand_; }
+  std::size_t size() const { return solids_.size(); }
+  const solid_type& solid(std::size_t m) const { return solids_.at(m); }
+  /// The V singles of every multilinker, multilinker after multilinker.
+  const std::vector<SingleState>& singles() const { return singles_; }
+  const SingleState& single(std::size_t m, int anchor) const { return singles_.at(index(m, anchor)); }
+  std::size_t num_bound_hands() const {
+    std::size_t n = 0;
+    for (const auto& s : singles_) n += s.bound() ? 1 : 0;
+    return n;
+  }
+  std::size_t num_free_hands() const { return singles_.size() - num_bound_hands(); }
+  MultilinkerCounts counts() const {
+    MultilinkerCounts c;
+    c.multilinkers = size();
+    c.bound_hands = num_bound_hands();
+    c.free_hands = singles_.size() - c.bound_hands;
+    c.by_filaments.assign(V + 1, 0);
+    std::vector<std::uint32_t> scratch;
+    for (std::size_t m = 0; m < size(); ++m) ++c.by_filaments[distinct_filaments(m, scratch).size()];
+    return c;
+  }
+  /// The distinct filaments multilinker m is bound to, sorted (at most V).
+  std::vector<std::uint32_t> bound_filaments(std::size_t m) const {
+    std::vector<std::uint32_t> out;
+    distinct_filaments(m, out);
+    return out;
+  }
+  /// For every multilinker, the distinct filaments it is bound to.
+  std::vector<std::vector<std::uint32_t>> bound_filaments() const {
+    std::vector<std::vector<std::uint32_t>> out(size());
+    for (std::size_t m = 0; m < size(); ++m) distinct_filaments(m, out[m]);
+    return out;
+  }
+  /// Filament pairs linked right now: a multilinker bound to k filaments links all k(k−1)/2
+  /// pairs. (a, b) with a < b, sorted, unique over the population.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> linked_pairs() const {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+    std::vector<std::uint32_t> f;
+    for (std::size_t m = 0; m < size(); ++m) {
+      distinct_filaments(m, f);
+      for (std::size_t i = 0; i < f.size(); ++i)
+        for (std::size_t j = i + 1; j < f.size(); ++j) pairs.emplace_back(f[i], f[j]);
+    }
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    return pairs;
+  }
+  /// Force of its link on the hand of a bound single (pN); zero when free.
+  template <int Dim>
+  Vec<Dim> force_on_hand(const Objects<Dim>& objects, std::size_t m, int anchor) const {
+    const SingleState& s = single(m, anchor);
+    if (!s.bound()) return Vec<Dim>::Zero();
+    return -s.link(p_.stiffness).template force_on_a<Dim>(objects.positions());
+  }
+
+  // ---- direct placement (tests, restarts) ---------------------------------------------------------
+  /// Binds the hand on `anchor` of multilinker `m` to `fiber` at `abscissa` with this counter.
+  template <int Dim>
+  void attach(const Objects<Dim>& objects, std::size_t m, int anchor, std::size_t fiber, double abscissa, double counter) {
+    check_dimension(Dim);
+    if (m >= size()) throw_parameter("multilinker index", m, "< " + std::to_string(size()));
+    if (anchor < 0 || anchor >= V) throw_parameter("multilinker anchor", anchor, "[0, " + std::to_string(V - 1) + "]");
+    if (fiber >= objects.num_fibers()) throw_parameter("fiber index", fiber, "< " + std::to_string(objects.num_fibers()));
+    require_non_negative("unbinding counter", counter);
+    bind(objects, singles_[index(m, anchor)].hand, static_cast<std::uint32_t>(fiber), abscissa, counter);
+  }
+  /// Frees the hand on `anchor` of multilinker `m`.
+  void detach(std::size_t m, int anchor) { singles_.at(index(m, anchor)).hand = HandState{}; }
+
+  // ---- effect hooks ------------------------------------------------------------------------------
+  double binding_reach() const { return hand_.binding_range; }
+
+  template <int Dim>
+  void prepare(Objects<Dim>&, const StepContext<Dim>&) {
+    check_dimension(Dim);
+    links_.clear();
+    for (const auto& s : singles_)
+      if (s.bound()) links_.push_back(s.link(p_.stiffness));
+  }
+  template <int Dim>
+  void add_force(const Objects<Dim>& objects, Coordinates& f) const {
+    // From the states (not the prepared list), so it is right at any time.
+    for (const auto& s : singles_)
+      if (s.bound()) s.link(p_.stiffness).template add_force<Dim>(objects.positions(), f);
+  }
+  template <int Dim>
+  void add_stiffness(const Objects<Dim>&, const Coordinates& v, Coordinates& out) const {
+    for (const auto& l : links_) l.template add_stiffness<Dim>(v, out);
+  }
+  template <int Dim>
+  void add_preconditioner(const Objects<Dim>&, BlockStiffness<Dim>& blocks) const {
+    for (const auto& l : links_) l.template add_preconditioner<Dim>(blocks);
+  }
+  template <int Dim>
+  double energy(const Objects<Dim>& objects) const {
+    double e = 0;
+    for (const auto& s : singles_)
+      if (s.bound()) e += s.link(p_.stiffness).template energy<Dim>(objects.positions());
+    return e;
+  }
+
+  template <int Dim>
+  void after_step(Objects<Dim>& objects, const StepContext<Dim>& context) {
+    check_dimension(Dim);
+    const double dt = context.dt;
+    const double probability = binding_probability(hand_.binding_rate, dt);
+    const SegmentGrid<Dim>* grid = nullptr;
+    for (std::size_t m = 0; m < size(); ++m) {
+      RandomStream random = context.random(static_cast<std::uint32_t>(m));
+      for (int a = 0; a < V; ++a) {
+        SingleState& s = singles_[index(m, a)];
+        if (s.bound()) {
+          const Vec<Dim> force = -s.link(p_.stiffness).template force_on_a<Dim>(objects.positions());
+          if (spend_unbinding_counter(s.hand.counter, hand_.unbinding.rate_at(force.norm()), dt)) {
+            s.hand = HandState{};
+            continue;
+          }
+          const auto fiber = objects.fiber(s.hand.fiber);
+          if (!hand_.activity.act(fiber, s.hand.abscissa, force, dt)) {
+            s.hand = HandState{};
+            continue;
+          }
+          s.hand.at = fiber.interpolate(s.hand.abscissa);
+        } else if (hand_.binding_rate > 0 && objects.num_fibers() > 0) {
+          if (!grid) grid = &context.segment_grid();
+          const Vec<Dim> from = objects.point(s.anchor);
+          if (const auto site = attempt_binding(objects, *grid, from, hand_.binding_range, probability, random, scratch_))
+            bind(objects, s.hand, site->fiber, site->abscissa, draw_unbinding_counter(random));
+        }
+      }
+    }
+  }
+
+ private:
+  std::size_t index(std::size_t m, int anchor) const {
+    if (m >= size() || anchor < 0 || anchor >= V)
+      throw_parameter("multilinker / anchor", std::to_string(m) + "/" + std::to_string(anchor),
+                      "an existing multilinker and an anchor in [0, V)");
+    return m * V + static_cast<std::size_t>(anchor);
+  }
+  void check_dimension(int dim) {
+    if (dimension_ == 0) dimension_ = dim;
+    if (dim != dimension_)
+      throw error("Multilinkers used in scenes of dimensions " + std::to_string(dimension_) + " and " + std::to_string(dim));
+  }
+  const std::vector<std::uint32_t>& distinct_filaments(std::size_t m, std::vector<std::uint32_t>& out) const {
+    out.clear();
+    for (int a = 0; a < V; ++a) {
+      const auto& h = singles_[m * V + static_cast<std::size_t>(a)].hand;
+      if (h.bound()) out.push_back(h.fiber);
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+  template <int Dim>
+  static void bind(const Objects<Dim>& objects, HandState& h, std::uint32_t fiber, double abscissa, double counter) {
+    const auto at = objects.fiber(fiber).interpolate(abscissa);  // throws if outside [0, L]
+    h.fiber = fiber;
+    h.abscissa = abscissa;
+    h.counter = counter;
+    h.at = at;
+  }
+  // Uniform random rotation: a normalised 4D Gaussian is a uniform unit quaternion
+  // (K. Shoemake, "Uniform random rotations", Graphics Gems III, 1992).
+  template <int Dim>
+  static Eigen::Matrix<double, Dim, Dim> random_rotation(RandomStream& random) {
+    if constexpr (Dim == 2) {
+      return Eigen::Rotation2Dd(2 * units::pi * random.uniform()).toRotationMatrix();
+    } else {
+      Eigen::Quaterniond q;
+      do {
+        q.coeffs() << random.gaussian(), random.gaussian(), random.gaussian(), random.gaussian();
+      } while (!(q.norm() > 1e-6));
+      return q.normalized().toRotationMatrix();
+    }
+  }
+
+  MultilinkersParameters p_;
+  HandT hand_;
+  int dimension_ = 0;
+  std::vector<solid_type> solids_;
+  std::vector<SingleState> singles_;
+  std::vector<LinkSpring> links_;
+  std::vector<BindingCandidate> scratch_;
+};
+
+}  // namespace acto
