@@ -22,14 +22,10 @@
 using namespace acto;
 using acto::testing::add_straight_fiber;
 using acto::testing::kinetics_step;
+using acto::testing::scale;
 using acto::testing::v3;
 
 namespace {
-#ifdef ACTO_SANITIZED
-constexpr int scale = 5;
-#else
-constexpr int scale = 1;
-#endif
 
 // Standard error of the time-averaged state of a stationary two-state chain over `samples`
 // chains × steps: Var = π(1−π)/n · (1+λ)/(1−λ), λ = 1 − p_on − p_off (its autocorrelation).

@@ -11,15 +11,8 @@
 
 using namespace acto;
 using acto::testing::add_straight_fiber;
+using acto::testing::scale;
 using acto::testing::v3;
-
-namespace {
-#ifdef ACTO_SANITIZED
-constexpr int scale = 5;
-#else
-constexpr int scale = 1;
-#endif
-}  // namespace
 
 using Myosins = Couples<Hand<Motor>>;
 

@@ -7,6 +7,13 @@
 
 namespace acto::testing {
 
+/// Statistical runs are this many times shorter under the sanitizers (tolerances follow).
+#ifdef ACTO_SANITIZED
+inline constexpr int scale = 5;
+#else
+inline constexpr int scale = 1;
+#endif
+
 /// Runs only the effects' kinetics (after_step) of one step: fibers stay where they are, so
 /// rates and speeds are measured on a fixed geometry.
 template <class Scene>
