@@ -1,0 +1,220 @@
+// The seed paper's scene (Eliaz et al., "Insights from Graph Theory on the Morphologies of
+// Actomyosin Networks with Multilinkers"): semiflexible actin filaments, myosin-like motors,
+// α-actinin-like crosslinkers and CaMKII-like multilinkers of valency V in a confining cube.
+//
+//   acto_paper_scene [--filaments N] [--motors N] [--crosslinkers N] [--multilinkers N]
+//                    [--valency V] [--box SIDE] [--time T] [--dt DT] [--seed S]
+//                    [--steric on|off] [--frame-interval T] [--out DIR]
+//
+// Defaults: the paper's high-motor composition 1000:1000:1000:1000, V = 6, a 2 µm cube (the
+// paper's configuration; SPEC §3 explains why not the 1 µm of its text: --box 1), dt = 4 ms.
+// Writes DIR/frames/NNNNNN.csv (filament,vertex,x,y,z in µm) every frame interval and appends
+// to DIR/links.csv (time,filament_a,filament_b,kind), each file written whole, then renamed.
+#include <acto/abp.hpp>
+#include <acto/io/atomic_file.hpp>
+#include <acto/mechanics.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct Options {
+  std::size_t filaments = 1000, motors = 1000, crosslinkers = 1000, multilinkers = 1000;
+  int valency = 6;
+  double box = 2.0, time = 600, dt = 0.004, frame_interval = 1.0;
+  std::uint64_t seed = 1;
+  bool steric = true;
+  std::string out = "paper-run";
+};
+
+struct UsageError {
+  std::string message;
+};
+
+double parse_number(const std::string& flag, const std::string& text) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (...) {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(v)) throw UsageError{flag + ": '" + text + "' is not a number"};
+  return v;
+}
+std::size_t parse_count(const std::string& flag, const std::string& text) {
+  const double v = parse_number(flag, text);
+  if (v < 0 || v != std::floor(v) || v > 1e7) throw UsageError{flag + " = " + text + ": expected an integer in [0, 1e7]"};
+  return static_cast<std::size_t>(v);
+}
+double parse_positive(const std::string& flag, const std::string& text) {
+  const double v = parse_number(flag, text);
+  if (!(v > 0)) throw UsageError{flag + " = " + text + ": expected a value > 0"};
+  return v;
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (flag == "--help" || flag == "-h") throw UsageError{""};
+    if (i + 1 >= argc) throw UsageError{flag + ": missing value"};
+    const std::string value = argv[++i];
+    if (flag == "--filaments") o.filaments = parse_count(flag, value);
+    else if (flag == "--motors") o.motors = parse_count(flag, value);
+    else if (flag == "--crosslinkers") o.crosslinkers = parse_count(flag, value);
+    else if (flag == "--multilinkers") o.multilinkers = parse_count(flag, value);
+    else if (flag == "--valency") {
+      const double v = parse_number(flag, value);
+      if (v != std::floor(v) || v < 2 || v > 7) throw UsageError{"--valency = " + value + ": expected an integer in [2, 7]"};
+      o.valency = static_cast<int>(v);
+    } else if (flag == "--box") o.box = parse_positive(flag, value);
+    else if (flag == "--time") o.time = parse_positive(flag, value);
+    else if (flag == "--dt") o.dt = parse_positive(flag, value);
+    else if (flag == "--frame-interval") o.frame_interval = parse_positive(flag, value);
+    else if (flag == "--seed") o.seed = parse_count(flag, value);
+    else if (flag == "--steric") {
+      if (value != "on" && value != "off") throw UsageError{"--steric = " + value + ": expected on or off"};
+      o.steric = value == "on";
+    } else if (flag == "--out") {
+      if (value.empty()) throw UsageError{"--out: expected a directory"};
+      o.out = value;
+    } else throw UsageError{"unknown flag " + flag};
+  }
+  if (o.filaments == 0) throw UsageError{"--filaments = 0: expected at least 1"};
+  if (o.dt > o.time) throw UsageError{"--dt = " + std::to_string(o.dt) + ": expected at most --time"};
+  return o;
+}
+
+using Crosslinkers = acto::Couples<acto::Hand<acto::Binder>>;
+using Motors = acto::Couples<acto::Hand<acto::Motor>>;
+
+template <class Scene>
+void write_frame(const Scene& scene, const std::filesystem::path& dir, std::size_t frame) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%06zu.csv", frame);
+  acto::io::write_atomically(dir / "frames" / name, [&](std::ostream& out) {
+    out << "filament,vertex,x,y,z\n";
+    out.precision(9);
+    const auto& objects = scene.objects();
+    for (std::size_t f = 0; f < objects.num_fibers(); ++f) {
+      const auto fiber = objects.fiber(f);
+      for (int i = 0; i < fiber.num_points(); ++i) {
+        const auto p = fiber.point(i);
+        out << f << ',' << i << ',' << p[0] << ',' << p[1] << ',' << p[2] << '\n';
+      }
+    }
+  });
+}
+
+template <class Pairs>
+void append_links(std::string& text, double time, const Pairs& pairs, const char* kind) {
+  std::ostringstream rows;
+  rows.precision(9);
+  for (const auto& [a, b] : pairs) rows << time << ',' << a << ',' << b << ',' << kind << '\n';
+  text += rows.str();
+}
+
+template <int V, class... Extra>
+int run(const Options& o) {
+  using namespace acto;
+  const Box<3> box(o.box);
+  using ML = Multilinkers<V>;
+  Scene<3, Bending, Confinement<Box<3>>, Brownian, Crosslinkers, Motors, ML, Extra...> scene(
+      {.medium = {}, .seed = o.seed}, Bending{}, Confinement<Box<3>>(box, 100.0), Brownian{},
+      Crosslinkers(o.crosslinkers, box, CouplesParameters{.stiffness = 250}, paper_binder(), paper_binder()),
+      Motors(o.motors, box, CouplesParameters{.stiffness = 250}, paper_motor(), paper_motor()), ML{}, Extra{}...);
+  place_fibers(scene.objects(), o.filaments, FiberParameters{}, box, o.seed);
+  scene.template effect<ML>().place(scene.objects(), o.multilinkers, box, o.seed);
+  ImplicitEuler integrate({.dt = o.dt, .tolerance = 0.05});
+
+  const std::filesystem::path dir(o.out);
+  std::filesystem::create_directories(dir / "frames");
+  std::string links = "time,filament_a,filament_b,kind\n";
+  std::size_t frame = 0;
+  auto record = [&] {
+    write_frame(scene, dir, frame++);
+    const double t = scene.time();
+    append_links(links, t, scene.template effect<Crosslinkers>().linked_pairs(), "crosslinker");
+    append_links(links, t, scene.template effect<Motors>().linked_pairs(), "motor");
+    append_links(links, t, scene.template effect<ML>().linked_pairs(), "multilinker");
+    io::write_atomically(dir / "links.csv", [&](std::ostream& out) { out << links; });
+  };
+  auto fractions = [&] {
+    const auto c = scene.template effect<Crosslinkers>().counts();
+    const auto m = scene.template effect<Motors>().counts();
+    const auto ml = scene.template effect<ML>().counts();
+    auto frac = [](std::size_t a, std::size_t n) { return n ? double(a) / double(n) : 0.0; };
+    char text[200];
+    std::snprintf(text, sizeof text, "bridging: crosslinkers %.2f motors %.2f; multilinker hands bound %.3f",
+                  frac(c.bridging, c.total()), frac(m.bridging, m.total()), frac(ml.bound_hands, ml.bound_hands + ml.free_hands));
+    return std::string(text);
+  };
+
+  const auto steps = static_cast<std::uint64_t>(std::llround(o.time / o.dt));
+  const auto frame_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(o.frame_interval / o.dt)));
+  std::fprintf(stderr, "paper scene: %zu filaments, %zu crosslinkers, %zu motors, %zu multilinkers (V = %d), %.3g um box, steric %s, %llu steps\n",
+               o.filaments, o.crosslinkers, o.motors, o.multilinkers, V, o.box, o.steric ? "on" : "off",
+               static_cast<unsigned long long>(steps));
+  record();
+  const auto start = std::chrono::steady_clock::now();
+  long iterations = 0;
+  for (std::uint64_t s = 1; s <= steps; ++s) {
+    iterations += integrate.step(scene).iterations;
+    if (s % frame_every == 0 || s == steps) record();
+    if (s % 250 == 0 || s == steps) {
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double rate = double(s) / elapsed;
+      std::fprintf(stderr, "\r  t = %7.2f s  %6.0f steps/s  %4.1f iter/step  ETA %6.0f s  %s ", scene.time(), rate,
+                   double(iterations) / double(s), double(steps - s) / rate, fractions().c_str());
+    }
+  }
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::fprintf(stderr, "\n");
+  std::printf("simulated %.2f s in %.1f s (%.2f ms/step, %.1f solver iterations/step); %zu frames in %s\n%s\n",
+              scene.time(), elapsed, 1e3 * elapsed / double(steps), double(iterations) / double(steps), frame,
+              dir.string().c_str(), fractions().c_str());
+  return 0;
+}
+
+template <int V>
+int run_valency(const Options& o) {
+  return o.steric ? run<V, acto::Steric>(o) : run<V>(o);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  try {
+    o = parse(argc, argv);
+  } catch (const UsageError& e) {
+    if (!e.message.empty()) std::fprintf(stderr, "acto_paper_scene: %s\n", e.message.c_str());
+    std::fprintf(stderr,
+                 "usage: acto_paper_scene [--filaments N] [--motors N] [--crosslinkers N] [--multilinkers N]\n"
+                 "       [--valency 2..7] [--box SIDE_um] [--time T_s] [--dt DT_s] [--seed S] [--steric on|off]\n"
+                 "       [--frame-interval T_s] [--out DIR]\n");
+    return e.message.empty() ? 0 : 2;
+  }
+  try {
+    switch (o.valency) {
+      case 2: return run_valency<2>(o);
+      case 3: return run_valency<3>(o);
+      case 4: return run_valency<4>(o);
+      case 5: return run_valency<5>(o);
+      case 6: return run_valency<6>(o);
+      default: return run_valency<7>(o);
+    }
+  } catch (const acto::error& e) {
+    std::fprintf(stderr, "\nacto_paper_scene: %s\n", e.what());
+    return 1;
+  }
+}
