@@ -102,11 +102,19 @@ class ImplicitEuler {
         return;
       }
       out.resize(n);
-      for (std::size_t b = 0; b < lu_.size(); ++b) {
+      // Explicit inverses: a small dense mat-vec per body is several times cheaper than two
+      // triangular solves through Eigen's dynamic-size kernels (profiled on the paper scene).
+      for (std::size_t b = 0; b < inverse_offset_.size(); ++b) {
         const auto& body = objects.bodies()[b];
-        const auto first = static_cast<Eigen::Index>(Dim * body.first_point);
-        const auto size = static_cast<Eigen::Index>(Dim * body.num_points);
-        out.segment(first, size) = lu_[b].solve(v.segment(first, size));
+        const std::size_t first = Dim * body.first_point, size = Dim * body.num_points;
+        const double* m = inverses_.data() + inverse_offset_[b];
+        const double* in = v.data() + first;
+        double* o = out.data() + first;
+        for (std::size_t r = 0; r < size; ++r) {
+          double sum = 0;
+          for (std::size_t c = 0; c < size; ++c) sum += m[r * size + c] * in[c];
+          o[r] = sum;
+        }
       }
     };
     const KrylovResult solve = bicgstab(apply, precondition, rhs_, dx_, threshold, p_.max_iterations);
@@ -142,19 +150,28 @@ class ImplicitEuler {
     scene.for_each_effect([&](const auto& e, std::uint32_t) {
       if constexpr (has_preconditioner<std::decay_t<decltype(e)>, Dim>) e.add_preconditioner(objects, blocks);
     });
-    lu_.resize(blocks.size());
+    inverse_offset_.resize(blocks.size());
+    std::size_t total = 0;
+    for (std::size_t b = 0; b < blocks.size(); ++b) {
+      inverse_offset_[b] = total;
+      total += static_cast<std::size_t>(blocks.block(b).size());
+    }
+    inverses_.resize(total);
     for (std::size_t b = 0; b < blocks.size(); ++b) {
       Eigen::MatrixXd& k = blocks.block(b);
       const Eigen::Index size = k.rows();
       matrix_.resize(size, size);
       column_.resize(size);
-      // B = I − τ μP K: μP applied to each column of K.
+      // B = I − θτ μP K: μP applied to each column of K.
       for (Eigen::Index c = 0; c < size; ++c) {
         objects.apply_body_mobility(b, k.col(c).data(), column_.data());
         matrix_.col(c) = -(p_.theta * p_.dt) * column_;
         matrix_(c, c) += 1;
       }
-      lu_[b].compute(matrix_);
+      lu_.compute(matrix_);
+      // Row-major copy of B⁻¹.
+      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(inverses_.data() + inverse_offset_[b], size, size) =
+          lu_.inverse();
     }
   }
   template <int Dim>
@@ -194,7 +211,9 @@ class ImplicitEuler {
   Eigen::VectorXd force_, rhs_, dx_, work_, column_;
   Eigen::MatrixXd matrix_;
   std::tuple<BlockStiffness<2>, BlockStiffness<3>> blocks_;
-  std::vector<Eigen::PartialPivLU<Eigen::MatrixXd>> lu_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  std::vector<double> inverses_;             // B⁻¹ of every body, row-major, back to back
+  std::vector<std::size_t> inverse_offset_;
 };
 
 }  // namespace acto
