@@ -140,7 +140,7 @@ class Steric {
         for (std::size_t j = i + 1; j < s.centre.size(); ++j) keep(i, j);
     } else if (!s.centre.empty()) {
       NeighbourGrid<Dim> grid;
-      grid.rebuild(s.centre, s.cell);
+      grid.rebuild(s.centre, s.cutoff);
       grid.for_each_pair(keep);
     }
     std::sort(out.begin(), out.end());
@@ -156,7 +156,7 @@ class Steric {
     std::vector<double> radius, half_length;
     std::vector<std::size_t> body;
     std::vector<std::uint8_t> last_segment;  // owns its end vertex
-    double cell = 0;
+    double cutoff = 0;  // largest centre distance at which two elements can touch
     NeighbourGrid<Dim> grid;
   };
   template <int Dim>
@@ -178,7 +178,7 @@ class Steric {
     out.clear();
     collect(objects, s);
     if (s.centre.size() < 2) return;
-    s.grid.rebuild(s.centre, s.cell);
+    s.grid.rebuild(s.centre, s.cutoff);
     s.grid.for_each_pair([&](std::size_t i, std::size_t j) {
       if (s.body[i] == s.body[j] || !within_bound(s, i, j)) return;
       evaluate(objects, s, i, j, out);
@@ -227,7 +227,7 @@ class Steric {
         }
       }
     // Two elements interact only if their centres are within h₁ + h₂ + R₁ + R₂ + range.
-    s.cell = reach + 2 * radius + p_.range;
+    s.cutoff = reach + 2 * radius + p_.range;
   }
   template <int Dim>
   bool within_bound(const Scratch<Dim>& s, std::size_t i, std::size_t j) const {

@@ -1,9 +1,10 @@
 #pragma once
 // NeighbourGrid<Dim>: all pairs of points closer than a cutoff, through a hashed cell list
 // (spatial hashing: Teschner et al., "Optimized spatial hashing for collision detection of
-// deformable objects", VMV 2003). Cells have the size of the cutoff, so a pair within it lies in
-// the same or adjacent cells; cells are hashed into a table of ~2n buckets, filled by a counting
-// sort. A rebuild is O(n) whatever the volume: a 2 µm box cut into 12 nm cells would be 4.6
+// deformable objects", VMV 2003). Cells are twice the cutoff, so a partner within the cutoff
+// lies, on each axis, in the point's own cell or the neighbour on the side of the cell the point
+// is nearer to: 2^Dim cells to look in instead of 3^Dim. Cells are hashed into a table of ~2n
+// buckets, filled by a counting sort. A rebuild is O(n) whatever the volume: a 2 µm box cut into 12 nm cells would be 4.6
 // million cells, of which 1000 spheres occupy 1000, and nothing is cleared beyond the table.
 #include <algorithm>
 #include <array>
@@ -22,22 +23,26 @@ class NeighbourGrid {
  public:
   using Cell = std::array<std::int64_t, Dim>;
 
-  /// Indexes `centres` in cells of size `cell` (µm): for_each_pair then visits every pair closer
-  /// than `cell` (and some farther).
-  void rebuild(const std::vector<Vec<Dim>>& centres, double cell) {
-    require_positive("neighbour grid cell size (µm)", cell);
+  /// Indexes `centres` for pairs closer than `cutoff` (µm): for_each_pair then visits every such
+  /// pair (and some farther).
+  void rebuild(const std::vector<Vec<Dim>>& centres, double cutoff) {
+    require_positive("neighbour grid cutoff (µm)", cutoff);
+    const double cell = 2 * cutoff;
     cell_ = cell;
     const std::size_t n = centres.size();
     std::size_t buckets = 16;
     while (buckets < 2 * n) buckets *= 2;
     mask_ = buckets - 1;
     cells_.resize(n);
+    side_.resize(n);
     start_.assign(buckets + 1, 0);
     for (std::size_t i = 0; i < n; ++i) {
+      side_[i] = 0;
       for (int d = 0; d < Dim; ++d) {
-        const double u = std::floor(centres[i][d] / cell);
+        const double v = centres[i][d] / cell, u = std::floor(v);
         if (!(std::abs(u) < 4e18)) throw error("neighbour grid: point " + std::to_string(i) + " is not finite or too far");
         cells_[i][static_cast<std::size_t>(d)] = static_cast<std::int64_t>(u);
+        if (v - u >= 0.5) side_[i] |= static_cast<std::uint8_t>(1u << d);  // nearer the upper face
       }
       ++start_[hash(cells_[i]) + 1];
     }
@@ -47,21 +52,22 @@ class NeighbourGrid {
     for (std::size_t i = 0; i < n; ++i) order_[cursor_[hash(cells_[i])]++] = static_cast<std::uint32_t>(i);
   }
 
-  /// Calls visit(i, j), i < j, once for every pair of points in the same or adjacent cells.
+  /// Calls visit(i, j), i < j, once for every pair closer than the cutoff (and some farther).
   template <class Visit>
   void for_each_pair(Visit&& visit) const {
     for (std::size_t i = 0; i < cells_.size(); ++i) {
       const Cell& home = cells_[i];
-      for_each_offset([&](const Cell& offset) {
-        Cell c;
-        for (std::size_t d = 0; d < Dim; ++d) c[d] = home[d] + offset[d];
+      for (unsigned corner = 0; corner < (1u << Dim); ++corner) {
+        Cell c = home;
+        for (std::size_t d = 0; d < Dim; ++d)
+          if (corner & (1u << d)) c[d] += (side_[i] & (1u << d)) ? 1 : -1;
         const std::size_t b = hash(c);
         for (std::size_t k = start_[b]; k < start_[b + 1]; ++k) {
           const std::uint32_t j = order_[k];
           // Other cells may share the bucket: keep only the cell asked for.
-          if (j > i && cells_[j] == c) visit(i, static_cast<std::size_t>(j));
+          if (j > i && same_cell(cells_[j], c)) visit(i, static_cast<std::size_t>(j));
         }
-      });
+      }
     }
   }
 
@@ -76,22 +82,16 @@ class NeighbourGrid {
     h ^= h >> 29;  // mix the high bits into the masked ones
     return static_cast<std::size_t>(h * 0x9E3779B97F4A7C15ull >> 20) & mask_;
   }
-  template <class F>
-  static void for_each_offset(F&& f) {
-    Cell o;
-    if constexpr (Dim == 2) {
-      for (o[0] = -1; o[0] <= 1; ++o[0])
-        for (o[1] = -1; o[1] <= 1; ++o[1]) f(o);
-    } else {
-      for (o[0] = -1; o[0] <= 1; ++o[0])
-        for (o[1] = -1; o[1] <= 1; ++o[1])
-          for (o[2] = -1; o[2] <= 1; ++o[2]) f(o);
-    }
+  static bool same_cell(const Cell& a, const Cell& b) {
+    bool same = true;
+    for (std::size_t d = 0; d < Dim; ++d) same &= a[d] == b[d];
+    return same;
   }
 
   double cell_ = 1;
   std::size_t mask_ = 0;
   std::vector<Cell> cells_;
+  std::vector<std::uint8_t> side_;  // bit d: nearer the upper face on axis d
   std::vector<std::size_t> start_{0}, cursor_;
   std::vector<std::uint32_t> order_;
 };
