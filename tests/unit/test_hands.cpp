@@ -345,3 +345,19 @@ TEST_CASE("couples kinetics are reproducible from the seed", "[hands][couples]")
   CHECK(a != c);
   CHECK(std::count(a.begin(), a.end(), -1.0) < static_cast<std::ptrdiff_t>(a.size()));  // something bound
 }
+
+TEST_CASE("couples run in 2D, with and without fast diffusion", "[hands][couples]") {
+  const Box<2> box(1.0);
+  using Scene2 = Scene<2, Bending, Brownian, Confinement<Box<2>>, Crosslinkers, Myosins>;
+  Scene2 scene({.seed = 2}, Bending{}, Brownian{}, Confinement<Box<2>>(box, 100),
+               Crosslinkers(100, box, {}, paper_binder(), paper_binder()),
+               Myosins(100, box, {.rest_length = 0.01, .fast_diffusion = false}, paper_motor(), paper_motor()));
+  place_fibers(scene.objects(), 40, FiberParameters{}, box, 2);
+  ImplicitEuler integrator;
+  for (int i = 0; i < 200; ++i) integrator.step(scene);
+  CHECK(scene.effect<Crosslinkers>().counts().free < 100);
+  CHECK(scene.effect<Myosins>().counts().doubly_bound > 0);
+  for (const auto& s : scene.effect<Myosins>().states())
+    if (s.free()) CHECK(box.contains(Vec2(s.position[0], s.position[1])));
+  CHECK(scene.objects().max_segment_error() < 1e-9);
+}
