@@ -138,10 +138,18 @@ inline std::vector<double> brandes_bits(const NetworkGraph& g, const BitMatrix& 
       for (std::size_t i = begin; i < end; ++i) total += sigma[order[i]];
       level_start.push_back(order.size());
       const std::size_t count = end - begin;
-      for_each_bit(next, W, [&](std::size_t v) {
-        order.push_back(std::uint32_t(v));
-        sigma[v] = masked_sum(cur, bits.row(v), W, count, total, sigma.data());
-      });
+      if (d <= 1) {
+        // σ = 1 on level 1, so σ on level 2 is just how many level-1 neighbours: a popcount.
+        for_each_bit(next, W, [&](std::size_t v) {
+          order.push_back(std::uint32_t(v));
+          sigma[v] = double(and_count(cur, bits.row(v), W));
+        });
+      } else {
+        for_each_bit(next, W, [&](std::size_t v) {
+          order.push_back(std::uint32_t(v));
+          sigma[v] = masked_sum(cur, bits.row(v), W, count, total, sigma.data());
+        });
+      }
     }
     // Backwards: δ(u) = σ(u) Σ_{v ∈ N(u) ∩ next level} (1 + δ(v)) / σ(v).
     const std::size_t depth = level_start.size();

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <deque>
+#include <cstdlib>
 #include <vector>
 
 #include "acto/graph/detail/bit_matrix.hpp"
@@ -165,32 +166,47 @@ class MaxCliqueSearch {
 };
 
 /// A maximum clique of g (vertex ids, ascending).
-inline std::vector<std::uint32_t> maximum_clique(const NetworkGraph& g) {
+/// `bit_limit`: largest n searched with global bit rows (tests lower it to exercise the other path).
+inline std::vector<std::uint32_t> maximum_clique(const NetworkGraph& g, std::size_t bit_limit = BitMatrix::max_vertices) {
   const std::size_t n = g.vertex_count();
   if (n == 0) return {};
   if (g.edge_count() == 0) return {0};
   const Degeneracy d = degeneracy(g);
   std::vector<std::uint32_t> best_clique;
   std::size_t best = 0;
-  if (n <= BitMatrix::max_vertices) {
-    // One search on the whole graph, renumbered so that the last-peeled (densest core) come first.
+  best = 1;
+  best_clique = {0};
+  if (n <= bit_limit) {
+    // Renumber so that index i is the i-th vertex from the end of the peeling (densest core first);
+    // the clique through i among lower indices (i's later neighbours in the degeneracy order, at
+    // most core(i) of them) is searched with the candidates as a bit mask of the global rows.
     std::vector<std::uint32_t> old_of(d.order.rbegin(), d.order.rend()), new_of(n);
     for (std::size_t i = 0; i < n; ++i) new_of[old_of[i]] = std::uint32_t(i);
     BitMatrix adj(n, BitMatrix::words_for(n));
     for (std::size_t v = 0; v < n; ++v)
       for (auto u : g.neighbors(v)) adj.set(new_of[v], new_of[u]);
-    std::vector<std::uint64_t> all(adj.words(), ~std::uint64_t(0));
-    if (n % 64) all.back() = (std::uint64_t(1) << (n % 64)) - 1;
     MaxCliqueSearch search(adj);
-    search.run(all, 0, best);
-    for (auto v : search.clique()) best_clique.push_back(old_of[v]);
+    std::vector<std::uint64_t> P(adj.words());
+    for (std::size_t i = 1; i < n; ++i) {
+      if (d.core[old_of[i]] + 1 <= best) continue;
+      const std::uint64_t* row = adj.row(i);
+      std::size_t count = 0;
+      for (std::size_t k = 0; k < P.size(); ++k) {
+        const std::size_t lo = k << 6;
+        P[k] = lo + 64 <= i ? row[k] : (lo < i ? row[k] & ((std::uint64_t(1) << (i - lo)) - 1) : 0);
+        count += std::size_t(std::popcount(P[k]));
+      }
+      if (count + 1 <= best) continue;
+      if (search.run(P, 1, best)) {
+        best_clique = {old_of[i]};
+        for (auto v : search.clique()) best_clique.push_back(old_of[v]);
+      }
+    }
   } else {
     // Large sparse graphs: the clique of each vertex among its later neighbours in the
     // degeneracy order, each in a small local bit matrix (size <= core number).
     std::vector<std::uint32_t> pos(n), local(n, UINT32_MAX);
     for (std::size_t i = 0; i < n; ++i) pos[d.order[i]] = std::uint32_t(i);
-    best = 1;
-    best_clique = {d.order[0]};
     for (std::size_t i = n; i-- > 0;) {
       const auto v = d.order[i];
       if (d.core[v] + 1 <= best) continue;
@@ -198,7 +214,45 @@ inline std::vector<std::uint32_t> maximum_clique(const NetworkGraph& g) {
       for (auto u : g.neighbors(v))
         if (pos[u] > i) P.push_back(u);
       if (P.size() + 1 <= best) continue;
-      std::sort(P.begin(), P.end(), [&](auto a, auto b) { return pos[a] > pos[b]; });
+      for (std::size_t k = 0; k < P.size(); ++k) local[P[k]] = std::uint32_t(k);
+      std::vector<std::uint32_t> ldeg(P.size(), 0);
+      for (std::size_t k = 0; k < P.size(); ++k)
+        for (auto u : g.neighbors(P[k]))
+          if (local[u] != UINT32_MAX) ++ldeg[k];
+      // Peel: a member of a clique larger than `best` through v has >= best - 1 neighbours in P.
+      {
+        std::vector<std::uint32_t> stack;
+        std::vector<char> gone(P.size(), 0);
+        for (std::size_t k = 0; k < P.size(); ++k)
+          if (ldeg[k] + 1 < best) stack.push_back(std::uint32_t(k)), gone[k] = 1;
+        while (!stack.empty()) {
+          const auto k = stack.back();
+          stack.pop_back();
+          for (auto u : g.neighbors(P[k])) {
+            const auto j = local[u];
+            if (j == UINT32_MAX || gone[j]) continue;
+            if (--ldeg[j] + 1 < best) stack.push_back(j), gone[j] = 1;
+          }
+        }
+        for (auto u : P) local[u] = UINT32_MAX;
+        std::size_t kept = 0;
+        for (std::size_t k = 0; k < P.size(); ++k)
+          if (!gone[k]) P[kept] = P[k], ldeg[kept++] = ldeg[k];
+        P.resize(kept);
+        ldeg.resize(kept);
+      }
+      if (P.size() + 1 <= best) continue;
+      {
+        std::vector<std::uint32_t> idx(P.size());
+        for (std::size_t k = 0; k < P.size(); ++k) idx[k] = std::uint32_t(k);
+        const int mode = std::getenv("ACTO_ORD") ? std::atoi(std::getenv("ACTO_ORD")) : 0;
+        if (mode == 0) std::sort(idx.begin(), idx.end(), [&](auto a, auto b) { return pos[P[a]] > pos[P[b]]; });
+        if (mode == 1) std::stable_sort(idx.begin(), idx.end(), [&](auto a, auto b) { return ldeg[a] > ldeg[b]; });
+        if (mode == 2) std::stable_sort(idx.begin(), idx.end(), [&](auto a, auto b) { return ldeg[a] < ldeg[b]; });
+        std::vector<std::uint32_t> Q(P.size());
+        for (std::size_t k = 0; k < P.size(); ++k) Q[k] = P[idx[k]];
+        P.swap(Q);
+      }
       for (std::size_t k = 0; k < P.size(); ++k) local[P[k]] = std::uint32_t(k);
       BitMatrix adj(P.size(), BitMatrix::words_for(P.size()));
       for (std::size_t k = 0; k < P.size(); ++k)

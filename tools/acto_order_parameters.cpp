@@ -1,0 +1,231 @@
+// acto_order_parameters: the order parameters of SPEC §4 for one snapshot, as one JSON object.
+//   acto_order_parameters [--cutoff 0.2] [--links links.csv] [--graphml FILE] vertices.csv
+//   acto_order_parameters --edges edges.csv [--nodes N] [--graphml FILE]
+// vertices.csv: filament,vertex,x,y,z (µm, filaments from 0); edges.csv: u,v (0-based);
+// links.csv: filament_a,filament_b, extra columns allowed. With a `time` column (the simulation's
+// DIR/links.csv: time,filament_a,filament_b,kind) only the rows of the last time are used.
+// Bad input: a message naming the file and line on stderr, exit status 2, nothing on stdout.
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <limits>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "acto/graph.hpp"
+#include "acto/io/csv.hpp"
+#include "acto/io/graphml.hpp"
+#include "acto/io/json.hpp"
+
+namespace {
+
+constexpr std::int64_t max_index = INT32_MAX;
+
+const char* usage =
+    "usage: acto_order_parameters [--cutoff D] [--links links.csv] [--graphml FILE] vertices.csv\n"
+    "       acto_order_parameters --edges edges.csv [--nodes N] [--graphml FILE]\n";
+
+struct Options {
+  std::optional<std::string> vertices, edges, links, graphml;
+  std::optional<std::int64_t> nodes;
+  double cutoff = acto::default_proximity_cutoff;
+};
+
+Options parse(int argc, char** argv) {
+  Options o;
+  auto value = [&](int& i) -> std::string {
+    if (i + 1 >= argc) throw acto::error(std::string(argv[i]) + " needs a value\n" + usage);
+    return argv[++i];
+  };
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--cutoff") {
+      const std::string v = value(i);
+      std::size_t used = 0;
+      try {
+        o.cutoff = std::stod(v, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != v.size()) acto::throw_parameter("--cutoff", v, "a number > 0 (µm)");
+      acto::require_positive("--cutoff", o.cutoff);
+    } else if (a == "--links") {
+      o.links = value(i);
+    } else if (a == "--edges") {
+      o.edges = value(i);
+    } else if (a == "--graphml") {
+      o.graphml = value(i);
+    } else if (a == "--nodes") {
+      const std::string v = value(i);
+      std::size_t used = 0;
+      long long n = -1;
+      try {
+        n = std::stoll(v, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != v.size() || n < 0 || n > max_index) acto::throw_parameter("--nodes", v, "an integer in [0, 2^31)");
+      o.nodes = n;
+    } else if (a == "-h" || a == "--help") {
+      std::cout << usage;
+      std::exit(0);
+    } else if (!a.empty() && a[0] == '-') {
+      throw acto::error("unknown option " + a + "\n" + usage);
+    } else if (!o.vertices) {
+      o.vertices = a;
+    } else {
+      throw acto::error("more than one input file: " + *o.vertices + ", " + a + "\n" + usage);
+    }
+  }
+  if (o.edges.has_value() == o.vertices.has_value())
+    throw acto::error(std::string("give either vertices.csv or --edges edges.csv\n") + usage);
+  if (o.edges && o.links) throw acto::error(std::string("--links needs vertices.csv input\n") + usage);
+  if (o.vertices && o.nodes) throw acto::error(std::string("--nodes applies to --edges input\n") + usage);
+  return o;
+}
+
+acto::FilamentSnapshot<3> read_vertices(const std::string& path) {
+  acto::io::CsvReader csv(path);
+  const std::size_t cf = csv.column("filament"), cv = csv.column("vertex"), cx = csv.column("x"),
+                    cy = csv.column("y"), cz = csv.column("z");
+  struct Row {
+    std::int64_t filament, vertex;
+    acto::Vec3 x;
+    std::size_t line;
+  };
+  std::vector<Row> rows;
+  while (csv.next())
+    rows.push_back({csv.integer(cf, 0, max_index), csv.integer(cv, 0, max_index),
+                    acto::Vec3(csv.real(cx), csv.real(cy), csv.real(cz)), csv.line()});
+  std::stable_sort(rows.begin(), rows.end(),
+                   [](const Row& a, const Row& b) { return std::tie(a.filament, a.vertex) < std::tie(b.filament, b.vertex); });
+  for (std::size_t i = 1; i < rows.size(); ++i)
+    if (rows[i].filament == rows[i - 1].filament && rows[i].vertex == rows[i - 1].vertex)
+      throw acto::error(path + ":" + std::to_string(std::max(rows[i].line, rows[i - 1].line)) + ": vertex " +
+                        std::to_string(rows[i].vertex) + " of filament " + std::to_string(rows[i].filament) +
+                        " given twice (also line " + std::to_string(std::min(rows[i].line, rows[i - 1].line)) + ")");
+  // Filaments are 0..max: one without vertices is an isolated node.
+  acto::FilamentSnapshot<3> s;
+  const std::size_t filaments = rows.empty() ? 0 : std::size_t(rows.back().filament) + 1;
+  std::size_t r = 0;
+  for (std::size_t f = 0; f < filaments; ++f) {
+    for (; r < rows.size() && std::size_t(rows[r].filament) == f; ++r) s.points.push_back(rows[r].x);
+    s.offsets.push_back(s.points.size());
+  }
+  return s;
+}
+
+std::vector<std::pair<std::uint32_t, std::uint32_t>> read_pairs(const std::string& path, const char* a, const char* b,
+                                                                std::int64_t limit, const char* limit_name,
+                                                                bool last_time_only) {
+  acto::io::CsvReader csv(path);
+  const std::size_t ca = csv.column(a), cb = csv.column(b);
+  const bool timed = last_time_only && csv.has_column("time");
+  const std::size_t ct = timed ? csv.column("time") : 0;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  double last = -std::numeric_limits<double>::infinity();
+  const std::string range = std::string("[0, ") + limit_name + ")";
+  while (csv.next()) {
+    const std::int64_t hi = limit > 0 ? limit - 1 : -1;
+    const auto check = [&](std::size_t col) {
+      const std::int64_t x = csv.integer(col, 0, max_index);
+      if (x > hi)
+        throw acto::error(csv.where() + "column '" + csv.header()[col] + "': " + std::to_string(x) + " is out of range " +
+                          range + " = [0, " + std::to_string(limit) + ")");
+      return std::uint32_t(x);
+    };
+    const auto u = check(ca), v = check(cb);
+    if (timed) {
+      const double t = csv.real(ct);
+      if (t > last) {
+        last = t;
+        pairs.clear();
+      } else if (t < last) {
+        continue;
+      }
+    }
+    pairs.emplace_back(u, v);
+  }
+  return pairs;
+}
+
+// Largest index + 1 over the edges, when --nodes is not given.
+std::int64_t nodes_from_edges(const std::string& path) {
+  acto::io::CsvReader csv(path);
+  const std::size_t cu = csv.column("u"), cv = csv.column("v");
+  std::int64_t n = 0;
+  while (csv.next()) n = std::max({n, csv.integer(cu, 0, max_index - 1) + 1, csv.integer(cv, 0, max_index - 1) + 1});
+  return n;
+}
+
+int run(int argc, char** argv) {
+  const Options o = parse(argc, argv);
+  acto::NetworkGraph graph;
+  std::optional<acto::PolymerShape> polymer;
+  std::optional<acto::Gelation> gel;
+  if (o.vertices) {
+    const auto snapshot = read_vertices(*o.vertices);
+    graph = acto::proximity_graph(snapshot, o.cutoff);
+    polymer = acto::polymer_shape(snapshot);
+    if (o.links) {
+      const auto links = read_pairs(*o.links, "filament_a", "filament_b", std::int64_t(snapshot.filaments()),
+                                    "filaments", true);
+      gel = acto::gelation(acto::binding_graph(snapshot.filaments(), links));
+    }
+  } else {
+    const std::int64_t n = o.nodes ? *o.nodes : nodes_from_edges(*o.edges);
+    graph = acto::NetworkGraph(std::size_t(n), read_pairs(*o.edges, "u", "v", n, "nodes", false));
+  }
+  const acto::OrderParameters p = acto::order_parameters(graph);
+  acto::io::JsonObject json;
+  json.add("nodes", p.nodes)
+      .add("edges", p.edges)
+      .add("density", p.density)
+      .add("mean_degree", p.mean_degree)
+      .add("average_clustering", p.average_clustering)
+      .add("clique_number", p.clique_number)
+      .add("communities", p.communities)
+      .add("modularity", p.modularity)
+      .add("assortativity", p.assortativity)
+      .add("mean_neighbor_degree", p.mean_neighbor_degree)
+      .add("betweenness_mean", p.betweenness_mean)
+      .add("betweenness_max", p.betweenness_max)
+      .add("eigenvector_mean", p.eigenvector_mean)
+      .add("spectral_radius", p.spectral_radius)
+      .add("mean_shortest_path", p.mean_shortest_path)
+      .add("components", p.components)
+      .add("largest_component", p.largest_component);
+  if (polymer) json.add("rg", polymer->rg).add("asphericity", polymer->asphericity).add("shape", polymer->shape);
+  if (gel)
+    json.add("clusters", gel->clusters)
+        .add("gel_fraction", gel->gel_fraction)
+        .add("mean_cluster", gel->mean_cluster)
+        .add("largest_cluster", gel->largest_cluster)
+        .add("cluster_std", gel->cluster_std);
+  if (o.graphml) {
+    std::vector<std::uint32_t> degree(p.nodes);
+    for (std::size_t v = 0; v < p.nodes; ++v) degree[v] = std::uint32_t(graph.degree_of(v));
+    acto::io::VertexAttributes attributes;
+    attributes.reals = {{"clustering", p.clustering}, {"betweenness", p.betweenness}};
+    attributes.integers = {{"degree", degree}, {"community", p.community}};
+    acto::io::write_graphml(*o.graphml, graph, attributes);
+  }
+  std::cout << json.str() << '\n';
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "acto_order_parameters: " << e.what() << '\n';
+    return 2;
+  }
+}
