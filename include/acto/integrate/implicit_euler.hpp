@@ -11,6 +11,7 @@
 // solved matrix-free by BiCGStab with one dense block per body (I − τ μP K_body)⁻¹ as
 // preconditioner; then segment lengths and solid shapes are restored exactly and the effects'
 // kinetics run. The integrator knows effects only through the hooks of effect/effect.hpp.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -28,13 +29,20 @@
 
 namespace acto {
 
-enum class Preconditioner { none, block };
+/// none: plain BiCGStab (Cytosim's default). block: the exact dense block (I − θτ μP K_body)⁻¹
+/// of every body. isotropic: for fibers, the axis-averaged (I − θτ μ K_body)⁻¹ without the
+/// projection, an (n+1)² matrix applied to each axis (Dim³ times cheaper to build); for solids
+/// the exact block (leaving them out triples the iterations on the paper scene).
+enum class Preconditioner { none, block, isotropic };
 
 struct IntegratorParameters {
   double dt = 0.004;              ///< time step τ (s)
   double tolerance = 0.05;        ///< ‖r‖∞ ≤ tolerance × smallest Brownian step (SPEC §2)
   int max_iterations = 1000;      ///< Krylov iteration limit; exceeded → acto::error
-  Preconditioner preconditioner = Preconditioner::block;
+  /// Measured on the paper scene (250 filaments, 1:1:1:1, V = 6): none 3.4 ms/step (15.4
+  /// iterations), isotropic 7.8 ms (13.3), block 10.7 ms (12.6): the stiff terms couple bodies,
+  /// which per-body blocks cannot capture, so plain BiCGStab is the default.
+  Preconditioner preconditioner = Preconditioner::none;
   double theta = 1.0;             ///< implicitness: 1 backward Euler (Cytosim), ½ trapezoidal
   /// Without noise there is no Brownian scale: the threshold is tolerance × ‖rhs‖∞, floored here.
   double deterministic_floor = 1e-15;
@@ -85,7 +93,7 @@ class ImplicitEuler {
     if constexpr (Scene::stochastic) threshold = p_.tolerance * objects.min_brownian_displacement(dt);
     else threshold = std::max(p_.tolerance * (n ? rhs_.template lpNorm<Eigen::Infinity>() : 0.0), p_.deterministic_floor);
 
-    if (p_.preconditioner == Preconditioner::block) factor_blocks(scene);
+    if (p_.preconditioner != Preconditioner::none) factor_blocks(scene);
 
     auto apply = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
       work_.setZero(n);
@@ -106,14 +114,24 @@ class ImplicitEuler {
       // triangular solves through Eigen's dynamic-size kernels (profiled on the paper scene).
       for (std::size_t b = 0; b < inverse_offset_.size(); ++b) {
         const auto& body = objects.bodies()[b];
-        const std::size_t first = Dim * body.first_point, size = Dim * body.num_points;
         const double* m = inverses_.data() + inverse_offset_[b];
-        const double* in = v.data() + first;
-        double* o = out.data() + first;
-        for (std::size_t r = 0; r < size; ++r) {
-          double sum = 0;
-          for (std::size_t c = 0; c < size; ++c) sum += m[r * size + c] * in[c];
-          o[r] = sum;
+        const double* in = v.data() + Dim * body.first_point;
+        double* o = out.data() + Dim * body.first_point;
+        if (isotropic_[b]) {
+          const std::size_t size = body.num_points;
+          for (std::size_t r = 0; r < size; ++r) {
+            double sum[Dim] = {};
+            for (std::size_t c = 0; c < size; ++c)
+              for (int d = 0; d < Dim; ++d) sum[d] += m[r * size + c] * in[Dim * c + d];
+            for (int d = 0; d < Dim; ++d) o[Dim * r + d] = sum[d];
+          }
+        } else {
+          const std::size_t size = Dim * body.num_points;
+          for (std::size_t r = 0; r < size; ++r) {
+            double sum = 0;
+            for (std::size_t c = 0; c < size; ++c) sum += m[r * size + c] * in[c];
+            o[r] = sum;
+          }
         }
       }
     };
@@ -151,14 +169,31 @@ class ImplicitEuler {
       if constexpr (has_preconditioner<std::decay_t<decltype(e)>, Dim>) e.add_preconditioner(objects, blocks);
     });
     inverse_offset_.resize(blocks.size());
+    isotropic_.assign(blocks.size(), 0);
     std::size_t total = 0;
     for (std::size_t b = 0; b < blocks.size(); ++b) {
+      const auto& body = objects.bodies()[b];
+      isotropic_[b] = p_.preconditioner == Preconditioner::isotropic && body.kind == BodyRef::Kind::fiber;
       inverse_offset_[b] = total;
-      total += static_cast<std::size_t>(blocks.block(b).size());
+      total += isotropic_[b] ? body.num_points * body.num_points : static_cast<std::size_t>(blocks.block(b).size());
     }
     inverses_.resize(total);
+    using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
     for (std::size_t b = 0; b < blocks.size(); ++b) {
       Eigen::MatrixXd& k = blocks.block(b);
+      if (isotropic_[b]) {
+        // B = I − θτ μ K̄, K̄ᵢⱼ = tr(K_ij)/Dim; μ = points/ξ of the fiber.
+        const auto& body = objects.bodies()[b];
+        const auto m = static_cast<Eigen::Index>(body.num_points);
+        const auto fiber = objects.fiber(body.index);
+        const double scale = p_.theta * p_.dt * static_cast<double>(fiber.num_points()) / fiber.drag() / Dim;
+        matrix_.setIdentity(m, m);
+        for (Eigen::Index i = 0; i < m; ++i)
+          for (Eigen::Index j = 0; j < m; ++j) matrix_(i, j) -= scale * k.block<Dim, Dim>(Dim * i, Dim * j).trace();
+        lu_.compute(matrix_);
+        Eigen::Map<RowMajor>(inverses_.data() + inverse_offset_[b], m, m) = lu_.inverse();
+        continue;
+      }
       const Eigen::Index size = k.rows();
       matrix_.resize(size, size);
       column_.resize(size);
@@ -169,9 +204,7 @@ class ImplicitEuler {
         matrix_(c, c) += 1;
       }
       lu_.compute(matrix_);
-      // Row-major copy of B⁻¹.
-      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(inverses_.data() + inverse_offset_[b], size, size) =
-          lu_.inverse();
+      Eigen::Map<RowMajor>(inverses_.data() + inverse_offset_[b], size, size) = lu_.inverse();
     }
   }
   template <int Dim>
@@ -214,6 +247,7 @@ class ImplicitEuler {
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   std::vector<double> inverses_;             // B⁻¹ of every body, row-major, back to back
   std::vector<std::size_t> inverse_offset_;
+  std::vector<std::uint8_t> isotropic_;      // per body: fiber block applied per axis
 };
 
 }  // namespace acto
