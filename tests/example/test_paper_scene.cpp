@@ -1,0 +1,107 @@
+// acto_paper_scene as a user runs it: 250 filaments for 2 s at V = 2 and V = 6, frames and links
+// on disk, vertices inside the box, binding progressing; bad flags exit with status 2.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+int run(const std::string& args) {
+  const std::string command = std::string(ACTO_PAPER_SCENE_EXE) + " " + args + " > " + ACTO_WORK_DIR + "/out.txt 2> " + ACTO_WORK_DIR + "/err.txt";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+std::string read(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void check_run(int valency) {
+#ifdef ACTO_SANITIZED
+  const std::string time = "0.4", frame = "0.2";
+  const double last = 0.4, mid = 0.2;
+#else
+  const std::string time = "2", frame = "1";
+  const double last = 2, mid = 1;
+#endif
+  const auto dir = std::filesystem::path(ACTO_WORK_DIR) / ("run_v" + std::to_string(valency));
+  std::filesystem::remove_all(dir);
+  const int status = run("--filaments 250 --motors 250 --crosslinkers 250 --multilinkers 250 --valency " +
+                         std::to_string(valency) + " --time " + time + " --frame-interval " + frame + " --seed 3 --out " + dir.string());
+  INFO(read(std::filesystem::path(ACTO_WORK_DIR) / "err.txt"));
+  REQUIRE(status == 0);
+  // Frames 0, 1, 2, each complete: 250 filaments × 6 vertices, inside the 2 µm box within the
+  // confinement tolerance (one Brownian step ≈ 0.02 µm plus √(kT/k) ≈ 6.5 nm).
+  for (int f = 0; f < 3; ++f) {
+    char name[16];
+    std::snprintf(name, sizeof name, "%06d.csv", f);
+    std::ifstream in(dir / "frames" / name);
+    REQUIRE(in);
+    std::string line;
+    std::getline(in, line);
+    CHECK(line == "filament,vertex,x,y,z");
+    int rows = 0;
+    double worst = 0;
+    while (std::getline(in, line)) {
+      std::stringstream s(line);
+      std::string field;
+      for (int c = 0; std::getline(s, field, ','); ++c)
+        if (c >= 2) worst = std::max(worst, std::abs(std::stod(field)));
+      ++rows;
+    }
+    CHECK(rows == 1500);
+    CHECK(worst < 1.0 + 0.06);
+  }
+  CHECK_FALSE(std::filesystem::exists(dir / "frames" / "000003.csv"));
+  // links.csv: one row per linked pair and kind at each frame time; binding only grows from the
+  // all-free start towards its kinetic steady state (motors and crosslinkers 96% bound).
+  std::ifstream links(dir / "links.csv");
+  std::string line;
+  std::getline(links, line);
+  CHECK(line == "time,filament_a,filament_b,kind");
+  std::map<std::pair<double, std::string>, int> rows;
+  while (std::getline(links, line)) {
+    std::stringstream s(line);
+    std::string t, a, b, kind;
+    std::getline(s, t, ',');
+    std::getline(s, a, ',');
+    std::getline(s, b, ',');
+    std::getline(s, kind, ',');
+    CHECK(std::stoi(a) < std::stoi(b));
+    CHECK(std::stoi(b) < 250);
+    CHECK((kind == "crosslinker" || kind == "motor" || kind == "multilinker"));
+    ++rows[{std::stod(t), kind}];
+  }
+  CHECK(rows[{0.0, "motor"}] == 0);
+  CHECK(rows[{mid, "motor"}] > 0);
+  CHECK(rows[{last, "motor"}] >= rows[{mid, "motor"}]);
+  CHECK(rows[{last, "motor"}] <= 250);  // at most one pair per couple
+  CHECK(rows[{last, "crosslinker"}] <= 250);
+  const std::string out = read(std::filesystem::path(ACTO_WORK_DIR) / "out.txt");
+  CHECK(out.find("simulated") != std::string::npos);
+}
+}  // namespace
+
+TEST_CASE("paper scene, 250 filaments, V = 2", "[example]") { check_run(2); }
+TEST_CASE("paper scene, 250 filaments, V = 6", "[example]") { check_run(6); }
+
+TEST_CASE("paper scene: a bad flag or value exits with status 2 naming it", "[example]") {
+  const std::string err = std::string(ACTO_WORK_DIR) + "/err.txt";
+  CHECK(run("--valency 9") == 2);
+  CHECK(read(err).find("--valency") != std::string::npos);
+  CHECK(run("--filaments ten") == 2);
+  CHECK(read(err).find("--filaments") != std::string::npos);
+  CHECK(run("--steric maybe") == 2);
+  CHECK(read(err).find("--steric") != std::string::npos);
+  CHECK(run("--frobnicate 1") == 2);
+  CHECK(read(err).find("--frobnicate") != std::string::npos);
+  CHECK(run("--dt -1") == 2);
+  CHECK(run("--time") == 2);
+}
