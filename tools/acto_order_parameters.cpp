@@ -24,7 +24,7 @@
 
 namespace {
 
-constexpr std::int64_t max_index = INT32_MAX;
+constexpr std::int64_t max_index = acto::io::max_csv_index;
 
 const char* usage =
     "usage: acto_order_parameters [--cutoff D] [--links links.csv] [--graphml FILE] vertices.csv\n"
@@ -89,71 +89,6 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-acto::FilamentSnapshot<3> read_vertices(const std::string& path) {
-  acto::io::CsvReader csv(path);
-  const std::size_t cf = csv.column("filament"), cv = csv.column("vertex"), cx = csv.column("x"),
-                    cy = csv.column("y"), cz = csv.column("z");
-  struct Row {
-    std::int64_t filament, vertex;
-    acto::Vec3 x;
-    std::size_t line;
-  };
-  std::vector<Row> rows;
-  while (csv.next())
-    rows.push_back({csv.integer(cf, 0, max_index), csv.integer(cv, 0, max_index),
-                    acto::Vec3(csv.real(cx), csv.real(cy), csv.real(cz)), csv.line()});
-  std::stable_sort(rows.begin(), rows.end(),
-                   [](const Row& a, const Row& b) { return std::tie(a.filament, a.vertex) < std::tie(b.filament, b.vertex); });
-  for (std::size_t i = 1; i < rows.size(); ++i)
-    if (rows[i].filament == rows[i - 1].filament && rows[i].vertex == rows[i - 1].vertex)
-      throw acto::error(path + ":" + std::to_string(std::max(rows[i].line, rows[i - 1].line)) + ": vertex " +
-                        std::to_string(rows[i].vertex) + " of filament " + std::to_string(rows[i].filament) +
-                        " given twice (also line " + std::to_string(std::min(rows[i].line, rows[i - 1].line)) + ")");
-  // Filaments are 0..max: one without vertices is an isolated node.
-  acto::FilamentSnapshot<3> s;
-  const std::size_t filaments = rows.empty() ? 0 : std::size_t(rows.back().filament) + 1;
-  std::size_t r = 0;
-  for (std::size_t f = 0; f < filaments; ++f) {
-    for (; r < rows.size() && std::size_t(rows[r].filament) == f; ++r) s.points.push_back(rows[r].x);
-    s.offsets.push_back(s.points.size());
-  }
-  return s;
-}
-
-std::vector<std::pair<std::uint32_t, std::uint32_t>> read_pairs(const std::string& path, const char* a, const char* b,
-                                                                std::int64_t limit, const char* limit_name,
-                                                                bool last_time_only) {
-  acto::io::CsvReader csv(path);
-  const std::size_t ca = csv.column(a), cb = csv.column(b);
-  const bool timed = last_time_only && csv.has_column("time");
-  const std::size_t ct = timed ? csv.column("time") : 0;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
-  double last = -std::numeric_limits<double>::infinity();
-  const std::string range = std::string("[0, ") + limit_name + ")";
-  while (csv.next()) {
-    const std::int64_t hi = limit > 0 ? limit - 1 : -1;
-    const auto check = [&](std::size_t col) {
-      const std::int64_t x = csv.integer(col, 0, max_index);
-      if (x > hi)
-        throw acto::error(csv.where() + "column '" + csv.header()[col] + "': " + std::to_string(x) + " is out of range " +
-                          range + " = [0, " + std::to_string(limit) + ")");
-      return std::uint32_t(x);
-    };
-    const auto u = check(ca), v = check(cb);
-    if (timed) {
-      const double t = csv.real(ct);
-      if (t > last) {
-        last = t;
-        pairs.clear();
-      } else if (t < last) {
-        continue;
-      }
-    }
-    pairs.emplace_back(u, v);
-  }
-  return pairs;
-}
-
 // Largest index + 1 over the edges, when --nodes is not given.
 std::int64_t nodes_from_edges(const std::string& path) {
   acto::io::CsvReader csv(path);
@@ -169,17 +104,17 @@ int run(int argc, char** argv) {
   std::optional<acto::PolymerShape> polymer;
   std::optional<acto::Gelation> gel;
   if (o.vertices) {
-    const auto snapshot = read_vertices(*o.vertices);
+    const auto snapshot = acto::io::read_vertices_csv(*o.vertices);
     graph = acto::proximity_graph(snapshot, o.cutoff);
     polymer = acto::polymer_shape(snapshot);
     if (o.links) {
-      const auto links = read_pairs(*o.links, "filament_a", "filament_b", std::int64_t(snapshot.filaments()),
+      const auto links = acto::io::read_pairs_csv(*o.links, "filament_a", "filament_b", std::int64_t(snapshot.filaments()),
                                     "filaments", true);
       gel = acto::gelation(acto::binding_graph(snapshot.filaments(), links));
     }
   } else {
     const std::int64_t n = o.nodes ? *o.nodes : nodes_from_edges(*o.edges);
-    graph = acto::NetworkGraph(std::size_t(n), read_pairs(*o.edges, "u", "v", n, "nodes", false));
+    graph = acto::NetworkGraph(std::size_t(n), acto::io::read_pairs_csv(*o.edges, "u", "v", n, "nodes", false));
   }
   const acto::OrderParameters p = acto::order_parameters(graph);
   acto::io::JsonObject json;

@@ -1,17 +1,24 @@
 #pragma once
 // Reading CSV tables with a header line, columns looked up by name (extra columns are allowed),
-// every error naming the file and the line: "<file>:<line>: <what>".
+// every error naming the file and the line: "<file>:<line>: <what>"; readers of the graph
+// module's inputs (filament vertices, index pairs).
 #include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <algorithm>
 #include <filesystem>
+#include <limits>
+#include <tuple>
+#include <utility>
 #include <fstream>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "acto/core/error.hpp"
+#include "acto/core/vector.hpp"
+#include "acto/graph/filament_snapshot.hpp"
 
 namespace acto::io {
 
@@ -52,6 +59,8 @@ class CsvReader {
     }
     return false;
   }
+  /// Field `col` of the current row as text (surrounding blanks removed).
+  std::string text(std::size_t col) const { return std::string(trim(fields_[col])); }
   /// Field `col` of the current row as a finite real.
   double real(std::size_t col) const {
     const std::string_view f = trim(fields_[col]);
@@ -104,5 +113,78 @@ class CsvReader {
   std::vector<std::string> fields_, header_;
   std::size_t line_ = 0;
 };
+
+/// Largest index accepted in index columns (filaments, vertices, nodes).
+inline constexpr std::int64_t max_csv_index = INT32_MAX;
+
+/// Reads a snapshot from a CSV with columns filament,vertex,x,y,z (µm; filaments numbered from 0,
+/// rows in any order; a filament number without rows is a filament without vertices).
+inline FilamentSnapshot<3> read_vertices_csv(const std::string& path) {
+  io::CsvReader csv(path);
+  const std::size_t cf = csv.column("filament"), cv = csv.column("vertex"), cx = csv.column("x"),
+                    cy = csv.column("y"), cz = csv.column("z");
+  struct Row {
+    std::int64_t filament, vertex;
+    Vec3 x;
+    std::size_t line;
+  };
+  std::vector<Row> rows;
+  while (csv.next())
+    rows.push_back({csv.integer(cf, 0, max_csv_index), csv.integer(cv, 0, max_csv_index),
+                    Vec3(csv.real(cx), csv.real(cy), csv.real(cz)), csv.line()});
+  std::stable_sort(rows.begin(), rows.end(),
+                   [](const Row& a, const Row& b) { return std::tie(a.filament, a.vertex) < std::tie(b.filament, b.vertex); });
+  for (std::size_t i = 1; i < rows.size(); ++i)
+    if (rows[i].filament == rows[i - 1].filament && rows[i].vertex == rows[i - 1].vertex)
+      throw error(path + ":" + std::to_string(std::max(rows[i].line, rows[i - 1].line)) + ": vertex " +
+                        std::to_string(rows[i].vertex) + " of filament " + std::to_string(rows[i].filament) +
+                        " given twice (also line " + std::to_string(std::min(rows[i].line, rows[i - 1].line)) + ")");
+  // Filaments are 0..max: one without vertices is an isolated node.
+  FilamentSnapshot<3> s;
+  const std::size_t filaments = rows.empty() ? 0 : std::size_t(rows.back().filament) + 1;
+  std::size_t r = 0;
+  for (std::size_t f = 0; f < filaments; ++f) {
+    for (; r < rows.size() && std::size_t(rows[r].filament) == f; ++r) s.points.push_back(rows[r].x);
+    s.offsets.push_back(s.points.size());
+  }
+  return s;
+}
+
+/// Reads index pairs from the columns `a`, `b` of a CSV, each in [0, limit) (`limit_name` names
+/// the limit in messages). With last_time_only and a `time` column, keeps only the rows of the
+/// largest time (the simulation's links.csv holds every saved frame).
+inline std::vector<std::pair<std::uint32_t, std::uint32_t>> read_pairs_csv(const std::string& path, const char* a, const char* b,
+                                                                std::int64_t limit, const char* limit_name,
+                                                                bool last_time_only) {
+  io::CsvReader csv(path);
+  const std::size_t ca = csv.column(a), cb = csv.column(b);
+  const bool timed = last_time_only && csv.has_column("time");
+  const std::size_t ct = timed ? csv.column("time") : 0;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  double last = -std::numeric_limits<double>::infinity();
+  const std::string range = std::string("[0, ") + limit_name + ")";
+  while (csv.next()) {
+    const std::int64_t hi = limit > 0 ? limit - 1 : -1;
+    const auto check = [&](std::size_t col) {
+      const std::int64_t x = csv.integer(col, 0, max_csv_index);
+      if (x > hi)
+        throw error(csv.where() + "column '" + csv.header()[col] + "': " + std::to_string(x) + " is out of range " +
+                          range + " = [0, " + std::to_string(limit) + ")");
+      return std::uint32_t(x);
+    };
+    const auto u = check(ca), v = check(cb);
+    if (timed) {
+      const double t = csv.real(ct);
+      if (t > last) {
+        last = t;
+        pairs.clear();
+      } else if (t < last) {
+        continue;
+      }
+    }
+    pairs.emplace_back(u, v);
+  }
+  return pairs;
+}
 
 }  // namespace acto::io

@@ -1,0 +1,119 @@
+// Order parameters against NetworkX on the committed fixtures (fixtures/make_fixtures.py wrote
+// them): counts exact, reals to 1e-9, CNM modularity to 1e-6 (NetworkX's own accumulation order).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "acto/graph.hpp"
+#include "acto/io/csv.hpp"
+
+namespace {
+using Values = std::map<std::string, double>;
+
+const std::map<std::string, Values>& expected() {
+  static const auto all = [] {
+    std::map<std::string, Values> m;
+    acto::io::CsvReader csv("fixtures/expected.csv");
+    const auto cg = csv.column("graph"), ck = csv.column("key"), cv = csv.column("value");
+    while (csv.next()) {
+      m[csv.text(cg)][csv.text(ck)] = csv.text(cv) == "nan" ? std::nan("") : csv.real(cv);
+    }
+    return m;
+  }();
+  return all;
+}
+
+acto::NetworkGraph read_edges(const std::string& name) {
+  const auto n = std::size_t(expected().at(name).at("nodes"));
+  return acto::NetworkGraph(n, acto::io::read_pairs_csv("fixtures/" + name + "_edges.csv", "u", "v",
+                                                        std::int64_t(n), "nodes", false));
+}
+
+void check_real(const Values& e, const std::string& key, double actual, double tolerance = 1e-9) {
+  INFO(key);
+  const double want = e.at(key);
+  if (std::isnan(want)) {
+    CHECK(std::isnan(actual));
+  } else {
+    CHECK(actual == Approx(want).epsilon(tolerance).margin(tolerance * 1e-3));
+  }
+}
+
+void check_network(const Values& e, const acto::OrderParameters& p) {
+  CHECK(double(p.nodes) == e.at("nodes"));
+  CHECK(double(p.edges) == e.at("edges"));
+  CHECK(double(p.clique_number) == e.at("clique_number"));
+  CHECK(double(p.components) == e.at("components"));
+  CHECK(double(p.largest_component) == e.at("largest_component"));
+  CHECK(double(p.communities) == e.at("communities"));  // these fixtures have no merge ties
+  check_real(e, "modularity", p.modularity, 1e-6);
+  check_real(e, "density", p.density);
+  check_real(e, "mean_degree", p.mean_degree);
+  check_real(e, "average_clustering", p.average_clustering);
+  check_real(e, "assortativity", p.assortativity);
+  check_real(e, "mean_neighbor_degree", p.mean_neighbor_degree);
+  check_real(e, "betweenness_mean", p.betweenness_mean);
+  check_real(e, "betweenness_max", p.betweenness_max);
+  check_real(e, "betweenness_mean_unnormalized", p.betweenness_mean_unnormalized);
+  check_real(e, "betweenness_max_unnormalized", p.betweenness_max_unnormalized);
+  check_real(e, "eigenvector_mean", p.eigenvector_mean);
+  check_real(e, "spectral_radius", p.spectral_radius);
+  check_real(e, "mean_shortest_path", p.mean_shortest_path);
+}
+}  // namespace
+
+TEST_CASE("NetworkX fixtures: random geometric graphs and the karate club", "[graph]") {
+  for (const std::string name : {"rgg_sparse", "rgg_medium", "rgg_dense", "rgg_3d", "karate"}) {
+    SECTION(name) {
+      const auto g = read_edges(name);
+      check_network(expected().at(name), acto::order_parameters(g));
+    }
+  }
+}
+
+TEST_CASE("NetworkX fixtures: the fallback paths without bit rows agree", "[graph]") {
+  for (const std::string name : {"rgg_medium", "rgg_dense", "karate"}) {
+    SECTION(name) {
+      const auto g = read_edges(name);
+      const auto bits = acto::detail::bits_if_small(g);
+      REQUIRE(bits);
+      CHECK(acto::detail::triangle_counts(g, nullptr) == acto::detail::triangle_counts(g, bits.get()));
+      const auto a = acto::detail::brandes_csr(g), b = acto::detail::brandes_bits(g, *bits);
+      for (std::size_t v = 0; v < a.size(); ++v) CHECK(a[v] == Approx(b[v]).epsilon(1e-12).margin(1e-12));
+      const auto clique = acto::detail::maximum_clique(g, 0);  // local bit matrices per vertex
+      CHECK(double(clique.size()) == expected().at(name).at("clique_number"));
+      for (auto u : clique)
+        for (auto w : clique)
+          if (u < w) CHECK(std::binary_search(g.neighbors(u).begin(), g.neighbors(u).end(), w));
+    }
+  }
+}
+
+TEST_CASE("NetworkX fixtures: filament snapshots (proximity graph, polymer, gelation)", "[graph]") {
+  for (const std::string name : {"snapshot_a", "snapshot_b"}) {
+    SECTION(name) {
+      const auto& e = expected().at(name);
+      const auto snapshot = acto::io::read_vertices_csv("fixtures/" + name + "_vertices.csv");
+      REQUIRE(double(snapshot.filaments()) == e.at("nodes"));
+      const auto g = acto::proximity_graph(snapshot, 0.2);
+      check_network(e, acto::order_parameters(g));
+      const auto shape = acto::polymer_shape(snapshot);
+      check_real(e, "rg", shape.rg);
+      check_real(e, "asphericity", shape.asphericity);
+      check_real(e, "shape", shape.shape);
+      const auto links = acto::io::read_pairs_csv("fixtures/" + name + "_links.csv", "filament_a", "filament_b",
+                                                  std::int64_t(snapshot.filaments()), "filaments", true);
+      const auto gel = acto::gelation(acto::binding_graph(snapshot.filaments(), links));
+      CHECK(double(gel.clusters) == e.at("clusters"));
+      check_real(e, "gel_fraction", gel.gel_fraction);
+      check_real(e, "mean_cluster", gel.mean_cluster);
+      check_real(e, "largest_cluster", gel.largest_cluster);
+      check_real(e, "cluster_std", gel.cluster_std);
+    }
+  }
+}

@@ -1,0 +1,118 @@
+// acto_order_parameters end to end: its JSON keys and values, and its error paths (message with
+// file and line, exit status 2, nothing on stdout, no partial GraphML file).
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <vector>
+
+namespace {
+namespace fs = std::filesystem;
+
+struct Result {
+  int status;
+  std::string out, err;
+};
+
+fs::path scratch() {
+  static const fs::path dir = [] {
+    auto d = fs::temp_directory_path() / ("acto_tool_test_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+fs::path write(const std::string& name, const std::string& text) {
+  const auto p = scratch() / name;
+  std::ofstream(p) << text;
+  return p;
+}
+Result run(const std::string& args) {
+  const auto out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
+  const std::string cmd = std::string("\"") + ACTO_ORDER_PARAMETERS_EXE + "\" " + args + " >\"" + out.string() +
+                          "\" 2>\"" + err.string() + "\"";
+  const int raw = std::system(cmd.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+}
+std::vector<std::string> keys(const std::string& json) {
+  std::vector<std::string> k;
+  const std::regex key("\"([a-z_]+)\":");
+  for (auto it = std::sregex_iterator(json.begin(), json.end(), key); it != std::sregex_iterator(); ++it)
+    k.push_back((*it)[1]);
+  return k;
+}
+const std::vector<std::string> network_keys{
+    "nodes", "edges", "density", "mean_degree", "average_clustering", "clique_number", "communities", "modularity",
+    "assortativity", "mean_neighbor_degree", "betweenness_mean", "betweenness_max", "eigenvector_mean",
+    "spectral_radius", "mean_shortest_path", "components", "largest_component"};
+void check_failure(const Result& r, const std::string& message) {
+  CHECK(r.status == 2);
+  CHECK(r.out.empty());
+  CHECK_THAT(r.err, Catch::Contains(message));
+}
+}  // namespace
+
+TEST_CASE("tool: edge list input gives exactly the listed keys", "[graph]") {
+  const auto edges = write("fig2a.csv", "u,v\n0,1\n0,2\n1,2\n1,4\n3,4\n");
+  const auto r = run("--edges " + edges.string());
+  REQUIRE(r.status == 0);
+  CHECK(keys(r.out) == network_keys);
+  CHECK_THAT(r.out, Catch::Contains("\"nodes\": 5") && Catch::Contains("\"clique_number\": 3") &&
+                        Catch::Contains("\"mean_shortest_path\": 1.7"));
+  const auto more = run("--edges " + edges.string() + " --nodes 7");
+  CHECK_THAT(more.out, Catch::Contains("\"nodes\": 7") && Catch::Contains("\"components\": 3"));
+}
+
+TEST_CASE("tool: vertices + simulation links.csv (last time only) and GraphML", "[graph]") {
+  const auto vertices = write("v.csv",
+                              "filament,vertex,x,y,z\n0,0,0,0,0\n0,1,0.1,0,0\n1,0,0,0.1,0\n1,1,0.1,0.1,0\n"
+                              "2,1,1.1,1,1\n2,0,1,1,1\n");
+  const auto links = write("links.csv", "time,filament_a,filament_b,kind\n1,0,2,couple\n2,0,1,couple\n");
+  const auto graphml = scratch() / "g.graphml";
+  const auto r = run("--cutoff 0.2 --links " + links.string() + " --graphml " + graphml.string() + " " + vertices.string());
+  REQUIRE(r.status == 0);
+  auto want = network_keys;
+  for (const char* k : {"rg", "asphericity", "shape", "clusters", "gel_fraction", "mean_cluster", "largest_cluster",
+                        "cluster_std"})
+    want.push_back(k);
+  CHECK(keys(r.out) == want);
+  CHECK_THAT(r.out, Catch::Contains("\"edges\": 1") && Catch::Contains("\"clusters\": 1") &&
+                        Catch::Contains("\"assortativity\": null") && Catch::Contains("\"cluster_std\": 0"));
+  const std::string xml = slurp(graphml);
+  CHECK_THAT(xml, Catch::Contains("<graphml") && Catch::Contains("attr.name=\"betweenness\"") &&
+                      Catch::Contains("attr.name=\"community\"") && Catch::Contains("edgedefault=\"undirected\""));
+}
+
+TEST_CASE("tool: bad input names file and line, exit 2, no output", "[graph]") {
+  const auto good = write("good.csv", "u,v\n0,1\n");
+  check_failure(run("--edges " + (scratch() / "missing.csv").string()), "missing.csv: cannot open file");
+  check_failure(run("--edges " + write("header.csv", "a,b\n0,1\n").string()), "header.csv:1: bad header: no column 'u'");
+  check_failure(run("--edges " + write("nonnum.csv", "u,v\n0,1\n2,x\n").string()), "nonnum.csv:3: column 'v': 'x'");
+  check_failure(run("--edges " + write("range.csv", "u,v\n0,1\n1,5\n").string() + " --nodes 3"),
+                "range.csv:3: column 'v': 5 is out of range");
+  check_failure(run("--edges " + write("neg.csv", "u,v\n-1,0\n").string()), "neg.csv:2: column 'u'");
+  check_failure(run(write("vbad.csv", "filament,vertex,x,y,z\n0,0,0,0,0\n0,1,0,zz,0\n").string()),
+                "vbad.csv:3: column 'y': 'zz' is not a finite number");
+  check_failure(run(write("vdup.csv", "filament,vertex,x,y,z\n0,0,0,0,0\n0,0,1,0,0\n").string()), "vdup.csv:3:");
+  const auto vertices = write("v2.csv", "filament,vertex,x,y,z\n0,0,0,0,0\n0,1,0.1,0,0\n");
+  check_failure(run("--links " + write("lrange.csv", "filament_a,filament_b\n0,3\n").string() + " " + vertices.string()),
+                "lrange.csv:2: column 'filament_b': 3 is out of range");
+  check_failure(run("--cutoff -1 " + vertices.string()), "--cutoff = -1");
+  check_failure(run("--edges " + good.string() + " " + vertices.string()), "either vertices.csv or --edges");
+  // a failing run leaves no GraphML behind
+  const auto graphml = scratch() / "never.graphml";
+  check_failure(run("--graphml " + graphml.string() + " --edges " + write("late.csv", "u,v\n0,1\n1,q\n").string()),
+                "late.csv:3:");
+  CHECK_FALSE(fs::exists(graphml));
+}
