@@ -5,11 +5,12 @@
 //   ΔQ_ij = 2 (e_ij − a_i a_j) initially (1/(2m) − k_i k_j/(2m)² per side), and on merging i into j
 //   ΔQ'_jk = ΔQ_ik + ΔQ_jk (k adjacent to both), ΔQ_ik − 2 a_j a_k (i only), ΔQ_jk − 2 a_i a_k
 //   (j only), a_j' = a_i + a_j  (CNM Eqs. 10a–c).
-// Each community keeps its ΔQ row sorted by neighbour with the row maximum cached; a lazy global
-// max-heap holds the row maxima. Ties go to the pair with the lowest community ids, the lower one
+// Each community keeps its ΔQ row (sorted sparse rows, or a dense matrix for n <= 2048) with the
+// row maximum cached; a lazy global max-heap holds the row maxima (the paper's heap H). Ties go to the pair with the lowest community ids, the lower one
 // merged into the higher, with NetworkX's floating-point expressions, so that NetworkX's
 // greedy_modularity_communities and this give the same partition.
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -17,6 +18,7 @@
 #include <queue>
 #include <vector>
 
+#include "acto/graph/detail/bit_matrix.hpp"
 #include "acto/graph/network_graph.hpp"
 
 namespace acto {
@@ -56,47 +58,10 @@ inline std::size_t compact_labels(std::vector<std::uint32_t>& label) {
   return next;
 }
 
-class CnmMerger {
- public:
-  explicit CnmMerger(const NetworkGraph& g) : n_(g.vertex_count()), rows_(n_), a_(n_), best_(n_), version_(n_, 0) {
-    const double q0 = 1.0 / double(g.edge_count());
-    for (std::size_t v = 0; v < n_; ++v) a_[v] = double(g.degree_of(v)) * q0 * 0.5;
-    for (std::size_t v = 0; v < n_; ++v) {
-      auto& row = rows_[v];
-      row.reserve(g.degree_of(v));
-      for (auto u : g.neighbors(v)) {
-        const double p = a_[v] * a_[u];
-        row.push_back({u, q0 * 1.0 - (p + p)});
-      }
-      rescan(std::uint32_t(v));
-    }
-  }
-
-  /// Runs the merges; returns each vertex's final community (a surviving vertex id).
-  std::vector<std::uint32_t> run() {
-    std::vector<std::uint32_t> parent(n_);
-    for (std::size_t v = 0; v < n_; ++v) parent[v] = std::uint32_t(v);
-    while (!heap_.empty()) {
-      const HeapEntry top = heap_.top();
-      heap_.pop();
-      if (top.version != version_[top.row]) continue;  // stale
-      if (top.dq < 0) break;
-      merge(top.row, top.key);
-      parent[top.row] = top.key;
-    }
-    for (std::size_t v = 0; v < n_; ++v) {  // resolve chains (each vertex merged once)
-      std::uint32_t r = std::uint32_t(v);
-      while (parent[r] != r) r = parent[r];
-      parent[v] = r;
-    }
-    return parent;
-  }
-
- private:
-  struct Entry {
-    std::uint32_t key;
-    double dq;
-  };
+/// What both row representations share: ΔQ row maxima, the lazy heap of row maxima (an entry is
+/// stale once its row's version moved on), the a_i, and the merge loop.
+class CnmHeap {
+ protected:
   struct Best {
     double dq = -std::numeric_limits<double>::infinity();
     std::uint32_t key = UINT32_MAX;
@@ -112,13 +77,86 @@ class CnmMerger {
       return x.key > y.key;
     }
   };
+  explicit CnmHeap(const NetworkGraph& g) : n_(g.vertex_count()), q0_(1.0 / double(g.edge_count())), a_(n_), best_(n_), version_(n_, 0) {
+    for (std::size_t v = 0; v < n_; ++v) a_[v] = double(g.degree_of(v)) * q0_ * 0.5;
+  }
   static bool better(double dq, std::uint32_t key, const Best& b) { return dq > b.dq || (dq == b.dq && key < b.key); }
-
+  // NetworkX's initial ΔQ and its a_x a_w + a_w a_x (= 2 a_x a_w exactly)
+  double initial(std::uint32_t v, std::uint32_t u) const {
+    const double p = a_[v] * a_[u];
+    return q0_ * 1.0 - (p + p);
+  }
+  double cross(std::uint32_t x, std::uint32_t w) const {
+    const double p = a_[x] * a_[w];
+    return p + p;
+  }
   void publish(std::uint32_t r, Best b) {
     best_[r] = b;
     ++version_[r];
     if (b.key != UINT32_MAX) heap_.push({b.dq, r, b.key, version_[r]});
   }
+  // After row w's entry for v became dq and its entry for u went away: keep its maximum right.
+  template <class Rescan>
+  void after_update(std::uint32_t w, std::uint32_t u, std::uint32_t v, double dq, Rescan&& rescan) {
+    const Best old = best_[w];
+    if (dq > old.dq)  // beats every other entry, including any tie with the old maximum
+      publish(w, Best{dq, v});
+    else if (old.key == u || old.key == v)  // the maximum went away or went down: look again
+      rescan(w);
+    else if (better(dq, v, old))
+      publish(w, Best{dq, v});
+  }
+  // Pops merges while ΔQ >= 0; merge(u, v) merges u into v. Returns each vertex's community.
+  template <class Merge>
+  std::vector<std::uint32_t> run_merges(Merge&& merge) {
+    std::vector<std::uint32_t> parent(n_);
+    for (std::size_t v = 0; v < n_; ++v) parent[v] = std::uint32_t(v);
+    while (!heap_.empty()) {
+      const HeapEntry top = heap_.top();
+      heap_.pop();
+      if (top.version != version_[top.row]) continue;  // stale
+      if (top.dq < 0) break;
+      merge(top.row, top.key);
+      a_[top.key] += a_[top.row];
+      a_[top.row] = 0;
+      parent[top.row] = top.key;
+    }
+    for (std::size_t v = 0; v < n_; ++v) {  // resolve chains (each vertex merged once)
+      std::uint32_t r = std::uint32_t(v);
+      while (parent[r] != r) r = parent[r];
+      parent[v] = r;
+    }
+    return parent;
+  }
+
+  std::size_t n_;
+  double q0_;
+  std::vector<double> a_;
+  std::vector<Best> best_;
+  std::vector<std::uint64_t> version_;
+  std::priority_queue<HeapEntry> heap_;
+};
+
+/// Rows as sorted (neighbour, ΔQ) vectors: memory O(|E|), for any size.
+class SparseCnm : CnmHeap {
+ public:
+  explicit SparseCnm(const NetworkGraph& g) : CnmHeap(g), rows_(n_) {
+    for (std::size_t v = 0; v < n_; ++v) {
+      auto& row = rows_[v];
+      row.reserve(g.degree_of(v));
+      for (auto u : g.neighbors(v)) row.push_back({u, initial(std::uint32_t(v), u)});
+      rescan(std::uint32_t(v));
+    }
+  }
+  std::vector<std::uint32_t> run() {
+    return run_merges([this](std::uint32_t u, std::uint32_t v) { merge(u, v); });
+  }
+
+ private:
+  struct Entry {
+    std::uint32_t key;
+    double dq;
+  };
   void rescan(std::uint32_t r) {
     Best b;
     for (const auto& e : rows_[r])
@@ -129,17 +167,12 @@ class CnmMerger {
     auto it = std::lower_bound(row.begin(), row.end(), key, [](const Entry& e, std::uint32_t k) { return e.key < k; });
     return (it != row.end() && it->key == key) ? &*it : nullptr;
   }
-
-  // Merge community u into v (u disappears).
+  // Merge community u into v (u disappears); a_ is updated by the caller afterwards.
   void merge(std::uint32_t u, std::uint32_t v) {
     auto& ru = rows_[u];
     auto& rv = rows_[v];
     merged_.clear();
     std::size_t i = 0, j = 0;
-    auto cross = [&](std::uint32_t x, std::uint32_t w) {
-      const double p = a_[x] * a_[w];
-      return p + p;
-    };
     while (i < ru.size() || j < rv.size()) {
       if (i < ru.size() && ru[i].key == v) {
         ++i;
@@ -165,13 +198,10 @@ class CnmMerger {
     rv.assign(merged_.begin(), merged_.end());
     ru.clear();
     ru.shrink_to_fit();
-    a_[v] += a_[u];
-    a_[u] = 0;
     publish(u, Best{});
     rescan(v);
   }
-
-  // In row w: drop the entry of u, set the entry of v to dq, and keep the row maximum right.
+  // In row w: drop the entry of u, set the entry of v to dq.
   void update_neighbour_row(std::uint32_t w, std::uint32_t u, std::uint32_t v, double dq) {
     auto& row = rows_[w];
     Entry* eu = find(row, u);
@@ -192,20 +222,70 @@ class CnmMerger {
         std::rotate(to, it, it + 1);
       }
     }
-    const Best old = best_[w];
-    if (old.key == u || (old.key == v && dq < old.dq))
-      rescan(w);
-    else if (better(dq, v, old))
-      publish(w, Best{dq, v});
+    after_update(w, u, v, dq, [this](std::uint32_t r) { rescan(r); });
   }
 
-  std::size_t n_;
   std::vector<std::vector<Entry>> rows_;
-  std::vector<double> a_;
-  std::vector<Best> best_;
-  std::vector<std::uint64_t> version_;
-  std::priority_queue<HeapEntry> heap_;
   std::vector<Entry> merged_;
+};
+
+/// Rows as a dense n x n ΔQ matrix plus community adjacency as bit rows: O(1) updates, for
+/// n <= dense_limit (the 1000-filament graphs: 8 MB), where sorted rows spend their time shifting.
+class DenseCnm : CnmHeap {
+ public:
+  static constexpr std::size_t dense_limit = 2048;
+  explicit DenseCnm(const NetworkGraph& g)
+      : CnmHeap(g), adj_(g), dq_(n_ * n_, 0.0) {
+    for (std::size_t v = 0; v < n_; ++v) {
+      for (auto u : g.neighbors(v)) dq_[v * n_ + u] = initial(std::uint32_t(v), u);
+      rescan(std::uint32_t(v));
+    }
+  }
+  std::vector<std::uint32_t> run() {
+    return run_merges([this](std::uint32_t u, std::uint32_t v) { merge(u, v); });
+  }
+
+ private:
+  void rescan(std::uint32_t r) {
+    Best b;
+    const double* row = dq_.data() + std::size_t(r) * n_;
+    for_each_bit(adj_.row(r), adj_.words(), [&](std::size_t k) {
+      if (row[k] > b.dq) b = {row[k], std::uint32_t(k)};  // ascending keys: ties keep the lowest
+    });
+    publish(r, b);
+  }
+  void merge(std::uint32_t u, std::uint32_t v) {
+    const std::size_t W = adj_.words();
+    std::uint64_t* au = adj_.row(u);
+    std::uint64_t* av = adj_.row(v);
+    const double* du = dq_.data() + std::size_t(u) * n_;
+    double* dv = dq_.data() + std::size_t(v) * n_;
+    au[v >> 6] &= ~(std::uint64_t(1) << (v & 63));
+    av[u >> 6] &= ~(std::uint64_t(1) << (u & 63));
+    for (std::size_t k = 0; k < W; ++k) {
+      std::uint64_t x = au[k] | av[k];
+      while (x) {
+        const std::uint32_t w = std::uint32_t((k << 6) | std::size_t(std::countr_zero(x)));
+        x &= x - 1;
+        const std::uint64_t bit = std::uint64_t(1) << (w & 63);
+        const bool in_u = au[k] & bit, in_v = av[k] & bit;
+        const double dq = in_u && in_v ? dv[w] + du[w] : in_v ? dv[w] - cross(u, w) : du[w] - cross(v, w);
+        dv[w] = dq;
+        dq_[std::size_t(w) * n_ + v] = dq;
+        std::uint64_t* aw = adj_.row(w);
+        aw[u >> 6] &= ~(std::uint64_t(1) << (u & 63));
+        aw[v >> 6] |= std::uint64_t(1) << (v & 63);
+        after_update(w, u, v, dq, [this](std::uint32_t r) { rescan(r); });
+      }
+      av[k] |= au[k];
+      au[k] = 0;
+    }
+    publish(u, Best{});
+    rescan(v);
+  }
+
+  BitMatrix adj_;
+  std::vector<double> dq_;
 };
 
 inline Communities cnm_communities(const NetworkGraph& g) {
@@ -218,7 +298,7 @@ inline Communities cnm_communities(const NetworkGraph& g) {
     c.modularity = std::numeric_limits<double>::quiet_NaN();
     return c;
   }
-  c.membership = CnmMerger(g).run();
+  c.membership = n <= DenseCnm::dense_limit ? DenseCnm(g).run() : SparseCnm(g).run();
   c.count = compact_labels(c.membership);
   c.modularity = modularity_of(g, c.membership, c.count);
   return c;
