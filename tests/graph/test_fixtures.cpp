@@ -85,6 +85,7 @@ TEST_CASE("NetworkX fixtures: the fallback paths without bit rows agree", "[grap
       CHECK(acto::detail::triangle_counts(g, nullptr) == acto::detail::triangle_counts(g, bits.get()));
       const auto a = acto::detail::brandes_csr(g), b = acto::detail::brandes_bits(g, *bits);
       for (std::size_t v = 0; v < a.size(); ++v) CHECK(a[v] == Approx(b[v]).epsilon(1e-12).margin(1e-12));
+      CHECK(acto::detail::SparseCnm(g).run() == acto::detail::DenseCnm(g).run());  // same merges
       const auto clique = acto::detail::maximum_clique(g, 0);  // local bit matrices per vertex
       CHECK(double(clique.size()) == expected().at(name).at("clique_number"));
       for (auto u : clique)

@@ -78,43 +78,65 @@ NetworkGraph proximity_graph(const FilamentSnapshot<Dim>& snapshot, double cutof
   };
   auto cell_of = [&](const std::array<std::size_t, 3>& x) { return (x[2] * dims[1] + x[1]) * dims[0] + x[0]; };
   const std::size_t cells = dims[0] * dims[1] * dims[2];
-  std::vector<std::uint32_t> start(cells + 1, 0), sorted(centre.size());
-  std::vector<std::array<std::size_t, 3>> coord(centre.size());
+  std::vector<std::uint32_t> start(cells + 1, 0), cell(centre.size());
   for (std::size_t i = 0; i < centre.size(); ++i) {
-    coord[i] = {0, 0, 0};
-    for (int d = 0; d < Dim; ++d) coord[i][d] = cell_coord(centre[i], d);
-    ++start[cell_of(coord[i]) + 1];
+    std::array<std::size_t, 3> x{0, 0, 0};
+    for (int d = 0; d < Dim; ++d) x[d] = cell_coord(centre[i], d);
+    cell[i] = std::uint32_t(cell_of(x));
+    ++start[cell[i] + 1];
   }
   for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
+  // Centres sorted by cell, coordinates stored per axis: the inner loop over one cell is a
+  // contiguous, branch-free distance computation.
+  std::array<std::vector<double>, Dim> xs;
+  for (auto& a : xs) a.resize(centre.size());
+  std::vector<std::uint32_t> sorted_owner(centre.size());
   {
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < centre.size(); ++i) sorted[fill[cell_of(coord[i])]++] = std::uint32_t(i);
+    for (std::size_t i = 0; i < centre.size(); ++i) {
+      const auto k = fill[cell[i]]++;
+      for (int d = 0; d < Dim; ++d) xs[d][k] = centre[i][d];
+      sorted_owner[k] = owner[i];
+    }
   }
   const double cut2 = cutoff * cutoff;
   std::vector<std::uint32_t> stamp(nf, UINT32_MAX);  // stamp[g] == f: edge (f, g) already found
+  std::vector<std::uint32_t> hits;
   std::size_t i = 0;
   for (std::size_t f = 0; f < nf; ++f) {
     for (; i < centre.size() && owner[i] == f; ++i) {
-      const auto& x = coord[i];
       std::array<std::size_t, 3> lo_c{0, 0, 0}, hi_c{0, 0, 0};
-      for (int d = 0; d < Dim; ++d) {
-        lo_c[d] = x[d] > 0 ? x[d] - 1 : 0;
-        hi_c[d] = std::min(dims[d] - 1, x[d] + 1);
+      {
+        const std::size_t c = cell[i];
+        const std::array<std::size_t, 3> x{c % dims[0], (c / dims[0]) % dims[1], c / (dims[0] * dims[1])};
+        for (int d = 0; d < Dim; ++d) {
+          lo_c[d] = x[d] > 0 ? x[d] - 1 : 0;
+          hi_c[d] = std::min(dims[d] - 1, x[d] + 1);
+        }
       }
       for (std::size_t cz = lo_c[2]; cz <= hi_c[2]; ++cz)
-        for (std::size_t cy = lo_c[1]; cy <= hi_c[1]; ++cy)
-          for (std::size_t cx = lo_c[0]; cx <= hi_c[0]; ++cx) {
-            const std::size_t c = cell_of({cx, cy, cz});
-            for (std::uint32_t k = start[c]; k < start[c + 1]; ++k) {
-              const auto j = sorted[k];
-              const auto g = owner[j];
-              if (g <= f || stamp[g] == f) continue;
-              if ((centre[j] - centre[i]).squaredNorm() < cut2) {
-                stamp[g] = std::uint32_t(f);
-                edge_list.emplace_back(std::uint32_t(f), g);
-              }
+        for (std::size_t cy = lo_c[1]; cy <= hi_c[1]; ++cy) {
+          // cells cx = lo..hi of one row are consecutive in memory: one range
+          const std::uint32_t first = start[cell_of({lo_c[0], cy, cz})], last = start[cell_of({hi_c[0], cy, cz}) + 1];
+          // branch-free compaction of the hits (they are ~15% and unpredictable)
+          hits.resize(last - first + 1);
+          std::size_t count = 0;
+          for (std::uint32_t k = first; k < last; ++k) {
+            double s2 = 0;
+            for (int d = 0; d < Dim; ++d) {
+              const double t = xs[d][k] - centre[i][d];
+              s2 += t * t;
             }
+            hits[count] = k;
+            count += s2 < cut2;
           }
+          for (std::size_t h = 0; h < count; ++h) {
+            const auto g = sorted_owner[hits[h]];
+            if (g <= f || stamp[g] == f) continue;
+            stamp[g] = std::uint32_t(f);
+            edge_list.emplace_back(std::uint32_t(f), g);
+          }
+        }
     }
   }
   return NetworkGraph(nf, edge_list);
