@@ -92,6 +92,37 @@ class Couples {
     couples_.resize(count);
   }
 
+  // ---- checkpoint -------------------------------------------------------------------------------
+  /// Every couple's state: both hands (fiber, abscissa, unbinding counter) and free position.
+  template <class Writer>
+  void save(Writer& w) const {
+    w.write(static_cast<std::uint64_t>(couples_.size()));
+    for (const auto& c : couples_) {
+      for (const auto& h : c.hands) {
+        w.write(h.fiber);
+        w.write(h.abscissa);
+        w.write(h.counter);
+        w.write(static_cast<std::uint64_t>(h.at.point));
+        w.write(h.at.weight);
+      }
+      for (double p : c.position) w.write(p);
+    }
+  }
+  template <class Reader>
+  void load(Reader& r) {
+    r.expect(r.template read<std::uint64_t>("couple count"), static_cast<std::uint64_t>(couples_.size()), "couple count");
+    for (auto& c : couples_) {
+      for (auto& h : c.hands) {
+        h.fiber = r.template read<std::uint32_t>("hand fiber");
+        h.abscissa = r.template read<double>("hand abscissa");
+        h.counter = r.template read<double>("hand counter");
+        h.at.point = static_cast<std::size_t>(r.template read<std::uint64_t>("hand point"));
+        h.at.weight = r.template read<double>("hand weight");
+      }
+      for (double& p : c.position) p = r.template read<double>("couple position");
+    }
+  }
+
   // ---- parameters and observables -----------------------------------------------------------
   const CouplesParameters& parameters() const { return p_; }
   const HandA& hand_a() const { return a_; }
@@ -148,6 +179,21 @@ class Couples {
   void detach(std::size_t couple, int hand) {
     check_hand(hand);
     couples_.at(couple).hands[static_cast<std::size_t>(hand)] = HandState{};
+  }
+  /// Replaces every couple's state (a restart): same count; each bound hand is re-attached
+  /// through attach(), so indices, abscissas and min_loop are checked and caches rebuilt.
+  template <int Dim>
+  void set_states(const Objects<Dim>& objects, const std::vector<CoupleState>& states) {
+    check_dimension(Dim);
+    if (states.size() != couples_.size()) throw_parameter("number of couple states", states.size(), std::to_string(couples_.size()));
+    for (auto& c : couples_) c = CoupleState{};
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      couples_[i].position = states[i].position;
+      for (int h = 0; h < 2; ++h) {
+        const HandState& s = states[i].hands[static_cast<std::size_t>(h)];
+        if (s.bound()) attach(objects, i, h, s.fiber, s.abscissa, s.counter);
+      }
+    }
   }
   /// Sets the position of a couple (used while it is free, without fast diffusion).
   template <int Dim>

@@ -104,6 +104,33 @@ class Multilinkers {
     return first;
   }
 
+  // ---- checkpoint -------------------------------------------------------------------------------
+  /// Every single's hand state (the solids are points of the scene, saved with the positions).
+  template <class Writer>
+  void save(Writer& w) const {
+    w.write(static_cast<std::uint64_t>(singles_.size()));
+    for (const auto& s : singles_) {
+      w.write(static_cast<std::uint64_t>(s.anchor));
+      w.write(s.hand.fiber);
+      w.write(s.hand.abscissa);
+      w.write(s.hand.counter);
+      w.write(static_cast<std::uint64_t>(s.hand.at.point));
+      w.write(s.hand.at.weight);
+    }
+  }
+  template <class Reader>
+  void load(Reader& r) {
+    r.expect(r.template read<std::uint64_t>("multilinker singles"), static_cast<std::uint64_t>(singles_.size()), "multilinker singles");
+    for (auto& s : singles_) {
+      r.expect(r.template read<std::uint64_t>("single anchor"), static_cast<std::uint64_t>(s.anchor), "single anchor");
+      s.hand.fiber = r.template read<std::uint32_t>("hand fiber");
+      s.hand.abscissa = r.template read<double>("hand abscissa");
+      s.hand.counter = r.template read<double>("hand counter");
+      s.hand.at.point = static_cast<std::size_t>(r.template read<std::uint64_t>("hand point"));
+      s.hand.at.weight = r.template read<double>("hand weight");
+    }
+  }
+
   // ---- observables ------------------------------------------------------------------------------
   const MultilinkersParameters& parameters() const { return p_; }
   const HandT& hand() const { return hand_; }

@@ -1,0 +1,80 @@
+// Checkpoints round-trip exactly: 2T in one run and T, restart, T give byte-identical final
+// checkpoints; truncated, altered or mismatched files give a clear acto::error.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include <acto/abp.hpp>
+#include <acto/io/checkpoint.hpp>
+#include <acto/mechanics.hpp>
+
+using namespace acto;
+using Catch::Matchers::Contains;
+
+namespace {
+using Crosslinkers = Couples<Hand<Binder>>;
+using Motors = Couples<Hand<Motor>>;
+using PaperLike = Scene<3, Bending, Confinement<Box<3>>, Brownian, Crosslinkers, Motors, Multilinkers<3>, Steric>;
+
+PaperLike make_scene(std::size_t filaments = 60) {
+  const Box<3> box(1.0);  // small and dense: binding happens within the test's short run
+  PaperLike scene({.medium = {}, .seed = 17}, Bending{}, Confinement<Box<3>>(box, 100.0), Brownian{},
+                  Crosslinkers(60, box, {.stiffness = 250}, paper_binder(), paper_binder()),
+                  Motors(60, box, {.stiffness = 250}, paper_motor(), paper_motor()), Multilinkers<3>{}, Steric{});
+  place_fibers(scene.objects(), filaments, FiberParameters{}, box, 17);
+  scene.effect<Multilinkers<3>>().place(scene.objects(), 60, box, 17);
+  return scene;
+}
+void advance(PaperLike& scene, int steps) {
+  ImplicitEuler integrate({.dt = 0.004});
+  for (int i = 0; i < steps; ++i) integrate.step(scene);
+}
+std::filesystem::path temp(const char* name) { return std::filesystem::temp_directory_path() / name; }
+}  // namespace
+
+TEST_CASE("2T in one run equals T, checkpoint, restart, T, byte for byte", "[stability][checkpoint]") {
+#ifdef ACTO_SANITIZED
+  const int steps = 40;
+#else
+  const int steps = 150;
+#endif
+  PaperLike straight = make_scene();
+  advance(straight, 2 * steps);
+
+  PaperLike first = make_scene();
+  advance(first, steps);
+  const auto path = temp("acto_test_checkpoint.bin");
+  save_checkpoint(first, path);
+  PaperLike second = make_scene();  // rebuilt from the same parameters, then restored
+  load_checkpoint(second, path);
+  CHECK(second.step_count() == static_cast<std::uint64_t>(steps));
+  advance(second, steps);
+
+  // Something happened: hands bound, so the check covers the effects' state too.
+  CHECK(straight.effect<Motors>().counts().free < 60);
+  CHECK(straight.effect<Multilinkers<3>>().num_bound_hands() + straight.effect<Crosslinkers>().num_bound_hands(0) > 0);
+  CHECK(checkpoint_bytes(straight) == checkpoint_bytes(second));
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("a truncated, altered or mismatched checkpoint gives acto::error and changes nothing", "[stability][checkpoint]") {
+  PaperLike scene = make_scene();
+  advance(scene, 20);
+  const std::string bytes = checkpoint_bytes(scene);
+  PaperLike target = make_scene();
+  const std::string before = checkpoint_bytes(target);
+
+  CHECK_THROWS_WITH(restore_checkpoint(target, std::string_view(bytes).substr(0, bytes.size() / 2)), Contains("checksum"));
+  CHECK_THROWS_WITH(restore_checkpoint(target, std::string_view(bytes).substr(0, 5)), Contains("not an acto checkpoint"));
+  std::string altered = bytes;
+  altered[altered.size() / 3] ^= 0x10;
+  CHECK_THROWS_WITH(restore_checkpoint(target, altered), Contains("corrupt"));
+  PaperLike other = make_scene(59);
+  CHECK_THROWS_WITH(restore_checkpoint(other, bytes), Contains("fiber count") && Contains("60") && Contains("59"));
+  CHECK_THROWS_WITH(load_checkpoint(target, temp("acto_no_such_checkpoint.bin")), Contains("cannot open"));
+  CHECK(checkpoint_bytes(target) == before);  // untouched by every failure
+
+  restore_checkpoint(target, bytes);
+  CHECK(checkpoint_bytes(target) == bytes);
+}
