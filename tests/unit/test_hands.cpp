@@ -361,3 +361,36 @@ TEST_CASE("couples run in 2D, with and without fast diffusion", "[hands][couples
     if (s.free()) CHECK(box.contains(Vec2(s.position[0], s.position[1])));
   CHECK(scene.objects().max_segment_error() < 1e-9);
 }
+
+TEST_CASE("couples: a restart from saved states continues the same trajectory", "[hands][couples]") {
+  const Box<3> box(1.0);
+  using S = Scene<3, Crosslinkers, Myosins>;
+  auto make = [&] {
+    S scene({.seed = 8}, Crosslinkers(200, box, {.fast_diffusion = false}, paper_binder(), paper_binder()),
+            Myosins(200, box, {}, paper_motor(), paper_motor()));
+    place_fibers(scene.objects(), 150, FiberParameters{}, box, 8);
+    return scene;
+  };
+  S a = make(), b = make();
+  for (int i = 0; i < 50; ++i) kinetics_step(a, 0.004);
+  b.set_clock(a.step_count(), a.time());
+  b.effect<Crosslinkers>().set_states(b.objects(), a.effect<Crosslinkers>().states());
+  b.effect<Myosins>().set_states(b.objects(), a.effect<Myosins>().states());
+  for (int i = 0; i < 50; ++i) {
+    kinetics_step(a, 0.004);
+    kinetics_step(b, 0.004);
+  }
+  auto same = [](const auto& x, const auto& y) {
+    for (std::size_t i = 0; i < x.size(); ++i)
+      for (std::size_t h = 0; h < 2; ++h) {
+        const auto &p = x.state(i).hands[h], &q = y.state(i).hands[h];
+        if (p.fiber != q.fiber || p.abscissa != q.abscissa || p.counter != q.counter) return false;
+      }
+    return true;
+  };
+  CHECK(a.effect<Myosins>().counts().doubly_bound > 0);
+  CHECK(same(a.effect<Crosslinkers>(), b.effect<Crosslinkers>()));
+  CHECK(same(a.effect<Myosins>(), b.effect<Myosins>()));
+  CHECK_THROWS_WITH(b.effect<Myosins>().set_states(b.objects(), std::vector<CoupleState>(3)),
+                    Catch::Contains("number of couple states"));
+}
