@@ -28,6 +28,7 @@ concept HandActivity = requires(const A& a, const Fiber<Dim>& f, double& s, cons
   a.validate(who);
 };
 
+/// The defaults are the paper's binder (α-actinin) values; paper_motor() gives its myosin hand.
 template <class Activity = Binder, class Unbinding = ConstantUnbinding>
   requires HandActivity<Activity, 3> && UnbindingLaw<Unbinding>
 struct Hand {
