@@ -1,0 +1,554 @@
+// What accuracy costs in time (issue 6). Sweeps the integrator's settings — time step τ, solver
+// tolerance, segmentation, implicitness θ (1 = Cytosim's backward Euler, ½ = trapezoidal) and
+// the preconditioner — over reference scenes whose answer is exact or computed once at the
+// finest setting, and prints one CSV row per setting and observable: the error with its
+// statistical uncertainty, the mean solver iterations per step and the wall time per simulated
+// second (stepping only; setup and measurement excluded).
+//
+//   accuracy_cost [--quick] [--out FILE.csv]
+//
+// Scenes (paper's filaments: L = 0.5 µm, κ = 0.075 pN·µm², η = 0.5 pN·s/µm², kT = 0.0042 pN·µm):
+//  thermal_fiber  free fibers in 3D; ⟨cos θ⟩ of consecutive segments. The bending energy
+//                 (κ/2ℓ³)Σ|xᵢ₊₁ − 2xᵢ + xᵢ₋₁|² = (κ/ℓ)Σ(1 − cos θᵢ), so the angles are independent
+//                 with weight exp(a cos θ): ⟨cos θ⟩ = coth a − 1/a, a = κ/(ℓ kT). The observable
+//                 is the fluctuation 1 − ⟨cos θ⟩ (≈ 1/a = ℓ/Lp): its relative error is minus the
+//                 relative error of the measured persistence length, to first order.
+//  crosslinker    pairs of free fibers joined at their centres by one doubly bound paper
+//                 crosslinker (k = 250 pN/µm); equipartition ⟨d²⟩/3 = kT/k per axis.
+//  motor          a paper motor hand walking on a held track, its other hand (a binder) on a
+//                 free cargo fiber pulled back by a constant F = 3 pN. In steady state the
+//                 link carries F + ξu (cargo drag ξ), so u = v0(1 − (F + ξu)/Fs), i.e.
+//                 u = v0(1 − F/Fs)/(1 + ξv0/Fs) (SPEC §5, motor under load).
+//  paper          the seed paper's scene at 250 filaments (1:1:1:1, V = 6, steric, 2 µm box):
+//                 crosslinker and motor bridging fractions, multilinker hands bound, proximity
+//                 graph density (cutoff 0.2 µm) at time T, over several seeds, against the same
+//                 run at the finest setting (τ = 1 ms, tolerance 1e-4).
+//
+// A setting whose step throws acto::error (non-finite state, solver not converging) gives a row
+// with status "error" and the message: where a setting stops being stable is a result.
+#include <acto/graph/degree.hpp>
+#include <acto/graph/filament_snapshot.hpp>
+#include <acto/graph/proximity_graph.hpp>
+#include <acto/io/atomic_file.hpp>
+#include <acto/mechanics.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace {
+
+using namespace acto;
+using Clock = std::chrono::steady_clock;
+
+struct Setting {
+  double dt = 0.004;
+  double tolerance = 0.05;
+  double segmentation = 0.1;
+  double theta = 1.0;
+  Preconditioner preconditioner = Preconditioner::none;
+};
+
+const char* name_of(Preconditioner p) {
+  switch (p) {
+    case Preconditioner::block: return "block";
+    case Preconditioner::isotropic: return "isotropic";
+    default: return "none";
+  }
+}
+
+/// Sizes of the runs: the full sweep, or the CI smoke test (--quick).
+struct Sizes {
+  int fibers;              // thermal fiber scene
+  int pairs;               // crosslinker scene
+  int motors;              // motor scene: independent track–motor–cargo systems
+  double thermal_time;     // simulated time of the thermal and crosslinker scenes (s)
+  int min_samples;         // at least this many sampled steps, however large τ
+  double motor_time;       // measured walking time (s), after a transient
+  double paper_time;       // time at which the paper scene is measured (s)
+  int paper_seeds;
+};
+constexpr Sizes full_sizes{256, 128, 32, 0.5, 200, 2.0, 4.0, 2};
+constexpr Sizes quick_sizes{48, 24, 8, 0.1, 40, 0.4, 0.5, 1};
+
+/// Wall time and solver iterations of the steps taken (steps only, nothing measured between).
+struct Cost {
+  long steps = 0;
+  long iterations = 0;
+  double wall = 0;       // s
+  double simulated = 0;  // s
+
+  template <class Scene>
+  void step(ImplicitEuler& integrate, Scene& scene) {
+    const auto start = Clock::now();
+    const StepReport r = integrate.step(scene);
+    wall += std::chrono::duration<double>(Clock::now() - start).count();
+    iterations += r.iterations;
+    ++steps;
+    simulated += integrate.parameters().dt;
+  }
+  void add(const Cost& o) {
+    steps += o.steps;
+    iterations += o.iterations;
+    wall += o.wall;
+    simulated += o.simulated;
+  }
+};
+
+/// What one setting produced: for each observable, independent samples (per fiber, per pair,
+/// per motor, or per seed); or the acto::error that stopped it.
+struct Outcome {
+  std::vector<std::vector<double>> samples;
+  Cost cost;
+  std::string failure;  // empty: ran to the end
+};
+
+struct Estimate {
+  double mean = NAN, error = NAN;  // error: standard error of the mean
+};
+
+Estimate estimate(const std::vector<double>& x) {
+  Estimate e;
+  const auto n = static_cast<double>(x.size());
+  if (x.empty()) return e;
+  double sum = 0;
+  for (double v : x) sum += v;
+  e.mean = sum / n;
+  if (x.size() < 2) return e;
+  double ss = 0;
+  for (double v : x) ss += (v - e.mean) * (v - e.mean);
+  e.error = std::sqrt(ss / (n - 1) / n);
+  return e;
+}
+
+IntegratorParameters integrator(const Setting& s) {
+  return {.dt = s.dt, .tolerance = s.tolerance, .preconditioner = s.preconditioner, .theta = s.theta};
+}
+
+/// Steps to reach `time` (τ divides the times used here); sampling starts after `burn_in` (s),
+/// and at least `min_samples` steps are sampled so that large τ still gives a sample.
+struct Schedule {
+  long burn_in_steps, steps;
+};
+Schedule schedule(double dt, double time, double burn_in, int min_samples) {
+  const long burn = std::max(5L, std::lround(burn_in / dt));
+  return {burn, burn + std::max<long>(min_samples, std::lround(time / dt))};
+}
+
+// ---------------------------------------------------------------------------------------------
+// thermal_fiber: ⟨cos θ⟩ between consecutive segments of free fibers.
+
+double thermal_exact(double segmentation) {
+  const FiberParameters p{.segmentation = segmentation};
+  const double a = p.rigidity / ((p.length / p.segments()) * units::kT_default);
+  return 1 - (1 / std::tanh(a) - 1 / a);  // 1 − ⟨cos θ⟩
+}
+
+Outcome thermal_fiber(const Setting& s, const Sizes& z, std::uint64_t seed) {
+  Scene<3, Bending, Brownian> scene({.medium = {}, .seed = seed}, Bending{}, Brownian{});
+  const FiberParameters p{.segmentation = s.segmentation};
+  for (int f = 0; f < z.fibers; ++f) scene.objects().add_fiber(p, Vec3(2.0 * f, 0, 0), Vec3(0, 1, 0));
+  ImplicitEuler integrate(integrator(s));
+  // The slowest bending mode relaxes at κ(4.73/L)⁴/(ξ/L) ≈ 420 /s: 20 ms is ~8 relaxation times.
+  const auto [burn_in, steps] = schedule(s.dt, z.thermal_time, 0.02, z.min_samples);
+  const int n = p.segments();
+  std::vector<double> sum(static_cast<std::size_t>(z.fibers), 0.0);
+  Outcome out;
+  try {
+    for (long step = 0; step < steps; ++step) {
+      out.cost.step(integrate, scene);
+      if (step < burn_in) continue;
+      for (int f = 0; f < z.fibers; ++f) {
+        const auto fiber = scene.objects().fiber(static_cast<std::size_t>(f));
+        double c = 0;
+        for (int i = 0; i + 1 < n; ++i)
+          c += (fiber.point(i + 1) - fiber.point(i)).normalized().dot((fiber.point(i + 2) - fiber.point(i + 1)).normalized());
+        sum[static_cast<std::size_t>(f)] += 1 - c / (n - 1);
+      }
+    }
+  } catch (const acto::error& e) {
+    out.failure = e.what();
+    return out;
+  }
+  // Per-fiber time averages are independent samples.
+  for (double& v : sum) v /= static_cast<double>(steps - burn_in);
+  out.samples.push_back(std::move(sum));
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// crosslinker: link equipartition.
+
+using Crosslinkers = Couples<Hand<Binder>>;
+using Motors = Couples<Hand<Motor>>;
+
+Outcome crosslinker(const Setting& s, const Sizes& z, std::uint64_t seed) {
+  const Hand<Binder> hand{.binding_rate = 0, .binding_range = 0.02, .unbinding = {.rate = 0}};  // stays bound
+  const double k = 250;  // the paper's crosslinker
+  Scene<3, Bending, Brownian, Crosslinkers> scene({.medium = {}, .seed = seed}, Bending{}, Brownian{},
+                                                  Crosslinkers(static_cast<std::size_t>(z.pairs), Box<3>(1000.0),
+                                                               {.stiffness = k}, hand, hand));
+  auto& o = scene.objects();
+  auto& xl = scene.effect<Crosslinkers>();
+  const FiberParameters p{.segmentation = s.segmentation};
+  // Two perpendicular fibers crossing at their centres, 10 nm apart: translating one changes only
+  // the link's extension d, so its marginal is exactly exp(−k d²/2kT).
+  for (int i = 0; i < z.pairs; ++i) {
+    const Vec3 base(3.0 * i, 0, 0);
+    o.add_fiber(p, base + Vec3(0, -0.25, 0), Vec3(0, 1, 0));
+    o.add_fiber(p, base + Vec3(-0.25, 0, 0.01), Vec3(1, 0, 0));
+    xl.attach(o, static_cast<std::size_t>(i), 0, static_cast<std::size_t>(2 * i), 0.25, 1.0);
+    xl.attach(o, static_cast<std::size_t>(i), 1, static_cast<std::size_t>(2 * i + 1), 0.25, 1.0);
+  }
+  ImplicitEuler integrate(integrator(s));
+  // Relative translation relaxes at 2k/ξ ≈ 700 /s: 20 ms is 14 relaxation times.
+  const auto [burn_in, steps] = schedule(s.dt, z.thermal_time, 0.02, z.min_samples);
+  std::vector<double> sum(static_cast<std::size_t>(z.pairs), 0.0);
+  Outcome out;
+  try {
+    for (long step = 0; step < steps; ++step) {
+      out.cost.step(integrate, scene);
+      if (step < burn_in) continue;
+      for (int i = 0; i < z.pairs; ++i)
+        sum[static_cast<std::size_t>(i)] += xl.force_on_hand_a(o, static_cast<std::size_t>(i)).squaredNorm() / (3 * k * k);
+    }
+  } catch (const acto::error& e) {
+    out.failure = e.what();
+    return out;
+  }
+  for (double& v : sum) v /= static_cast<double>(steps - burn_in);
+  out.samples.push_back(std::move(sum));
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// motor: speed under a constant load.
+
+/// The motor scene's fixtures, not part of the paper's model: stiff springs holding chosen
+/// points at fixed positions (the track) and a constant force on others (the load). One effect
+/// of the effect interface (effect/effect.hpp), implicit like confinement.
+struct TrackAndLoad {
+  static constexpr std::string_view name = "TrackAndLoad";
+  double hold_stiffness = 1000;     // pN/µm
+  std::vector<std::size_t> held;    // point indices
+  std::vector<Vec3> anchor;         // where each held point is held (µm)
+  std::vector<std::size_t> loaded;  // point indices
+  Vec3 load_per_point = Vec3::Zero();  // pN
+
+  void add_force(const Objects<3>& o, Coordinates& f) const {
+    for (std::size_t n = 0; n < held.size(); ++n)
+      f.segment<3>(static_cast<Eigen::Index>(3 * held[n])) -= hold_stiffness * (Vec3(o.point(held[n])) - anchor[n]);
+    for (std::size_t i : loaded) f.segment<3>(static_cast<Eigen::Index>(3 * i)) += load_per_point;
+  }
+  void add_stiffness(const Objects<3>&, const Coordinates& v, Coordinates& out) const {
+    for (std::size_t i : held) out.segment<3>(static_cast<Eigen::Index>(3 * i)) -= hold_stiffness * v.segment<3>(static_cast<Eigen::Index>(3 * i));
+  }
+  void add_preconditioner(const Objects<3>&, BlockStiffness<3>& blocks) const {
+    for (std::size_t i : held) blocks.add_isotropic(i, i, -hold_stiffness);
+  }
+};
+
+constexpr double motor_load = 3.0;  // pN, half the stall force
+
+double motor_exact() {
+  const Hand<Motor> m = paper_motor();
+  const double v0 = m.activity.unloaded_speed, fs = m.activity.stall_force;
+  const FiberParameters p;
+  const double xi = fiber_drag(p.length, p.radius, units::viscosity_paper);
+  return v0 * (1 - motor_load / fs) / (1 + xi * v0 / fs);
+}
+
+Outcome motor(const Setting& s, const Sizes& z, std::uint64_t seed) {
+  using MotorBinder = Couples<Hand<Motor>, Hand<Binder>>;
+  Hand<Motor> walker = paper_motor();
+  walker.binding_rate = 0;  // attached by hand, never detaches: one motor walks the whole run
+  walker.unbinding.rate = 0;
+  const Hand<Binder> holder{.binding_rate = 0, .binding_range = 0.05, .unbinding = {.rate = 0}};
+  const FiberParameters p{.segmentation = s.segmentation};
+  Scene<3, Bending, Brownian, MotorBinder, TrackAndLoad> scene(
+      {.medium = {}, .seed = seed}, Bending{}, Brownian{},
+      MotorBinder(static_cast<std::size_t>(z.motors), Box<3>(1000.0), {.stiffness = 250}, walker, holder), TrackAndLoad{});
+  auto& o = scene.objects();
+  auto& couples = scene.effect<MotorBinder>();
+  auto& fixture = scene.effect<TrackAndLoad>();
+  const double start = 0.05;  // motor abscissa on the track (µm)
+  for (int i = 0; i < z.motors; ++i) {
+    const Vec3 base(3.0 * i, 0, 0);
+    const std::size_t track = o.add_fiber(p, base, Vec3(1, 0, 0));
+    // Cargo parallel to the track, 10 nm off it, its centre over the motor: the link starts
+    // almost relaxed and the load acts through the cargo's centre (no torque).
+    const std::size_t cargo = o.add_fiber(p, base + Vec3(start - 0.25, 0.01, 0), Vec3(1, 0, 0));
+    const auto t = o.fiber(track), c = o.fiber(cargo);
+    for (int j = 0; j < t.num_points(); ++j) {
+      fixture.held.push_back(t.first_point() + static_cast<std::size_t>(j));
+      fixture.anchor.push_back(t.point(j));
+    }
+    for (int j = 0; j < c.num_points(); ++j) fixture.loaded.push_back(c.first_point() + static_cast<std::size_t>(j));
+    fixture.load_per_point = Vec3(-motor_load / c.num_points(), 0, 0);
+    couples.attach(o, static_cast<std::size_t>(i), 0, track, start, 1.0);
+    couples.attach(o, static_cast<std::size_t>(i), 1, cargo, 0.25, 1.0);
+  }
+  ImplicitEuler integrate(integrator(s));
+  // The link's stretch relaxes at k(1/ξ + v0/Fs) ≈ 360 /s: 0.1 s is far past the transient.
+  const long burn_in = std::max(3L, std::lround(0.1 / s.dt));
+  const long steps = burn_in + std::max(20L, std::lround(z.motor_time / s.dt));
+  std::vector<double> from(static_cast<std::size_t>(z.motors));
+  Outcome out;
+  double t0 = 0;
+  try {
+    for (long step = 0; step < steps; ++step) {
+      if (step == burn_in) {
+        t0 = scene.time();
+        for (int i = 0; i < z.motors; ++i) from[static_cast<std::size_t>(i)] = couples.state(static_cast<std::size_t>(i)).hands[0].abscissa;
+      }
+      out.cost.step(integrate, scene);
+    }
+  } catch (const acto::error& e) {
+    out.failure = e.what();
+    return out;
+  }
+  std::vector<double> speed;
+  for (int i = 0; i < z.motors; ++i) {
+    const auto& h = couples.state(static_cast<std::size_t>(i)).hands[0];
+    if (!h.bound()) {
+      out.failure = "motor " + std::to_string(i) + " ran off its track";
+      return out;
+    }
+    speed.push_back((h.abscissa - from[static_cast<std::size_t>(i)]) / (scene.time() - t0));
+  }
+  out.samples.push_back(std::move(speed));
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// paper: the seed paper's scene at 250 filaments.
+
+const std::vector<std::string> paper_observables = {"crosslinkers_bridging", "motors_bridging", "multilinker_hands_bound",
+                                                    "graph_density"};
+
+Outcome paper(const Setting& s, const Sizes& z, std::uint64_t) {
+  using ML = Multilinkers<6>;
+  const std::size_t n = 250;
+  Outcome out;
+  out.samples.resize(paper_observables.size());
+  for (int seed = 1; seed <= z.paper_seeds; ++seed) {
+    const Box<3> box(2.0);
+    const auto u = static_cast<std::uint64_t>(seed);
+    Scene<3, Bending, Confinement<Box<3>>, Brownian, Crosslinkers, Motors, ML, Steric> scene(
+        {.medium = {}, .seed = u}, Bending{}, Confinement<Box<3>>(box, 100.0), Brownian{},
+        Crosslinkers(n, box, CouplesParameters{.stiffness = 250}, paper_binder(), paper_binder()),
+        Motors(n, box, CouplesParameters{.stiffness = 250}, paper_motor(), paper_motor()), ML{}, Steric{});
+    place_fibers(scene.objects(), n, FiberParameters{.segmentation = s.segmentation}, box, u);
+    scene.effect<ML>().place(scene.objects(), n, box, u);
+    ImplicitEuler integrate(integrator(s));
+    const long steps = std::lround(z.paper_time / s.dt);
+    Cost cost;
+    try {
+      for (long step = 0; step < steps; ++step) cost.step(integrate, scene);
+    } catch (const acto::error& e) {
+      out.failure = "seed " + std::to_string(seed) + ": " + e.what();
+      out.cost.add(cost);
+      return out;
+    }
+    out.cost.add(cost);
+    const auto c = scene.effect<Crosslinkers>().counts(), m = scene.effect<Motors>().counts();
+    const auto ml = scene.effect<ML>().counts();
+    out.samples[0].push_back(double(c.bridging) / double(c.total()));
+    out.samples[1].push_back(double(m.bridging) / double(m.total()));
+    out.samples[2].push_back(double(ml.bound_hands) / double(ml.bound_hands + ml.free_hands));
+    FilamentSnapshot<3> snapshot;
+    std::vector<Vec3> points;
+    for (std::size_t f = 0; f < scene.objects().num_fibers(); ++f) {
+      const auto fiber = scene.objects().fiber(f);
+      points.clear();
+      for (int i = 0; i < fiber.num_points(); ++i) points.push_back(fiber.point(i));
+      snapshot.add_filament(points);
+    }
+    out.samples[3].push_back(graph_density(proximity_graph(snapshot, 0.2)));
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Output.
+
+struct Reference {
+  std::vector<Estimate> values;  // per observable; error 0 for exact answers
+};
+
+class Table {
+ public:
+  explicit Table(std::string path) : path_(std::move(path)) {
+    add("scene,observable,dt_s,tolerance,segmentation_um,theta,preconditioner,samples,status,value,value_error,"
+        "reference,reference_error,relative_error,relative_error_uncertainty,iterations_per_step,"
+        "wall_s_per_simulated_s,message\n");
+  }
+  void row(const std::string& scene, const std::vector<std::string>& observables, const Setting& s, const Outcome& o,
+           const Reference& ref) {
+    const double per_s = o.cost.simulated > 0 ? o.cost.wall / o.cost.simulated : NAN;
+    const double iterations = o.cost.steps > 0 ? double(o.cost.iterations) / double(o.cost.steps) : NAN;
+    for (std::size_t k = 0; k < observables.size(); ++k) {
+      char text[512];
+      const bool ok = o.failure.empty();
+      const Estimate e = ok ? estimate(o.samples[k]) : Estimate{};
+      const Estimate r = ref.values[k];
+      // Relative error and its uncertainty: δ = m/r − 1, σ² = (σm/r)² + (m σr/r²)².
+      const double rel = e.mean / r.mean - 1;
+      const double se = std::isnan(e.error) ? 0 : e.error, re = std::isnan(r.error) ? 0 : r.error;
+      const double unc = std::hypot(se / r.mean, e.mean * re / (r.mean * r.mean));
+      std::snprintf(text, sizeof text, "%s,%s,%g,%g,%g,%g,%s,%zu,%s,%.6g,%.3g,%.6g,%.3g,%.4g,%.3g,%.3g,%.4g,", scene.c_str(),
+                    observables[k].c_str(), s.dt, s.tolerance, s.segmentation, s.theta, name_of(s.preconditioner),
+                    ok ? o.samples[k].size() : std::size_t(0), ok ? "ok" : "error", e.mean, e.error, r.mean, r.error, rel,
+                    ok ? unc : NAN, iterations, per_s);
+      add(std::string(text) + quoted(o.failure) + "\n");
+    }
+  }
+  void save() const {
+    if (!path_.empty()) io::write_atomically(path_, [&](std::ostream& out) { out << text_; });
+  }
+
+ private:
+  static std::string quoted(const std::string& s) {
+    if (s.empty()) return "";
+    std::string q = "\"";
+    for (char c : s) {
+      if (c == '"') q += '"';
+      q += c == '\n' ? ' ' : c;
+    }
+    return q + "\"";
+  }
+  void add(const std::string& line) {
+    std::fputs(line.c_str(), stdout);
+    std::fflush(stdout);
+    text_ += line;
+  }
+  std::string path_, text_;
+};
+
+using Runner = std::function<Outcome(const Setting&, const Sizes&, std::uint64_t)>;
+
+struct Study {
+  std::string scene;
+  std::vector<std::string> observables;
+  Runner run;
+  std::function<Reference(const Setting&)> exact;  // empty: reference computed at `finest`
+  Setting finest;
+};
+
+void progress(const std::string& scene, const Setting& s, const Outcome& o, Clock::time_point begin) {
+  std::fprintf(stderr, "%-14s dt %-6g tol %-6g seg %-5g theta %-3g %-9s %6.1f s wall, %5.1f iter/step%s%s\n", scene.c_str(),
+               s.dt, s.tolerance, s.segmentation, s.theta, name_of(s.preconditioner), o.cost.wall,
+               o.cost.steps ? double(o.cost.iterations) / double(o.cost.steps) : 0.0, o.failure.empty() ? "" : "  ERROR: ",
+               o.failure.substr(0, 120).c_str());
+  (void)begin;
+}
+
+/// Runs every setting of `study`; the first is the reference when there is no exact answer.
+bool sweep(const Study& study, const std::vector<Setting>& settings, const Sizes& z, Table& table, Clock::time_point begin) {
+  Reference ref;
+  if (!study.exact) {
+    const Outcome o = study.run(study.finest, z, 1);
+    progress(study.scene + " (ref)", study.finest, o, begin);
+    if (!o.failure.empty()) {
+      std::fprintf(stderr, "accuracy_cost: the reference run of %s failed: %s\n", study.scene.c_str(), o.failure.c_str());
+      return false;
+    }
+    for (const auto& x : o.samples) ref.values.push_back(estimate(x));
+    table.row(study.scene, study.observables, study.finest, o, ref);
+  }
+  for (const Setting& s : settings) {
+    if (study.exact) ref = study.exact(s);
+    const Outcome o = study.run(s, z, 1);
+    progress(study.scene, s, o, begin);
+    table.row(study.scene, study.observables, s, o, ref);
+  }
+  return true;
+}
+
+/// The settings of one scene: τ for both θ; the tolerance decades at the paper's τ; the
+/// preconditioners; and, where given, segmentations.
+std::vector<Setting> settings_for(const std::vector<double>& dts, const std::vector<double>& thetas,
+                                  const std::vector<double>& tolerances, bool preconditioners,
+                                  const std::vector<double>& segmentations) {
+  std::vector<Setting> out;
+  for (double theta : thetas)
+    for (double dt : dts) out.push_back({.dt = dt, .theta = theta});
+  for (double tol : tolerances) out.push_back({.tolerance = tol});
+  if (preconditioners)
+    for (Preconditioner p : {Preconditioner::block, Preconditioner::isotropic}) out.push_back({.preconditioner = p});
+  for (double theta : thetas)
+    for (double seg : segmentations) out.push_back({.segmentation = seg, .theta = theta});
+  return out;
+}
+
+struct UsageError {
+  std::string message;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool quick = false;
+  std::string out;
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string flag = argv[i];
+      if (flag == "--quick") quick = true;
+      else if (flag == "--out") {
+        if (i + 1 >= argc || std::strlen(argv[i + 1]) == 0) throw UsageError{"--out: expected a file name"};
+        out = argv[++i];
+      } else if (flag == "--help" || flag == "-h") throw UsageError{""};
+      else throw UsageError{"unknown flag " + flag};
+    }
+  } catch (const UsageError& e) {
+    if (!e.message.empty()) std::fprintf(stderr, "accuracy_cost: %s\n", e.message.c_str());
+    std::fprintf(stderr, "usage: accuracy_cost [--quick] [--out FILE.csv]\n");
+    return e.message.empty() ? 0 : 2;
+  }
+  const Sizes z = quick ? quick_sizes : full_sizes;
+  const auto begin = Clock::now();
+  Table table(out);
+
+  const std::vector<double> dts = quick ? std::vector<double>{0.004, 0.032}
+                                        : std::vector<double>{0.001, 0.002, 0.004, 0.008, 0.016, 0.032};
+  const std::vector<double> thetas = {1.0, 0.5};
+  const std::vector<double> tolerances = quick ? std::vector<double>{1e-1, 1e-4}
+                                               : std::vector<double>{1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6};
+  auto exact = [](double value) {
+    return [value](const Setting&) { return Reference{{Estimate{value, 0}}}; };
+  };
+
+  bool ok = true;
+  ok &= sweep({"thermal_fiber", {"one_minus_cos"}, thermal_fiber,
+               [](const Setting& s) { return Reference{{Estimate{thermal_exact(s.segmentation), 0}}}; }, {}},
+              settings_for(dts, thetas, tolerances, true, quick ? std::vector<double>{0.05} : std::vector<double>{0.025, 0.05, 0.25}),
+              z, table, begin);
+  ok &= sweep({"crosslinker", {"link_variance_per_axis"}, crosslinker, exact(units::kT_default / 250), {}},
+              settings_for(dts, thetas, tolerances, true, {}), z, table, begin);
+  ok &= sweep({"motor", {"speed"}, motor, exact(motor_exact()), {}}, settings_for(dts, thetas, tolerances, !quick, {}), z,
+              table, begin);
+  // The paper scene is the costly one: τ for backward Euler (and two τ for θ = ½), a few
+  // tolerances and the preconditioners at the paper's τ, two segmentations.
+  std::vector<Setting> paper_settings;
+  if (quick) {
+    paper_settings = {{.dt = 0.004}, {.dt = 0.032}};
+  } else {
+    for (double dt : {0.002, 0.004, 0.008, 0.016, 0.032}) paper_settings.push_back({.dt = dt});
+    for (double dt : {0.004, 0.016}) paper_settings.push_back({.dt = dt, .theta = 0.5});
+    for (double tol : {1e-1, 1e-2, 1e-3}) paper_settings.push_back({.tolerance = tol});
+    for (Preconditioner p : {Preconditioner::block, Preconditioner::isotropic}) paper_settings.push_back({.preconditioner = p});
+    for (double seg : {0.05, 0.25}) paper_settings.push_back({.segmentation = seg});
+  }
+  ok &= sweep({"paper", paper_observables, paper, {}, quick ? Setting{.dt = 0.002} : Setting{.dt = 0.001, .tolerance = 1e-4}},
+              paper_settings, z, table, begin);
+  table.save();
+  std::fprintf(stderr, "accuracy_cost: %.0f s\n", std::chrono::duration<double>(Clock::now() - begin).count());
+  return ok ? 0 : 1;
+}
