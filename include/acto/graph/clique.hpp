@@ -165,6 +165,31 @@ class MaxCliqueSearch {
   std::deque<Level> levels_;
 };
 
+/// Greedy cliques from each of the first `starts` vertices: repeatedly add the candidate with the
+/// most neighbours among the remaining candidates. Returns the largest found.
+inline std::vector<std::uint32_t> greedy_clique(const BitMatrix& adj, std::size_t starts) {
+  const std::size_t W = adj.words();
+  std::vector<std::uint32_t> best, clique;
+  std::vector<std::uint64_t> cand(W);
+  for (std::size_t s = 0; s < starts; ++s) {
+    clique.assign(1, std::uint32_t(s));
+    std::copy(adj.row(s), adj.row(s) + W, cand.begin());
+    for (;;) {
+      std::size_t pick = SIZE_MAX, most = 0;
+      for_each_bit(cand.data(), W, [&](std::size_t u) {
+        const std::size_t c = and_count(cand.data(), adj.row(u), W);
+        if (pick == SIZE_MAX || c > most) pick = u, most = c;
+      });
+      if (pick == SIZE_MAX) break;
+      clique.push_back(std::uint32_t(pick));
+      const std::uint64_t* row = adj.row(pick);
+      for (std::size_t k = 0; k < W; ++k) cand[k] &= row[k];
+    }
+    if (clique.size() > best.size()) best = clique;
+  }
+  return best;
+}
+
 /// A maximum clique of g (vertex ids, ascending).
 /// `bit_limit`: largest n searched with global bit rows (tests lower it to exercise the other path).
 inline std::vector<std::uint32_t> maximum_clique(const NetworkGraph& g, std::size_t bit_limit = BitMatrix::max_vertices) {
@@ -185,6 +210,10 @@ inline std::vector<std::uint32_t> maximum_clique(const NetworkGraph& g, std::siz
     BitMatrix adj(n, BitMatrix::words_for(n));
     for (std::size_t v = 0; v < n; ++v)
       for (auto u : g.neighbors(v)) adj.set(new_of[v], new_of[u]);
+    // A good clique first makes the core and colour bounds prune most searches at once.
+    best_clique = greedy_clique(adj, std::min<std::size_t>(n, 8));
+    for (auto& v : best_clique) v = old_of[v];
+    best = best_clique.size();
     MaxCliqueSearch search(adj);
     std::vector<std::uint64_t> P(adj.words());
     for (std::size_t i = 1; i < n; ++i) {

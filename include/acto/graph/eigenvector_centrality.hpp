@@ -52,30 +52,38 @@ inline EigenvectorCentrality eigenvector_centrality(const NetworkGraph& g, doubl
   Eigen::MatrixXd Q(n, k_max);
   Eigen::VectorXd x = Eigen::VectorXd::Ones(n) / std::sqrt(double(n)), w(n);
   double theta = 0;
-  for (int restart = 0; restart < 500; ++restart) {
-    Eigen::VectorXd alpha(k_max), beta(k_max);
+  // Ritz pair of the k+1 Lanczos vectors so far; its residual norm is β_k |s_k| (no extra product).
+  Eigen::VectorXd alpha(k_max), beta(k_max), s;
+  auto ritz = [&](Eigen::Index m) {
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig;
+    const Eigen::VectorXd sub = beta.head(std::max<Eigen::Index>(m - 1, 0));
+    eig.computeFromTridiagonal(alpha.head(m), sub);
+    s = eig.eigenvectors().col(m - 1);
+    theta = eig.eigenvalues()[m - 1];
+    return beta[m - 1] * std::abs(s[m - 1]);
+  };
+  bool converged = false;
+  for (int restart = 0; restart < 500 && !converged; ++restart) {
     Q.col(0) = x;
-    Eigen::Index k = 0;
-    double residual = 0;
-    for (; k < k_max; ++k) {
+    Eigen::Index m = 0;
+    for (Eigen::Index k = 0; k < k_max; ++k) {
       adjacency_times(g, Q.col(k), w);
       alpha[k] = Q.col(k).dot(w);
       // full reorthogonalisation, twice ("twice is enough", Parlett)
       for (int pass = 0; pass < 2; ++pass) w -= Q.leftCols(k + 1) * (Q.leftCols(k + 1).transpose() * w);
       beta[k] = w.norm();
-      if (k + 1 == k_max || beta[k] <= 1e-12 * std::max(1.0, std::abs(alpha[k]))) break;
+      m = k + 1;
+      const bool invariant = beta[k] <= 1e-12 * std::max(1.0, std::abs(alpha[k]));
+      // test convergence every 4 steps (a k x k tridiagonal solve is cheap next to a product)
+      if (invariant || m == k_max || m % 4 == 0) {
+        const double residual = ritz(m);
+        converged = invariant || residual <= tolerance * std::max(1.0, std::abs(theta));
+        if (converged || m == k_max) break;
+      }
       Q.col(k + 1) = w / beta[k];
     }
-    const Eigen::Index m = std::min(k + 1, k_max);
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig;
-    const Eigen::VectorXd sub = beta.head(std::max<Eigen::Index>(m - 1, 0));
-    eig.computeFromTridiagonal(alpha.head(m), sub);
-    const Eigen::VectorXd s = eig.eigenvectors().col(m - 1);
-    theta = eig.eigenvalues()[m - 1];
     x = Q.leftCols(m) * s;
     x.normalize();
-    residual = beta[m - 1] * std::abs(s[m - 1]);
-    if (residual <= tolerance * std::max(1.0, std::abs(theta))) break;
   }
   if (x.sum() < 0) x = -x;
   r.spectral_radius = theta;

@@ -1,0 +1,62 @@
+#pragma once
+// One named row of order parameters, in the order and with the names acto_order_parameters
+// prints: the network set, then polymer shape (vertex input), then gelation (with links).
+// The run recorder writes the same names as CSV columns, so a time series and a snapshot
+// analysed by the tool line up.
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "acto/graph/gelation.hpp"
+#include "acto/graph/network_graph.hpp"
+#include "acto/graph/order_parameters.hpp"
+#include "acto/graph/polymer.hpp"
+#include "acto/io/graphml.hpp"
+
+namespace acto {
+
+/// (name, value) in the tool's order; counts as doubles; undefined values are NaN.
+using OrderParameterRecord = std::vector<std::pair<std::string, double>>;
+
+inline OrderParameterRecord order_parameter_record(const OrderParameters& p, const PolymerShape* polymer = nullptr,
+                                                   const Gelation* gel = nullptr) {
+  OrderParameterRecord r = {{"nodes", double(p.nodes)},
+                            {"edges", double(p.edges)},
+                            {"density", p.density},
+                            {"mean_degree", p.mean_degree},
+                            {"average_clustering", p.average_clustering},
+                            {"clique_number", double(p.clique_number)},
+                            {"communities", double(p.communities)},
+                            {"modularity", p.modularity},
+                            {"assortativity", p.assortativity},
+                            {"mean_neighbor_degree", p.mean_neighbor_degree},
+                            {"betweenness_mean", p.betweenness_mean},
+                            {"betweenness_max", p.betweenness_max},
+                            {"eigenvector_mean", p.eigenvector_mean},
+                            {"spectral_radius", p.spectral_radius},
+                            {"mean_shortest_path", p.mean_shortest_path},
+                            {"components", double(p.components)},
+                            {"largest_component", double(p.largest_component)}};
+  if (polymer) r.insert(r.end(), {{"rg", polymer->rg}, {"asphericity", polymer->asphericity}, {"shape", polymer->shape}});
+  if (gel)
+    r.insert(r.end(), {{"clusters", double(gel->clusters)},
+                       {"gel_fraction", gel->gel_fraction},
+                       {"mean_cluster", gel->mean_cluster},
+                       {"largest_cluster", gel->largest_cluster},
+                       {"cluster_std", gel->cluster_std}});
+  return r;
+}
+
+/// The per-vertex attributes acto writes to GraphML: degree, clustering, betweenness, community.
+inline io::VertexAttributes graphml_attributes(const NetworkGraph& graph, const OrderParameters& p) {
+  std::vector<std::uint32_t> degree(p.nodes);
+  for (std::size_t v = 0; v < p.nodes; ++v) degree[v] = static_cast<std::uint32_t>(graph.degree_of(v));
+  io::VertexAttributes attributes;
+  attributes.reals = {{"clustering", p.clustering}, {"betweenness", p.betweenness}};
+  attributes.integers = {{"degree", degree}, {"community", p.community}};
+  return attributes;
+}
+
+}  // namespace acto
