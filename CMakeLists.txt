@@ -15,6 +15,7 @@ option(ACTO_BUILD_BENCHMARKS "Build acto's benchmarks (needs Google Benchmark)" 
 option(ACTO_WERROR "Treat warnings as errors" OFF)
 option(ACTO_ASAN "Sanitizer build: tests shrink their statistical runs" OFF)
 
+include(GNUInstallDirs)  # before the target: its install interface names CMAKE_INSTALL_INCLUDEDIR
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 
@@ -26,7 +27,6 @@ target_include_directories(acto INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(acto INTERFACE Eigen3::Eigen Boost::boost)
 
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/acto DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS acto EXPORT actoTargets)

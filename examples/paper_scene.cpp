@@ -5,16 +5,30 @@
 //   acto_paper_scene [--filaments N] [--motors N] [--crosslinkers N] [--multilinkers N]
 //                    [--valency V] [--box SIDE] [--time T] [--dt DT] [--seed S]
 //                    [--steric on|off] [--frame-interval T] [--out DIR]
+//                    [--record-interval T] [--vtk] [--graphml-at t1,t2,...]
+//                    [--checkpoint FILE] [--restart FILE]
 //
 // Defaults: the paper's high-motor composition 1000:1000:1000:1000, V = 6, a 2 µm cube (the
 // paper's configuration; SPEC §3 explains why not the 1 µm of its text: --box 1), dt = 4 ms.
 // Writes DIR/frames/NNNNNN.csv (filament,vertex,x,y,z in µm) every frame interval and appends
 // to DIR/links.csv (time,filament_a,filament_b,kind), each file written whole, then renamed.
+// Every record interval it appends the order parameters (the columns acto_order_parameters
+// prints) to DIR/order_parameters.csv; --vtk adds DIR/vtk/NNNNNN.vtk frames for ParaView;
+// --graphml-at writes DIR/graphs/t_<time>.graphml. --checkpoint FILE saves the whole state at
+// the end; --restart FILE continues from one for --time more seconds (same other flags).
 #include <acto/abp.hpp>
+#include <acto/graph.hpp>
+#include <acto/graph/order_parameter_record.hpp>
 #include <acto/io/atomic_file.hpp>
+#include <acto/io/checkpoint.hpp>
+#include <acto/io/vtk.hpp>
 #include <acto/mechanics.hpp>
+#include <acto/observe/snapshot.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <fstream>
+#include <iterator>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -33,6 +47,10 @@ struct Options {
   std::uint64_t seed = 1;
   bool steric = true;
   std::string out = "paper-run";
+  double record_interval = 1.0;
+  bool vtk = false;
+  std::vector<double> graphml_at;
+  std::string checkpoint, restart;
 };
 
 struct UsageError {
@@ -66,6 +84,10 @@ Options parse(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
     if (flag == "--help" || flag == "-h") throw UsageError{""};
+    if (flag == "--vtk") {
+      o.vtk = true;
+      continue;
+    }
     if (i + 1 >= argc) throw UsageError{flag + ": missing value"};
     const std::string value = argv[++i];
     if (flag == "--filaments") o.filaments = parse_count(flag, value);
@@ -87,6 +109,20 @@ Options parse(int argc, char** argv) {
     } else if (flag == "--out") {
       if (value.empty()) throw UsageError{"--out: expected a directory"};
       o.out = value;
+    } else if (flag == "--record-interval") o.record_interval = parse_positive(flag, value);
+    else if (flag == "--graphml-at") {
+      std::stringstream list(value);
+      std::string item;
+      while (std::getline(list, item, ',')) {
+        const double t = parse_number(flag, item);
+        if (t < 0) throw UsageError{"--graphml-at: time " + item + " is negative"};
+        o.graphml_at.push_back(t);
+      }
+      if (o.graphml_at.empty()) throw UsageError{"--graphml-at: expected t1,t2,..."};
+    } else if (flag == "--checkpoint") o.checkpoint = value;
+    else if (flag == "--restart") {
+      if (!std::filesystem::exists(value)) throw UsageError{"--restart: no such file " + value};
+      o.restart = value;
     } else throw UsageError{"unknown flag " + flag};
   }
   if (o.filaments == 0) throw UsageError{"--filaments = 0: expected at least 1"};
@@ -135,18 +171,72 @@ int run(const Options& o) {
   place_fibers(scene.objects(), o.filaments, FiberParameters{}, box, o.seed);
   scene.template effect<ML>().place(scene.objects(), o.multilinkers, box, o.seed);
   ImplicitEuler integrate({.dt = o.dt, .tolerance = 0.05});
+  if (!o.restart.empty()) load_checkpoint(scene, o.restart);
 
   const std::filesystem::path dir(o.out);
   std::filesystem::create_directories(dir / "frames");
-  std::string links = "time,filament_a,filament_b,kind\n";
-  std::size_t frame = 0;
-  auto record = [&] {
-    write_frame(scene, dir, frame++);
+  if (o.vtk) std::filesystem::create_directories(dir / "vtk");
+  if (!o.graphml_at.empty()) std::filesystem::create_directories(dir / "graphs");
+  // A restart appends to the run's files; a new run starts them afresh.
+  auto existing = [&](const char* name, const std::string& header) {
+    if (o.restart.empty() || !std::filesystem::exists(dir / name)) return header;
+    std::ifstream in(dir / name, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  std::string links = existing("links.csv", "time,filament_a,filament_b,kind\n");
+  std::string records;
+  auto frame_of = [&](double interval) { return static_cast<std::size_t>(std::llround(scene.time() / interval)); };
+  auto linked = [&] {
+    return merge_pairs({scene.template effect<Crosslinkers>().linked_pairs(), scene.template effect<Motors>().linked_pairs(),
+                        scene.template effect<ML>().linked_pairs()});
+  };
+  auto record_frame = [&] {
+    write_frame(scene, dir, frame_of(o.frame_interval));
     const double t = scene.time();
     append_links(links, t, scene.template effect<Crosslinkers>().linked_pairs(), "crosslinker");
     append_links(links, t, scene.template effect<Motors>().linked_pairs(), "motor");
     append_links(links, t, scene.template effect<ML>().linked_pairs(), "multilinker");
     io::write_atomically(dir / "links.csv", [&](std::ostream& out) { out << links; });
+    if (o.vtk) {
+      std::vector<Vec3> centres;
+      const auto& ml = scene.template effect<ML>();
+      for (std::size_t m = 0; m < ml.size(); ++m) centres.push_back(scene.objects().point(ml.solid(m).centre_point()));
+      char name[32];
+      std::snprintf(name, sizeof name, "%06zu.vtk", frame_of(o.frame_interval));
+      io::write_vtk(dir / "vtk" / name, filament_snapshot(scene.objects()), centres);
+    }
+  };
+  auto record_order_parameters = [&] {
+    const auto snapshot = filament_snapshot(scene.objects());
+    const auto graph = proximity_graph(snapshot);
+    const auto p = order_parameters(graph);
+    const auto polymer = polymer_shape(snapshot);
+    const auto pairs = linked();
+    const auto gel = gelation(binding_graph(snapshot.filaments(), pairs));
+    const auto row = order_parameter_record(p, &polymer, &gel);
+    if (records.empty()) {
+      records = existing("order_parameters.csv", "");
+      if (records.empty()) {
+        records = "time";
+        for (const auto& [key, value] : row) records += "," + key;
+        records += "\n";
+      }
+    }
+    std::ostringstream line;
+    line.precision(10);
+    line << scene.time();
+    for (const auto& [key, value] : row) {
+      line << ',';
+      if (std::isfinite(value)) line << value;  // undefined: empty field
+    }
+    records += line.str() + "\n";
+    io::write_atomically(dir / "order_parameters.csv", [&](std::ostream& out) { out << records; });
+    for (double t : o.graphml_at)
+      if (std::llround(t / o.dt) == static_cast<long long>(scene.step_count())) {
+        char name[48];
+        std::snprintf(name, sizeof name, "t_%.3f.graphml", t);
+        io::write_graphml(dir / "graphs" / name, graph, graphml_attributes(graph, p));
+      }
   };
   auto fractions = [&] {
     const auto c = scene.template effect<Crosslinkers>().counts();
@@ -161,15 +251,26 @@ int run(const Options& o) {
 
   const auto steps = static_cast<std::uint64_t>(std::llround(o.time / o.dt));
   const auto frame_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(o.frame_interval / o.dt)));
-  std::fprintf(stderr, "paper scene: %zu filaments, %zu crosslinkers, %zu motors, %zu multilinkers (V = %d), %.3g um box, steric %s, %llu steps\n",
+  const auto record_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(o.record_interval / o.dt)));
+  std::vector<std::uint64_t> graphml_steps;
+  for (double t : o.graphml_at) graphml_steps.push_back(static_cast<std::uint64_t>(std::llround(t / o.dt)));
+  auto due = [&](std::uint64_t step) {
+    return step % record_every == 0 || std::find(graphml_steps.begin(), graphml_steps.end(), step) != graphml_steps.end();
+  };
+  std::fprintf(stderr, "paper scene: %zu filaments, %zu crosslinkers, %zu motors, %zu multilinkers (V = %d), %.3g um box, steric %s, %llu steps%s\n",
                o.filaments, o.crosslinkers, o.motors, o.multilinkers, V, o.box, o.steric ? "on" : "off",
-               static_cast<unsigned long long>(steps));
-  record();
+               static_cast<unsigned long long>(steps), o.restart.empty() ? "" : (", restarted from " + o.restart).c_str());
+  if (o.restart.empty()) {
+    record_frame();
+    record_order_parameters();
+  }
   const auto start = std::chrono::steady_clock::now();
   long iterations = 0;
   for (std::uint64_t s = 1; s <= steps; ++s) {
     iterations += integrate.step(scene).iterations;
-    if (s % frame_every == 0 || s == steps) record();
+    const std::uint64_t step = scene.step_count();
+    if (step % frame_every == 0 || s == steps) record_frame();
+    if (due(step)) record_order_parameters();
     if (s % 250 == 0 || s == steps) {
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const double rate = double(s) / elapsed;
@@ -177,11 +278,12 @@ int run(const Options& o) {
                    double(iterations) / double(s), double(steps - s) / rate, fractions().c_str());
     }
   }
+  if (!o.checkpoint.empty()) save_checkpoint(scene, o.checkpoint);
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(stderr, "\n");
-  std::printf("simulated %.2f s in %.1f s (%.2f ms/step, %.1f solver iterations/step); %zu frames in %s\n%s\n",
-              scene.time(), elapsed, 1e3 * elapsed / double(steps), double(iterations) / double(steps), frame,
-              dir.string().c_str(), fractions().c_str());
+  std::printf("simulated %.2f s in %.1f s (%.2f ms/step, %.1f solver iterations/step); output in %s\n%s\n",
+              scene.time(), elapsed, 1e3 * elapsed / double(steps), double(iterations) / double(steps), dir.string().c_str(),
+              fractions().c_str());
   return 0;
 }
 
@@ -201,7 +303,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "usage: acto_paper_scene [--filaments N] [--motors N] [--crosslinkers N] [--multilinkers N]\n"
                  "       [--valency 2..7] [--box SIDE_um] [--time T_s] [--dt DT_s] [--seed S] [--steric on|off]\n"
-                 "       [--frame-interval T_s] [--out DIR]\n");
+                 "       [--frame-interval T_s] [--out DIR] [--record-interval T_s] [--vtk] [--graphml-at t1,t2,...]\n"
+                 "       [--checkpoint FILE] [--restart FILE]\n");
     return e.message.empty() ? 0 : 2;
   }
   try {

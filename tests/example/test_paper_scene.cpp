@@ -105,3 +105,35 @@ TEST_CASE("paper scene: a bad flag or value exits with status 2 naming it", "[ex
   CHECK(run("--dt -1") == 2);
   CHECK(run("--time") == 2);
 }
+
+TEST_CASE("paper scene: 2T equals T, --checkpoint, --restart, T, byte for byte; records written", "[example][checkpoint]") {
+  const std::string base = std::string(ACTO_WORK_DIR) + "/restart";
+  std::filesystem::remove_all(base);
+  const std::string size = "--filaments 100 --motors 100 --crosslinkers 100 --multilinkers 100 --seed 5 --record-interval 0.2 --frame-interval 0.2 ";
+  REQUIRE(run(size + "--time 0.8 --checkpoint " + base + "_a.ckpt --out " + base + "_a --vtk --graphml-at 0.4") == 0);
+  REQUIRE(run(size + "--time 0.4 --checkpoint " + base + "_b1.ckpt --out " + base + "_b --vtk --graphml-at 0.4") == 0);
+  REQUIRE(run(size + "--time 0.4 --restart " + base + "_b1.ckpt --checkpoint " + base + "_b2.ckpt --out " + base + "_b --vtk --graphml-at 0.4") == 0);
+  const std::string a = read(base + "_a.ckpt"), b = read(base + "_b2.ckpt");
+  CHECK(a.size() > 1000);
+  CHECK(a == b);
+  CHECK(read(base + "_a/links.csv") == read(base + "_b/links.csv"));
+  // order_parameters.csv: the header then one row per 0.2 s, t = 0 … 0.8, the tool's keys.
+  std::ifstream in(base + "_a/order_parameters.csv");
+  std::string header, line;
+  std::getline(in, header);
+  CHECK(header.rfind("time,nodes,edges,density,mean_degree,average_clustering,clique_number,communities,modularity,", 0) == 0);
+  CHECK(header.find(",rg,asphericity,shape,clusters,gel_fraction,mean_cluster,largest_cluster,cluster_std") != std::string::npos);
+  int rows = 0;
+  while (std::getline(in, line)) ++rows;
+  CHECK(rows == 5);
+  CHECK(std::filesystem::exists(base + "_a/vtk/000000.vtk"));
+  CHECK(std::filesystem::exists(base + "_b/graphs/t_0.400.graphml"));
+  CHECK(read(base + "_a/graphs/t_0.400.graphml").find("<graphml") != std::string::npos);
+  // A corrupt checkpoint: a clear error (status 1), no crash.
+  {
+    std::ofstream bad(base + "_bad.ckpt", std::ios::binary);
+    bad << a.substr(0, a.size() / 2);
+  }
+  CHECK(run(size + "--time 0.4 --restart " + base + "_bad.ckpt --out " + base + "_c") == 1);
+  CHECK(read(std::string(ACTO_WORK_DIR) + "/err.txt").find("checkpoint") != std::string::npos);
+}
