@@ -186,7 +186,7 @@ inline void scale_betweenness(std::vector<double>& bc, BetweennessScale scale) {
 }
 
 inline std::vector<double> betweenness(const NetworkGraph& g, const BitMatrix* bits, BetweennessScale scale) {
-  auto bc = bits ? brandes_bits(g, *bits) : brandes_csr(g);
+  auto bc = bits ? with_fast_popcount([&] { return brandes_bits(g, *bits); }) : brandes_csr(g);
   scale_betweenness(bc, scale);
   return bc;
 }

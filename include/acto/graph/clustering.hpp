@@ -17,9 +17,7 @@
 namespace acto {
 
 namespace detail {
-/// T_v for every vertex. With bit rows: T_v = ½ Σ_{u∈N(v)} |N(u) ∩ N(v)|, one AND+popcount per
-/// arc; without (large sparse graphs): the same sum by merging sorted rows, each edge once.
-inline std::vector<std::uint64_t> triangle_counts(const NetworkGraph& g, const BitMatrix* bits) {
+inline std::vector<std::uint64_t> triangle_counts_kernel(const NetworkGraph& g, const BitMatrix* bits) {
   const std::size_t n = g.vertex_count();
   std::vector<std::uint64_t> t(n, 0);
   if (bits) {
@@ -49,6 +47,11 @@ inline std::vector<std::uint64_t> triangle_counts(const NetworkGraph& g, const B
     }
   }
   return t;
+}
+/// T_v for every vertex. With bit rows: T_v = ½ Σ_{u∈N(v)} |N(u) ∩ N(v)|, one AND+popcount per
+/// arc; without (large sparse graphs): the same sum by merging sorted rows, each edge once.
+inline std::vector<std::uint64_t> triangle_counts(const NetworkGraph& g, const BitMatrix* bits) {
+  return with_fast_popcount([&] { return triangle_counts_kernel(g, bits); });
 }
 inline std::vector<double> clustering_from_triangles(const NetworkGraph& g, const std::vector<std::uint64_t>& t) {
   std::vector<double> c(g.vertex_count(), 0.0);

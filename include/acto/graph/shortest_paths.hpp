@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "acto/graph/components.hpp"
+#include "acto/graph/detail/bit_matrix.hpp"
 #include "acto/graph/network_graph.hpp"
 
 namespace acto {
@@ -62,7 +63,8 @@ inline double mean_shortest_path(const NetworkGraph& g, const ComponentSummary& 
   if (g.vertex_count() == 0) return std::numeric_limits<double>::quiet_NaN();
   const double nc = double(c.largest);
   if (c.largest < 2) return 0.0;
-  return double(distance_sum(g, c.label, c.largest_label)) / (nc * (nc - 1));
+  const auto sum = with_fast_popcount([&] { return distance_sum(g, c.label, c.largest_label); });
+  return double(sum) / (nc * (nc - 1));
 }
 }  // namespace detail
 
