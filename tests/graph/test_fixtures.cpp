@@ -45,25 +45,23 @@ void check_real(const Values& e, const std::string& key, double actual, double t
 }
 
 void check_network(const Values& e, const acto::OrderParameters& p) {
-  CHECK(double(p.nodes) == e.at("nodes"));
-  CHECK(double(p.edges) == e.at("edges"));
-  CHECK(double(p.clique_number) == e.at("clique_number"));
-  CHECK(double(p.components) == e.at("components"));
-  CHECK(double(p.largest_component) == e.at("largest_component"));
-  CHECK(double(p.communities) == e.at("communities"));  // these fixtures have no merge ties
+  using P = acto::OrderParameters;
+  for (auto [key, member] : {std::pair{"nodes", &P::nodes}, {"edges", &P::edges}, {"clique_number", &P::clique_number},
+                             {"components", &P::components}, {"largest_component", &P::largest_component},
+                             {"communities", &P::communities}}) {  // these fixtures have no CNM merge ties
+    INFO(key);
+    CHECK(double(p.*member) == e.at(key));
+  }
   check_real(e, "modularity", p.modularity, 1e-6);
-  check_real(e, "density", p.density);
-  check_real(e, "mean_degree", p.mean_degree);
-  check_real(e, "average_clustering", p.average_clustering);
-  check_real(e, "assortativity", p.assortativity);
-  check_real(e, "mean_neighbor_degree", p.mean_neighbor_degree);
-  check_real(e, "betweenness_mean", p.betweenness_mean);
-  check_real(e, "betweenness_max", p.betweenness_max);
-  check_real(e, "betweenness_mean_unnormalized", p.betweenness_mean_unnormalized);
-  check_real(e, "betweenness_max_unnormalized", p.betweenness_max_unnormalized);
-  check_real(e, "eigenvector_mean", p.eigenvector_mean);
-  check_real(e, "spectral_radius", p.spectral_radius);
-  check_real(e, "mean_shortest_path", p.mean_shortest_path);
+  for (auto [key, member] :
+       {std::pair{"density", &P::density}, {"mean_degree", &P::mean_degree},
+        {"average_clustering", &P::average_clustering}, {"assortativity", &P::assortativity},
+        {"mean_neighbor_degree", &P::mean_neighbor_degree}, {"betweenness_mean", &P::betweenness_mean},
+        {"betweenness_max", &P::betweenness_max}, {"betweenness_mean_unnormalized", &P::betweenness_mean_unnormalized},
+        {"betweenness_max_unnormalized", &P::betweenness_max_unnormalized},
+        {"eigenvector_mean", &P::eigenvector_mean}, {"spectral_radius", &P::spectral_radius},
+        {"mean_shortest_path", &P::mean_shortest_path}})
+    check_real(e, key, p.*member);
 }
 }  // namespace
 
@@ -80,7 +78,7 @@ TEST_CASE("NetworkX fixtures: the fallback paths without bit rows agree", "[grap
   for (const std::string name : {"rgg_medium", "rgg_dense", "karate"}) {
     SECTION(name) {
       const auto g = read_edges(name);
-      const auto bits = acto::detail::bits_if_small(g);
+      const auto bits = acto::detail::bits_if_dense(g);
       REQUIRE(bits);
       CHECK(acto::detail::triangle_counts(g, nullptr) == acto::detail::triangle_counts(g, bits.get()));
       const auto a = acto::detail::brandes_csr(g), b = acto::detail::brandes_bits(g, *bits);

@@ -37,15 +37,18 @@ inline std::vector<double> brandes_csr(const NetworkGraph& g) {
     order[tail++] = std::uint32_t(s);
     dist[s] = 0;
     sigma[s] = 1;
+    // Branch-free relaxations: on spatial graphs "is w new / on a shortest path" is a coin flip
+    // the predictor loses, so both outcomes are computed and selected.
     while (head < tail) {
       const auto u = order[head++];
       const auto du = dist[u];
+      const double su = sigma[u];
       for (auto w : g.neighbors(u)) {
-        if (dist[w] < 0) {
-          dist[w] = du + 1;
-          order[tail++] = w;
-        }
-        if (dist[w] == du + 1) sigma[w] += sigma[u];
+        const bool fresh = dist[w] < 0;
+        dist[w] = fresh ? du + 1 : dist[w];
+        order[tail] = w;
+        tail += fresh;
+        sigma[w] += dist[w] == du + 1 ? su : 0.0;
       }
     }
     for (std::size_t i = 0; i < tail; ++i) delta[order[i]] = 0;
@@ -53,8 +56,7 @@ inline std::vector<double> brandes_csr(const NetworkGraph& g) {
       const auto w = order[i];
       const double coeff = (1.0 + delta[w]) / sigma[w];
       const auto dw = dist[w];
-      for (auto v : g.neighbors(w))
-        if (dist[v] == dw - 1) delta[v] += sigma[v] * coeff;
+      for (auto v : g.neighbors(w)) delta[v] += dist[v] == dw - 1 ? sigma[v] * coeff : 0.0;
       bc[w] += delta[w];
     }
   }
@@ -197,7 +199,7 @@ template <class Graph, class PropertyMap>
 void betweenness_centrality(const Graph& graph, PropertyMap centrality,
                             BetweennessScale scale = BetweennessScale::normalized) {
   const auto& g = detail::to_network_graph(graph);
-  auto bits = detail::bits_if_small(g);
+  auto bits = detail::bits_if_dense(g);
   detail::put_by_index(graph, centrality, detail::betweenness(g, bits.get(), scale));
 }
 

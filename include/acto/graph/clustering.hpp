@@ -67,7 +67,7 @@ inline std::vector<double> clustering_from_triangles(const NetworkGraph& g, cons
 template <class Graph, class PropertyMap>
 void triangles(const Graph& graph, PropertyMap triangles_map) {
   const auto& g = detail::to_network_graph(graph);
-  auto bits = detail::bits_if_small(g);
+  auto bits = detail::bits_if_dense(g);
   detail::put_by_index(graph, triangles_map, detail::triangle_counts(g, bits.get()));
 }
 
@@ -75,7 +75,7 @@ void triangles(const Graph& graph, PropertyMap triangles_map) {
 template <class Graph, class PropertyMap>
 void clustering(const Graph& graph, PropertyMap clustering_map) {
   const auto& g = detail::to_network_graph(graph);
-  auto bits = detail::bits_if_small(g);
+  auto bits = detail::bits_if_dense(g);
   detail::put_by_index(graph, clustering_map,
                        detail::clustering_from_triangles(g, detail::triangle_counts(g, bits.get())));
 }
@@ -84,7 +84,7 @@ void clustering(const Graph& graph, PropertyMap clustering_map) {
 template <class Graph>
 double average_clustering(const Graph& graph) {
   const auto& g = detail::to_network_graph(graph);
-  auto bits = detail::bits_if_small(g);
+  auto bits = detail::bits_if_dense(g);
   return detail::mean_of(detail::clustering_from_triangles(g, detail::triangle_counts(g, bits.get())));
 }
 

@@ -68,7 +68,7 @@ OrderParameters order_parameters(const Graph& graph) {
   r.mean_neighbor_degree = mean_neighbor_degree(g);
   r.assortativity = degree_assortativity(g);
 
-  const auto bits = detail::bits_if_small(g);
+  const auto bits = detail::bits_if_dense(g);
   r.clustering = detail::clustering_from_triangles(g, detail::triangle_counts(g, bits.get()));
   r.average_clustering = detail::mean_of(r.clustering);
 

@@ -39,9 +39,12 @@ class BitMatrix {
   std::vector<word> bits_;
 };
 
-/// Bit rows of g when n <= BitMatrix::max_vertices, else null (callers fall back to CSR).
-inline std::unique_ptr<BitMatrix> bits_if_small(const NetworkGraph& g) {
-  if (g.vertex_count() > BitMatrix::max_vertices) return nullptr;
+/// Bit rows of g when they pay off, else null (callers fall back to CSR rows): n small enough
+/// for n² bits, and a mean degree of at least half a row's words (a row operation costs W words,
+/// a CSR pass over the same neighbours about the degree).
+inline std::unique_ptr<BitMatrix> bits_if_dense(const NetworkGraph& g) {
+  const std::size_t n = g.vertex_count();
+  if (n > BitMatrix::max_vertices || 4 * g.edge_count() < n * BitMatrix::words_for(n)) return nullptr;
   return std::make_unique<BitMatrix>(g);
 }
 
