@@ -29,7 +29,7 @@ inline std::vector<double> brandes_csr(const NetworkGraph& g) {
   const std::size_t n = g.vertex_count();
   std::vector<double> bc(n, 0.0), sigma(n), delta(n);
   std::vector<std::int32_t> dist(n);
-  std::vector<std::uint32_t> order(n);
+  std::vector<std::uint32_t> order(n + 1);  // +1: the branch-free push writes one past the last
   for (std::size_t s = 0; s < n; ++s) {
     std::fill(dist.begin(), dist.end(), -1);
     std::fill(sigma.begin(), sigma.end(), 0.0);
