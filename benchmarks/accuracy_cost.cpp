@@ -5,7 +5,12 @@
 // statistical uncertainty, the mean solver iterations per step and the wall time per simulated
 // second (stepping only; setup and measurement excluded).
 //
-//   accuracy_cost [--quick] [--out FILE.csv]
+//   accuracy_cost [--quick] [--out FILE.csv] [--scene thermal_fiber|crosslinker|motor|paper]
+//
+// CSV on stdout (and in FILE.csv): one row per setting and observable; `sweep` says which
+// parameter the row varies from the paper's setting. Tolerance rows are also compared, paired
+// (same random numbers), with the tightest tolerance at the same τ, and preconditioner rows with
+// no preconditioner: `paired_difference` isolates the effect of that one setting.
 //
 // Scenes (paper's filaments: L = 0.5 µm, κ = 0.075 pN·µm², η = 0.5 pN·s/µm², kT = 0.0042 pN·µm):
 //  thermal_fiber  free fibers in 3D; ⟨cos θ⟩ of consecutive segments. The bending energy
@@ -21,8 +26,9 @@
 //                 u = v0(1 − F/Fs)/(1 + ξv0/Fs) (SPEC §5, motor under load).
 //  paper          the seed paper's scene at 250 filaments (1:1:1:1, V = 6, steric, 2 µm box):
 //                 crosslinker and motor bridging fractions, multilinker hands bound, proximity
-//                 graph density (cutoff 0.2 µm) at time T, over several seeds, against the same
-//                 run at the finest setting (τ = 1 ms, tolerance 1e-4).
+//                 graph density (cutoff 0.2 µm) at T = 8 s (the issue asks 10 s: 8 s is a
+//                 multiple of every τ and keeps the run short), 2 seeds, against the same run at
+//                 the finest setting (τ = 1 ms, tolerance 1e-4). --quick: 0.5 s, 1 seed.
 //
 // A setting whose step throws acto::error (non-finite state, solver not converging) gives a row
 // with status "error" and the message: where a setting stops being stable is a result.
@@ -32,6 +38,7 @@
 #include <acto/io/atomic_file.hpp>
 #include <acto/mechanics.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -75,7 +82,9 @@ struct Sizes {
   double paper_time;       // time at which the paper scene is measured (s)
   int paper_seeds;
 };
-constexpr Sizes full_sizes{256, 128, 32, 0.5, 200, 2.0, 4.0, 2};
+// The paper scene at 8 s (a multiple of every τ; the issue asks 10 s) and 2 seeds keeps the whole
+// run within about five minutes on a 2-core machine.
+constexpr Sizes full_sizes{256, 128, 32, 0.5, 200, 2.0, 8.0, 2};
 constexpr Sizes quick_sizes{48, 24, 8, 0.1, 40, 0.4, 0.5, 1};
 
 /// Wall time and solver iterations of the steps taken (steps only, nothing measured between).
@@ -333,7 +342,7 @@ Outcome motor(const Setting& s, const Sizes& z, std::uint64_t seed) {
 const std::vector<std::string> paper_observables = {"crosslinkers_bridging", "motors_bridging", "multilinker_hands_bound",
                                                     "graph_density"};
 
-Outcome paper(const Setting& s, const Sizes& z, std::uint64_t) {
+Outcome paper(const Setting& s, const Sizes& z) {
   using ML = Multilinkers<6>;
   const std::size_t n = 250;
   Outcome out;
@@ -377,37 +386,97 @@ Outcome paper(const Setting& s, const Sizes& z, std::uint64_t) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Output.
+// Sweeps and output.
+
+/// Which sweep a setting belongs to: each varies one parameter from the paper's setting
+/// (τ = 4 ms, tolerance 0.05, segmentation 0.1 µm, θ = 1, no preconditioner).
+enum class Sweep { reference, dt, tolerance, preconditioner, segmentation };
+const char* name_of(Sweep s) {
+  switch (s) {
+    case Sweep::reference: return "reference";
+    case Sweep::dt: return "dt";
+    case Sweep::tolerance: return "tolerance";
+    case Sweep::preconditioner: return "preconditioner";
+    default: return "segmentation";
+  }
+}
+
+struct Point {
+  Sweep sweep;
+  Setting setting;
+};
 
 struct Reference {
   std::vector<Estimate> values;  // per observable; error 0 for exact answers
 };
 
+struct Result {
+  Point point;
+  Outcome outcome;
+  Reference reference;
+  const Result* companion = nullptr;  // same random numbers, one setting changed
+};
+
+std::string number(double v, int digits) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*g", digits, v);
+  return text;
+}
+
+std::string quoted(const std::string& s) {
+  if (s.empty()) return "";
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"') q += '"';
+    q += c == '\n' ? ' ' : c;
+  }
+  return q + "\"";
+}
+
 class Table {
  public:
   explicit Table(std::string path) : path_(std::move(path)) {
-    add("scene,observable,dt_s,tolerance,segmentation_um,theta,preconditioner,samples,status,value,value_error,"
-        "reference,reference_error,relative_error,relative_error_uncertainty,iterations_per_step,"
-        "wall_s_per_simulated_s,message\n");
+    add("scene,observable,sweep,dt_s,tolerance,segmentation_um,theta,preconditioner,samples,status,value,value_error,"
+        "reference,reference_error,relative_error,relative_error_uncertainty,paired_with,paired_difference,"
+        "paired_difference_uncertainty,iterations_per_step,wall_s_per_simulated_s,message\n");
   }
-  void row(const std::string& scene, const std::vector<std::string>& observables, const Setting& s, const Outcome& o,
-           const Reference& ref) {
+  void rows(const std::string& scene, const std::vector<std::string>& observables, const Result& r) {
+    const Setting& s = r.point.setting;
+    const Outcome& o = r.outcome;
+    const bool ok = o.failure.empty();
     const double per_s = o.cost.simulated > 0 ? o.cost.wall / o.cost.simulated : NAN;
     const double iterations = o.cost.steps > 0 ? double(o.cost.iterations) / double(o.cost.steps) : NAN;
     for (std::size_t k = 0; k < observables.size(); ++k) {
-      char text[512];
-      const bool ok = o.failure.empty();
       const Estimate e = ok ? estimate(o.samples[k]) : Estimate{};
-      const Estimate r = ref.values[k];
-      // Relative error and its uncertainty: δ = m/r − 1, σ² = (σm/r)² + (m σr/r²)².
-      const double rel = e.mean / r.mean - 1;
-      const double se = std::isnan(e.error) ? 0 : e.error, re = std::isnan(r.error) ? 0 : r.error;
-      const double unc = std::hypot(se / r.mean, e.mean * re / (r.mean * r.mean));
-      std::snprintf(text, sizeof text, "%s,%s,%g,%g,%g,%g,%s,%zu,%s,%.6g,%.3g,%.6g,%.3g,%.4g,%.3g,%.3g,%.4g,", scene.c_str(),
-                    observables[k].c_str(), s.dt, s.tolerance, s.segmentation, s.theta, name_of(s.preconditioner),
-                    ok ? o.samples[k].size() : std::size_t(0), ok ? "ok" : "error", e.mean, e.error, r.mean, r.error, rel,
-                    ok ? unc : NAN, iterations, per_s);
-      add(std::string(text) + quoted(o.failure) + "\n");
+      const Estimate ref = r.reference.values[k];
+      // δ = m/r − 1, σδ² = (σm/r)² + (m σr/r²)² (independent runs: different τ or seeds).
+      const double rel = e.mean / ref.mean - 1;
+      const double unc = std::hypot(e.error / ref.mean, e.mean * ref.error / (ref.mean * ref.mean));
+      // Paired: the same random numbers with one setting changed; per-sample differences cancel
+      // the sampling noise the two runs share.
+      std::string with;
+      Estimate paired;
+      if (ok && r.companion && r.companion->outcome.failure.empty()) {
+        const auto& a = o.samples[k];
+        const auto& b = r.companion->outcome.samples[k];
+        const Estimate base = estimate(b);
+        std::vector<double> d;
+        for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) d.push_back((a[i] - b[i]) / base.mean);
+        paired = estimate(d);
+        const Setting& c = r.companion->point.setting;
+        with = r.point.sweep == Sweep::tolerance ? "tolerance " + number(c.tolerance, 3)
+                                                  : std::string("preconditioner ") + name_of(c.preconditioner);
+      }
+      std::string line = scene + "," + observables[k] + "," + name_of(r.point.sweep) + "," + number(s.dt, 6) + "," +
+                         number(s.tolerance, 3) + "," + number(s.segmentation, 4) + "," + number(s.theta, 3) + "," +
+                         name_of(s.preconditioner) + "," + std::to_string(ok ? o.samples[k].size() : 0) + "," +
+                         (ok ? "ok" : "error") + "," + number(e.mean, 6) + "," + number(e.error, 3) + "," +
+                         number(ref.mean, 6) + "," + number(ref.error, 3) + "," + number(rel, 4) + "," + number(unc, 3) +
+                         "," + with + "," + number(paired.mean, 4) + "," + number(paired.error, 3) + "," +
+                         number(iterations, 4) + "," + number(per_s, 4) + "," + quoted(o.failure) + "\n";
+      add(line);
     }
   }
   void save() const {
@@ -415,15 +484,6 @@ class Table {
   }
 
  private:
-  static std::string quoted(const std::string& s) {
-    if (s.empty()) return "";
-    std::string q = "\"";
-    for (char c : s) {
-      if (c == '"') q += '"';
-      q += c == '\n' ? ' ' : c;
-    }
-    return q + "\"";
-  }
   void add(const std::string& line) {
     std::fputs(line.c_str(), stdout);
     std::fflush(stdout);
@@ -432,59 +492,77 @@ class Table {
   std::string path_, text_;
 };
 
-using Runner = std::function<Outcome(const Setting&, const Sizes&, std::uint64_t)>;
+using Runner = std::function<Outcome(const Setting&, const Sizes&)>;
 
 struct Study {
   std::string scene;
   std::vector<std::string> observables;
   Runner run;
-  std::function<Reference(const Setting&)> exact;  // empty: reference computed at `finest`
-  Setting finest;
+  std::function<Reference(const Setting&)> exact;  // empty: the reference is the Sweep::reference point
 };
 
-void progress(const std::string& scene, const Setting& s, const Outcome& o, Clock::time_point begin) {
-  std::fprintf(stderr, "%-14s dt %-6g tol %-6g seg %-5g theta %-3g %-9s %6.1f s wall, %5.1f iter/step%s%s\n", scene.c_str(),
-               s.dt, s.tolerance, s.segmentation, s.theta, name_of(s.preconditioner), o.cost.wall,
-               o.cost.steps ? double(o.cost.iterations) / double(o.cost.steps) : 0.0, o.failure.empty() ? "" : "  ERROR: ",
-               o.failure.substr(0, 120).c_str());
-  (void)begin;
+void progress(const std::string& scene, const Point& p, const Outcome& o) {
+  const Setting& s = p.setting;
+  std::fprintf(stderr, "%-13s %-14s dt %-8g tol %-6g seg %-5g theta %-3g %-9s %7.2f s, %5.1f iter/step%s%.160s\n",
+               scene.c_str(), name_of(p.sweep), s.dt, s.tolerance, s.segmentation, s.theta, name_of(s.preconditioner),
+               o.cost.wall, o.cost.steps ? double(o.cost.iterations) / double(o.cost.steps) : 0.0,
+               o.failure.empty() ? "" : "  ERROR: ", o.failure.c_str());
 }
 
-/// Runs every setting of `study`; the first is the reference when there is no exact answer.
-bool sweep(const Study& study, const std::vector<Setting>& settings, const Sizes& z, Table& table, Clock::time_point begin) {
-  Reference ref;
+bool same_except_tolerance(const Setting& a, const Setting& b) {
+  return a.dt == b.dt && a.segmentation == b.segmentation && a.theta == b.theta && a.preconditioner == b.preconditioner;
+}
+
+/// Runs every point of `study` and prints its rows. Tolerance points are paired with the
+/// tightest tolerance at the same τ, preconditioner points with no preconditioner.
+bool sweep(const Study& study, const std::vector<Point>& points, const Sizes& z, Table& table) {
+  std::vector<Result> results;
+  results.reserve(points.size());
+  for (const Point& p : points) {
+    results.push_back({p, study.run(p.setting, z), {}, nullptr});
+    progress(study.scene, p, results.back().outcome);
+  }
+  Reference measured;
   if (!study.exact) {
-    const Outcome o = study.run(study.finest, z, 1);
-    progress(study.scene + " (ref)", study.finest, o, begin);
-    if (!o.failure.empty()) {
-      std::fprintf(stderr, "accuracy_cost: the reference run of %s failed: %s\n", study.scene.c_str(), o.failure.c_str());
+    const auto ref = std::find_if(results.begin(), results.end(), [](const Result& r) { return r.point.sweep == Sweep::reference; });
+    if (ref == results.end() || !ref->outcome.failure.empty()) {
+      std::fprintf(stderr, "accuracy_cost: the reference run of %s failed\n", study.scene.c_str());
       return false;
     }
-    for (const auto& x : o.samples) ref.values.push_back(estimate(x));
-    table.row(study.scene, study.observables, study.finest, o, ref);
+    for (const auto& x : ref->outcome.samples) measured.values.push_back(estimate(x));
   }
-  for (const Setting& s : settings) {
-    if (study.exact) ref = study.exact(s);
-    const Outcome o = study.run(s, z, 1);
-    progress(study.scene, s, o, begin);
-    table.row(study.scene, study.observables, s, o, ref);
+  for (Result& r : results) {
+    r.reference = study.exact ? study.exact(r.point.setting) : measured;
+    const Setting& s = r.point.setting;
+    for (const Result& c : results) {
+      const Setting& t = c.point.setting;
+      if (&c == &r) continue;
+      if (r.point.sweep == Sweep::tolerance && c.point.sweep == Sweep::tolerance && same_except_tolerance(s, t) &&
+          t.tolerance < s.tolerance && (!r.companion || t.tolerance < r.companion->point.setting.tolerance))
+        r.companion = &c;
+      if (r.point.sweep == Sweep::preconditioner && c.point.sweep == Sweep::dt && t.preconditioner == Preconditioner::none &&
+          t.dt == s.dt && t.tolerance == s.tolerance && t.segmentation == s.segmentation && t.theta == s.theta)
+        r.companion = &c;
+    }
   }
+  for (const Result& r : results) table.rows(study.scene, study.observables, r);
   return true;
 }
 
-/// The settings of one scene: τ for both θ; the tolerance decades at the paper's τ; the
-/// preconditioners; and, where given, segmentations.
-std::vector<Setting> settings_for(const std::vector<double>& dts, const std::vector<double>& thetas,
-                                  const std::vector<double>& tolerances, bool preconditioners,
-                                  const std::vector<double>& segmentations) {
-  std::vector<Setting> out;
+/// The points of one scene: τ for both θ; the tolerances at the paper's τ; the
+/// preconditioners; and segmentations for both θ.
+std::vector<Point> points_for(const std::vector<double>& dts, const std::vector<double>& thetas,
+                              const std::vector<double>& tolerances, bool preconditioners,
+                              const std::vector<double>& segmentations) {
+  std::vector<Point> out;
   for (double theta : thetas)
-    for (double dt : dts) out.push_back({.dt = dt, .theta = theta});
-  for (double tol : tolerances) out.push_back({.tolerance = tol});
+    for (double dt : dts) out.push_back({Sweep::dt, {.dt = dt, .theta = theta}});
+  for (double tol : tolerances) out.push_back({Sweep::tolerance, {.tolerance = tol}});
   if (preconditioners)
-    for (Preconditioner p : {Preconditioner::block, Preconditioner::isotropic}) out.push_back({.preconditioner = p});
+    for (Preconditioner p : {Preconditioner::block, Preconditioner::isotropic})
+      out.push_back({Sweep::preconditioner, {.preconditioner = p}});
   for (double theta : thetas)
-    for (double seg : segmentations) out.push_back({.segmentation = seg, .theta = theta});
+    for (double seg : segmentations) out.push_back({Sweep::segmentation, {.segmentation = seg, .theta = theta}});
   return out;
 }
 
@@ -496,7 +574,7 @@ struct UsageError {
 
 int main(int argc, char** argv) {
   bool quick = false;
-  std::string out;
+  std::string out, only;
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string flag = argv[i];
@@ -504,50 +582,67 @@ int main(int argc, char** argv) {
       else if (flag == "--out") {
         if (i + 1 >= argc || std::strlen(argv[i + 1]) == 0) throw UsageError{"--out: expected a file name"};
         out = argv[++i];
+      } else if (flag == "--scene") {
+        if (i + 1 >= argc) throw UsageError{"--scene: expected thermal_fiber, crosslinker, motor or paper"};
+        only = argv[++i];
+        if (only != "thermal_fiber" && only != "crosslinker" && only != "motor" && only != "paper")
+          throw UsageError{"--scene " + only + ": expected thermal_fiber, crosslinker, motor or paper"};
       } else if (flag == "--help" || flag == "-h") throw UsageError{""};
       else throw UsageError{"unknown flag " + flag};
     }
   } catch (const UsageError& e) {
     if (!e.message.empty()) std::fprintf(stderr, "accuracy_cost: %s\n", e.message.c_str());
-    std::fprintf(stderr, "usage: accuracy_cost [--quick] [--out FILE.csv]\n");
+    std::fprintf(stderr, "usage: accuracy_cost [--quick] [--out FILE.csv] [--scene thermal_fiber|crosslinker|motor|paper]\n");
     return e.message.empty() ? 0 : 2;
   }
   const Sizes z = quick ? quick_sizes : full_sizes;
   const auto begin = Clock::now();
   Table table(out);
+  auto wanted = [&](const char* name) { return only.empty() || only == name; };
 
+  // The small scenes are cheap: their τ range extends below 1 ms (where backward Euler reaches
+  // 10% and 1%) and above 32 ms (where θ = ½ stops being usable).
   const std::vector<double> dts = quick ? std::vector<double>{0.004, 0.032}
-                                        : std::vector<double>{0.001, 0.002, 0.004, 0.008, 0.016, 0.032};
+                                        : std::vector<double>{0.000125, 0.00025, 0.0005, 0.001, 0.002, 0.004,
+                                                              0.008, 0.016, 0.032, 0.064, 0.128};
   const std::vector<double> thetas = {1.0, 0.5};
   const std::vector<double> tolerances = quick ? std::vector<double>{1e-1, 1e-4}
                                                : std::vector<double>{1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6};
   auto exact = [](double value) {
     return [value](const Setting&) { return Reference{{Estimate{value, 0}}}; };
   };
+  const std::uint64_t seed = 1;
 
   bool ok = true;
-  ok &= sweep({"thermal_fiber", {"one_minus_cos"}, thermal_fiber,
-               [](const Setting& s) { return Reference{{Estimate{thermal_exact(s.segmentation), 0}}}; }, {}},
-              settings_for(dts, thetas, tolerances, true, quick ? std::vector<double>{0.05} : std::vector<double>{0.025, 0.05, 0.25}),
-              z, table, begin);
-  ok &= sweep({"crosslinker", {"link_variance_per_axis"}, crosslinker, exact(units::kT_default / 250), {}},
-              settings_for(dts, thetas, tolerances, true, {}), z, table, begin);
-  ok &= sweep({"motor", {"speed"}, motor, exact(motor_exact()), {}}, settings_for(dts, thetas, tolerances, !quick, {}), z,
-              table, begin);
-  // The paper scene is the costly one: τ for backward Euler (and two τ for θ = ½), a few
-  // tolerances and the preconditioners at the paper's τ, two segmentations.
-  std::vector<Setting> paper_settings;
-  if (quick) {
-    paper_settings = {{.dt = 0.004}, {.dt = 0.032}};
-  } else {
-    for (double dt : {0.002, 0.004, 0.008, 0.016, 0.032}) paper_settings.push_back({.dt = dt});
-    for (double dt : {0.004, 0.016}) paper_settings.push_back({.dt = dt, .theta = 0.5});
-    for (double tol : {1e-1, 1e-2, 1e-3}) paper_settings.push_back({.tolerance = tol});
-    for (Preconditioner p : {Preconditioner::block, Preconditioner::isotropic}) paper_settings.push_back({.preconditioner = p});
-    for (double seg : {0.05, 0.25}) paper_settings.push_back({.segmentation = seg});
+  if (wanted("thermal_fiber"))
+    ok &= sweep({"thermal_fiber", {"one_minus_cos"}, [&](const Setting& s, const Sizes& zz) { return thermal_fiber(s, zz, seed); },
+                 [](const Setting& s) { return Reference{{Estimate{thermal_exact(s.segmentation), 0}}}; }},
+                points_for(dts, thetas, tolerances, true, quick ? std::vector<double>{0.05} : std::vector<double>{0.025, 0.05, 0.25}),
+                z, table);
+  if (wanted("crosslinker"))
+    ok &= sweep({"crosslinker", {"link_variance_per_axis"}, [&](const Setting& s, const Sizes& zz) { return crosslinker(s, zz, seed); },
+                 exact(units::kT_default / 250)},
+                points_for(dts, thetas, tolerances, true, {}), z, table);
+  if (wanted("motor"))
+    ok &= sweep({"motor", {"speed"}, [&](const Setting& s, const Sizes& zz) { return motor(s, zz, seed); }, exact(motor_exact())},
+                points_for(dts, thetas, tolerances, !quick, {}), z, table);
+  if (wanted("paper")) {
+    // The costly one: the reference (τ = 1 ms, tolerance 1e-4), the sweep's τ for backward
+    // Euler and two τ for θ = ½, a few tolerances and the preconditioners at the paper's τ, two
+    // segmentations (the graph density depends on it by definition: segment centres).
+    std::vector<Point> points;
+    if (quick) {
+      points = {{Sweep::reference, {.dt = 0.002}}, {Sweep::dt, {.dt = 0.004}}, {Sweep::dt, {.dt = 0.032}}};
+    } else {
+      points.push_back({Sweep::reference, {.dt = 0.001, .tolerance = 1e-4}});
+      for (double dt : {0.002, 0.004, 0.008, 0.016, 0.032}) points.push_back({Sweep::dt, {.dt = dt}});
+      for (double dt : {0.004, 0.016}) points.push_back({Sweep::dt, {.dt = dt, .theta = 0.5}});
+      for (double tol : {1e-1, 1e-2, 1e-3, 1e-4}) points.push_back({Sweep::tolerance, {.tolerance = tol}});
+      for (Preconditioner p : {Preconditioner::block, Preconditioner::isotropic}) points.push_back({Sweep::preconditioner, {.preconditioner = p}});
+      for (double seg : {0.05, 0.25}) points.push_back({Sweep::segmentation, {.segmentation = seg}});
+    }
+    ok &= sweep({"paper", paper_observables, paper, {}}, points, z, table);
   }
-  ok &= sweep({"paper", paper_observables, paper, {}, quick ? Setting{.dt = 0.002} : Setting{.dt = 0.001, .tolerance = 1e-4}},
-              paper_settings, z, table, begin);
   table.save();
   std::fprintf(stderr, "accuracy_cost: %.0f s\n", std::chrono::duration<double>(Clock::now() - begin).count());
   return ok ? 0 : 1;
