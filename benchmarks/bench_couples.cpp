@@ -4,6 +4,8 @@
 // the segment grid against a brute-force scan of every segment.
 #include <benchmark/benchmark.h>
 
+#include "step_loop.hpp"
+
 #include <cstdint>
 #include <type_traits>
 #include <vector>
@@ -31,16 +33,7 @@ Network network(std::size_t couples) {
 
 void BM_CrosslinkedStep(benchmark::State& state) {
   auto scene = network(static_cast<std::size_t>(state.range(0)));
-  ImplicitEuler integrate({.dt = 0.004});
-  for (int i = 0; i < warmup; ++i) integrate.step(scene);
-  long iterations = 0, steps = 0;
-  for (auto _ : state) {
-    iterations += integrate.step(scene).iterations;
-    ++steps;
-  }
-  state.counters["ms/step"] = benchmark::Counter(static_cast<double>(steps) * 1e-3,
-                                                 benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.counters["krylov"] = static_cast<double>(iterations) / static_cast<double>(std::max(1L, steps));
+  bench::run_steps(state, scene, {.dt = 0.004}, warmup);
   const auto m = scene.effect<Myosins>().counts(), x = scene.effect<Crosslinkers>().counts();
   state.counters["links"] = static_cast<double>(m.doubly_bound + x.doubly_bound);
 }

@@ -7,6 +7,8 @@
 
 #include <acto/mechanics.hpp>
 
+#include "step_loop.hpp"
+
 namespace {
 using namespace acto;
 
@@ -14,16 +16,8 @@ Box<3> paper_density_box(std::size_t fibers) { return Box<3>(2.0 * std::cbrt(sta
 
 template <class Scene>
 void run(benchmark::State& state, Scene& scene, Preconditioner preconditioner) {
-  ImplicitEuler integrate({.dt = 0.004, .preconditioner = preconditioner});
-  for (int i = 0; i < 5; ++i) integrate.step(scene);  // warm up the allocations
-  long iterations = 0, steps = 0;
-  for (auto _ : state) {
-    iterations += integrate.step(scene).iterations;
-    ++steps;
-  }
-  const double vertices = static_cast<double>(scene.objects().num_points());
-  state.counters["iterations"] = static_cast<double>(iterations) / static_cast<double>(steps);
-  state.counters["vertices"] = vertices;  // µs per vertex = time / vertices
+  bench::run_steps(state, scene, {.dt = 0.004, .preconditioner = preconditioner});
+  state.counters["vertices"] = static_cast<double>(scene.objects().num_points());  // µs/vertex = time / vertices
 }
 
 void fibers_alone(benchmark::State& state) {

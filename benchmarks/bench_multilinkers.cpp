@@ -5,6 +5,8 @@
 // scene is warmed up before timing, so the figures are those of a bound network.
 #include <benchmark/benchmark.h>
 
+#include "step_loop.hpp"
+
 #include <cstdint>
 
 #include "acto/abp.hpp"
@@ -36,14 +38,7 @@ void add_bound_multilinkers(Scene& scene, std::size_t count, std::uint64_t seed)
 
 template <class Scene>
 void run(benchmark::State& state, Scene& scene, int warmup) {
-  ImplicitEuler integrate({.dt = 0.004});
-  for (int i = 0; i < warmup; ++i) integrate.step(scene);
-  long iterations = 0, steps = 0;
-  for (auto _ : state) {
-    iterations += integrate.step(scene).iterations;
-    ++steps;
-  }
-  state.counters["krylov"] = static_cast<double>(iterations) / static_cast<double>(std::max(1L, steps));
+  bench::run_steps(state, scene, {.dt = 0.004}, warmup);
 }
 
 void BM_Fibers(benchmark::State& state) {
