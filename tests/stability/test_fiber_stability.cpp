@@ -66,7 +66,7 @@ TEST_CASE("a solve that cannot converge raises acto::error naming the step", "[s
   scene.objects().add_fiber(FiberParameters{}, Vec3(0.2, 0.2, 0), Vec3(1, 1, 0));
   // An unreachable tolerance within an iteration limit: an error, not a hang or a silent step.
   ImplicitEuler integrator({.dt = 0.016, .tolerance = 1e-300, .max_iterations = 5, .preconditioner = Preconditioner::none});
-  CHECK_THROWS_WITH(integrator.step(scene), Contains("step 0") && Contains("did not converge") && Contains("5 iterations"));
+  CHECK_THROWS_WITH(integrator.step(scene), Contains("step 0") && Contains("did not converge") && Contains("5 iterations") && Contains("largest at fiber"));
 }
 
 namespace {

@@ -141,9 +141,16 @@ class ImplicitEuler {
         throw error("step " + std::to_string(step) + ": the linear solve produced a non-finite residual after " +
                     std::to_string(solve.iterations) + " iterations (dt = " + detail::to_text(dt) +
                     " s may be too large for the stiffest term)");
+      // Name the object where the residual is largest: that is where the physics is stiffest.
+      Eigen::VectorXd residual(n);
+      apply(dx_, residual);
+      residual = rhs_ - residual;
+      Eigen::Index worst = 0;
+      residual.cwiseAbs().maxCoeff(&worst);
       throw error("step " + std::to_string(step) + ": the linear solve did not converge in " +
                   std::to_string(solve.iterations) + " iterations (residual " + detail::to_text(solve.residual) +
-                  " µm, threshold " + detail::to_text(threshold) + " µm; raise max_iterations or tolerance, or lower dt)");
+                  " µm, largest at " + objects.describe_point(static_cast<std::size_t>(worst / Dim)) + ", threshold " +
+                  detail::to_text(threshold) + " µm; raise max_iterations or tolerance, or lower dt)");
     }
 
     objects.positions() += dx_;
