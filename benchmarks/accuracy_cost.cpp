@@ -2,8 +2,8 @@
 // tolerance, segmentation, implicitness θ (1 = Cytosim's backward Euler, ½ = trapezoidal) and
 // the preconditioner — over reference scenes whose answer is exact or computed once at the
 // finest setting, and prints one CSV row per setting and observable: the error with its
-// statistical uncertainty, the mean solver iterations per step and the wall time per simulated
-// second (stepping only; setup and measurement excluded).
+// statistical uncertainty, the mean solver iterations per step and the wall and processor time
+// per simulated second (stepping only; setup and measurement excluded).
 //
 //   accuracy_cost [--quick] [--out FILE.csv] [--scene thermal_fiber|crosslinker|motor|paper]
 //
@@ -43,6 +43,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <functional>
 #include <iostream>
 #include <sstream>
@@ -87,17 +88,22 @@ struct Sizes {
 constexpr Sizes full_sizes{256, 128, 32, 0.5, 200, 2.0, 8.0, 2};
 constexpr Sizes quick_sizes{48, 24, 8, 0.1, 40, 0.4, 0.5, 1};
 
-/// Wall time and solver iterations of the steps taken (steps only, nothing measured between).
+/// Wall time, processor time and solver iterations of the steps taken (steps only, nothing
+/// measured between). The program is single-threaded, so processor time is the time of the
+/// step itself even when other jobs share the cores (wall time then is not).
 struct Cost {
   long steps = 0;
   long iterations = 0;
   double wall = 0;       // s
+  double cpu = 0;        // s
   double simulated = 0;  // s
 
   template <class Scene>
   void step(ImplicitEuler& integrate, Scene& scene) {
     const auto start = Clock::now();
+    const std::clock_t cpu_start = std::clock();
     const StepReport r = integrate.step(scene);
+    cpu += double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     wall += std::chrono::duration<double>(Clock::now() - start).count();
     iterations += r.iterations;
     ++steps;
@@ -107,6 +113,7 @@ struct Cost {
     steps += o.steps;
     iterations += o.iterations;
     wall += o.wall;
+    cpu += o.cpu;
     simulated += o.simulated;
   }
 };
@@ -440,13 +447,14 @@ class Table {
   explicit Table(std::string path) : path_(std::move(path)) {
     add("scene,observable,sweep,dt_s,tolerance,segmentation_um,theta,preconditioner,samples,status,value,value_error,"
         "reference,reference_error,relative_error,relative_error_uncertainty,paired_with,paired_difference,"
-        "paired_difference_uncertainty,iterations_per_step,wall_s_per_simulated_s,message\n");
+        "paired_difference_uncertainty,iterations_per_step,wall_s_per_simulated_s,cpu_s_per_simulated_s,message\n");
   }
   void rows(const std::string& scene, const std::vector<std::string>& observables, const Result& r) {
     const Setting& s = r.point.setting;
     const Outcome& o = r.outcome;
     const bool ok = o.failure.empty();
     const double per_s = o.cost.simulated > 0 ? o.cost.wall / o.cost.simulated : NAN;
+    const double cpu_per_s = o.cost.simulated > 0 ? o.cost.cpu / o.cost.simulated : NAN;
     const double iterations = o.cost.steps > 0 ? double(o.cost.iterations) / double(o.cost.steps) : NAN;
     for (std::size_t k = 0; k < observables.size(); ++k) {
       const Estimate e = ok ? estimate(o.samples[k]) : Estimate{};
@@ -475,7 +483,7 @@ class Table {
                          (ok ? "ok" : "error") + "," + number(e.mean, 6) + "," + number(e.error, 3) + "," +
                          number(ref.mean, 6) + "," + number(ref.error, 3) + "," + number(rel, 4) + "," + number(unc, 3) +
                          "," + with + "," + number(paired.mean, 4) + "," + number(paired.error, 3) + "," +
-                         number(iterations, 4) + "," + number(per_s, 4) + "," + quoted(o.failure) + "\n";
+                         number(iterations, 4) + "," + number(per_s, 4) + "," + number(cpu_per_s, 4) + "," + quoted(o.failure) + "\n";
       add(line);
     }
   }
@@ -503,9 +511,9 @@ struct Study {
 
 void progress(const std::string& scene, const Point& p, const Outcome& o) {
   const Setting& s = p.setting;
-  std::fprintf(stderr, "%-13s %-14s dt %-8g tol %-6g seg %-5g theta %-3g %-9s %7.2f s, %5.1f iter/step%s%.160s\n",
+  std::fprintf(stderr, "%-13s %-14s dt %-8g tol %-6g seg %-5g theta %-3g %-9s %7.2f s (cpu %.2f s), %5.1f iter/step%s%.160s\n",
                scene.c_str(), name_of(p.sweep), s.dt, s.tolerance, s.segmentation, s.theta, name_of(s.preconditioner),
-               o.cost.wall, o.cost.steps ? double(o.cost.iterations) / double(o.cost.steps) : 0.0,
+               o.cost.wall, o.cost.cpu, o.cost.steps ? double(o.cost.iterations) / double(o.cost.steps) : 0.0,
                o.failure.empty() ? "" : "  ERROR: ", o.failure.c_str());
 }
 
@@ -600,6 +608,7 @@ int main(int argc, char** argv) {
   Table table(out);
   auto wanted = [&](const char* name) { return only.empty() || only == name; };
 
+  // Tolerances: the decades, and Cytosim's default 0.05 (the τ rows use it).
   // The small scenes are cheap: their τ range extends below 1 ms (where backward Euler reaches
   // 10% and 1%) and above 32 ms (where θ = ½ stops being usable).
   const std::vector<double> dts = quick ? std::vector<double>{0.004, 0.032}
@@ -607,7 +616,7 @@ int main(int argc, char** argv) {
                                                               0.008, 0.016, 0.032, 0.064, 0.128};
   const std::vector<double> thetas = {1.0, 0.5};
   const std::vector<double> tolerances = quick ? std::vector<double>{1e-1, 1e-4}
-                                               : std::vector<double>{1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6};
+                                               : std::vector<double>{1e-1, 5e-2, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6};
   auto exact = [](double value) {
     return [value](const Setting&) { return Reference{{Estimate{value, 0}}}; };
   };

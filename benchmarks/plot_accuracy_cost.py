@@ -3,8 +3,9 @@
 
     /usr/bin/python3 benchmarks/plot_accuracy_cost.py RESULTS.csv [OUT.png]
 
-One panel per scene and observable: |relative error| against wall time per simulated second,
-both logarithmic. Each sweep of the CSV is one series (time step for θ = 1 and θ = ½, solver
+One panel per scene and observable: |relative error| against processor time per simulated
+second (the program is single-threaded; on a shared machine wall time also measures the other
+jobs), both logarithmic. Each sweep of the CSV is one series (time step for θ = 1 and θ = ½, solver
 tolerance, preconditioner, segmentation); points are labelled with the value varied. Error bars
 are one standard error. Tolerance and preconditioner points show the paired difference (same random
 numbers) from the tightest tolerance and from no preconditioner: the effect of that setting
@@ -68,6 +69,7 @@ def main():
     with open(sys.argv[1], newline="") as f:
         rows = list(csv.DictReader(f))
 
+    time_key = "cpu_s_per_simulated_s" if rows and "cpu_s_per_simulated_s" in rows[0] else "wall_s_per_simulated_s"
     fig, axes = plt.subplots(2, 4, figsize=(17, 8.2))
     axes = axes.ravel()
     floor = 1e-5
@@ -89,7 +91,7 @@ def main():
             failed += [r for r in pts if r["status"] != "ok"]
             if not ok:
                 continue
-            x = [number(r["wall_s_per_simulated_s"]) for r in ok]
+            x = [number(r[time_key]) for r in ok]
             y = [max(abs(number(r[err_key])), floor) for r in ok]
             e = [number(r[err_key + "_uncertainty"]) for r in ok]
             e = [v if math.isfinite(v) else 0 for v in e]
@@ -104,12 +106,12 @@ def main():
                             color=style["color"])
         ax.set_ylim(floor, 10)
         for r in failed:
-            x = number(r["wall_s_per_simulated_s"])
+            x = number(r[time_key])
             if math.isfinite(x) and x > 0:
                 ax.plot([x], [7], marker="x", color="red", ms=8, mew=2)
                 ax.annotate(f"fails τ={1e3 * number(r['dt_s']):g} ms θ={number(r['theta']):g}", (x, 7),
                             textcoords="offset points", xytext=(4, -10), fontsize=6.5, color="red")
-        ax.set_xlabel("wall time per simulated second (s)", fontsize=8)
+        ax.set_xlabel(("processor" if time_key.startswith("cpu") else "wall") + " time per simulated second (s)", fontsize=8)
         ax.set_ylabel("|relative error|", fontsize=8)
         ax.tick_params(labelsize=7)
         plain = matplotlib.ticker.FuncFormatter(lambda v, _: f"{v:g}")
