@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "acto/graph.hpp"
+#include "acto/graph/order_parameter_record.hpp"
 #include "acto/io/csv.hpp"
 #include "acto/io/graphml.hpp"
 #include "acto/io/json.hpp"
@@ -117,39 +118,11 @@ int run(int argc, char** argv) {
     graph = acto::NetworkGraph(std::size_t(n), acto::io::read_pairs_csv(*o.edges, "u", "v", n, "nodes", false));
   }
   const acto::OrderParameters p = acto::order_parameters(graph);
+  // The same names and order as the run recorder's order_parameters.csv columns.
   acto::io::JsonObject json;
-  json.add("nodes", p.nodes)
-      .add("edges", p.edges)
-      .add("density", p.density)
-      .add("mean_degree", p.mean_degree)
-      .add("average_clustering", p.average_clustering)
-      .add("clique_number", p.clique_number)
-      .add("communities", p.communities)
-      .add("modularity", p.modularity)
-      .add("assortativity", p.assortativity)
-      .add("mean_neighbor_degree", p.mean_neighbor_degree)
-      .add("betweenness_mean", p.betweenness_mean)
-      .add("betweenness_max", p.betweenness_max)
-      .add("eigenvector_mean", p.eigenvector_mean)
-      .add("spectral_radius", p.spectral_radius)
-      .add("mean_shortest_path", p.mean_shortest_path)
-      .add("components", p.components)
-      .add("largest_component", p.largest_component);
-  if (polymer) json.add("rg", polymer->rg).add("asphericity", polymer->asphericity).add("shape", polymer->shape);
-  if (gel)
-    json.add("clusters", gel->clusters)
-        .add("gel_fraction", gel->gel_fraction)
-        .add("mean_cluster", gel->mean_cluster)
-        .add("largest_cluster", gel->largest_cluster)
-        .add("cluster_std", gel->cluster_std);
-  if (o.graphml) {
-    std::vector<std::uint32_t> degree(p.nodes);
-    for (std::size_t v = 0; v < p.nodes; ++v) degree[v] = std::uint32_t(graph.degree_of(v));
-    acto::io::VertexAttributes attributes;
-    attributes.reals = {{"clustering", p.clustering}, {"betweenness", p.betweenness}};
-    attributes.integers = {{"degree", degree}, {"community", p.community}};
-    acto::io::write_graphml(*o.graphml, graph, attributes);
-  }
+  for (const auto& [key, value] : acto::order_parameter_record(p, polymer ? &*polymer : nullptr, gel ? &*gel : nullptr))
+    json.add(key, value);  // counts print as integers (%.17g), undefined values as null
+  if (o.graphml) acto::io::write_graphml(*o.graphml, graph, acto::graphml_attributes(graph, p));
   std::cout << json.str() << '\n';
   return 0;
 }

@@ -5,7 +5,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -45,11 +44,16 @@ Result run(const std::string& args) {
   const int raw = std::system(cmd.c_str());
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
 }
+// Keys of a flat JSON object of numbers: every "name" followed by a colon. (No std::regex: GCC 12
+// warns inside it under the sanitizers.)
 std::vector<std::string> keys(const std::string& json) {
   std::vector<std::string> k;
-  const std::regex key("\"([a-z_]+)\":");
-  for (auto it = std::sregex_iterator(json.begin(), json.end(), key); it != std::sregex_iterator(); ++it)
-    k.push_back((*it)[1]);
+  for (std::size_t open = json.find('"'); open != std::string::npos; open = json.find('"', open + 1)) {
+    const std::size_t close = json.find('"', open + 1);
+    if (close == std::string::npos) break;
+    if (json.compare(close + 1, 1, ":") == 0) k.push_back(json.substr(open + 1, close - open - 1));
+    open = close;
+  }
   return k;
 }
 const std::vector<std::string> network_keys{

@@ -298,7 +298,9 @@ inline Communities cnm_communities(const NetworkGraph& g) {
     c.modularity = std::numeric_limits<double>::quiet_NaN();
     return c;
   }
-  c.membership = n <= DenseCnm::dense_limit ? DenseCnm(g).run() : SparseCnm(g).run();
+  // dense rows where they pay: small n (memory n²) and rows long enough for shifting to hurt
+  const bool dense = n <= DenseCnm::dense_limit && 2 * g.edge_count() >= 32 * n;
+  c.membership = dense ? DenseCnm(g).run() : SparseCnm(g).run();
   c.count = compact_labels(c.membership);
   c.modularity = modularity_of(g, c.membership, c.count);
   return c;
