@@ -1,0 +1,88 @@
+// The paper's scene (1:1:1:1 in the 2 µm box): ms per step for 250, 500, 1000 filaments,
+// V = 2 and 6, steric on and off; the cost of each effect added one at a time at 1000 filaments
+// (fibers → + confinement → + crosslinkers → + motors → + multilinkers → + steric); memory per
+// filament. Each scene is first run for 1 s so that binding has started, as in a real run.
+#include <benchmark/benchmark.h>
+
+#include <malloc.h>
+
+#include <acto/abp.hpp>
+#include <acto/mechanics.hpp>
+
+#include "step_loop.hpp"
+
+namespace {
+using namespace acto;
+using Box3 = Box<3>;
+using Crosslinkers = Couples<Hand<Binder>>;
+using Motors = Couples<Hand<Motor>>;
+const Box3 box(2.0);
+constexpr int warmup = 250;  // 1 s of the paper's dt
+
+// Heap bytes in use (glibc's mallinfo2): the scene's own memory, unlike the resident set, which
+// does not shrink between benchmarks.
+double heap_bytes() { return static_cast<double>(mallinfo2().uordblks); }
+
+template <class Scene, class Populate>
+void measure(benchmark::State& state, Populate&& populate, Scene&& scene_arguments) {
+  const double before = heap_bytes();
+  Scene scene = std::move(scene_arguments);
+  const auto n = static_cast<std::size_t>(state.range(0));
+  place_fibers(scene.objects(), n, FiberParameters{}, box, 1);
+  populate(scene, n);
+  bench::run_steps(state, scene, {.dt = 0.004}, warmup);
+  state.counters["bytes_per_filament"] = (heap_bytes() - before) / static_cast<double>(n);
+}
+
+Crosslinkers crosslinkers(std::size_t n) { return Crosslinkers(n, box, {.stiffness = 250}, paper_binder(), paper_binder()); }
+Motors motors(std::size_t n) { return Motors(n, box, {.stiffness = 250}, paper_motor(), paper_motor()); }
+auto no_solids = [](auto&, std::size_t) {};
+template <int V>
+auto multilinkers = [](auto& scene, std::size_t n) { scene.template effect<Multilinkers<V>>().place(scene.objects(), n, box, 1); };
+
+template <int V, bool WithSteric>
+void paper(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  if constexpr (WithSteric) {
+    measure(state, multilinkers<V>,
+            Scene<3, Bending, Confinement<Box3>, Brownian, Crosslinkers, Motors, Multilinkers<V>, Steric>(
+                {.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}, crosslinkers(n), motors(n), Multilinkers<V>{}, Steric{}));
+  } else {
+    measure(state, multilinkers<V>,
+            Scene<3, Bending, Confinement<Box3>, Brownian, Crosslinkers, Motors, Multilinkers<V>>(
+                {.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}, crosslinkers(n), motors(n), Multilinkers<V>{}));
+  }
+}
+
+// The ladder, one effect more each rung.
+void ladder_1_fibers(benchmark::State& state) {
+  measure(state, no_solids, Scene<3, Bending, Brownian>({.seed = 1}, Bending{}, Brownian{}));
+}
+void ladder_2_confinement(benchmark::State& state) {
+  measure(state, no_solids, Scene<3, Bending, Confinement<Box3>, Brownian>({.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}));
+}
+void ladder_3_crosslinkers(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  measure(state, no_solids, Scene<3, Bending, Confinement<Box3>, Brownian, Crosslinkers>(
+                                {.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}, crosslinkers(n)));
+}
+void ladder_4_motors(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  measure(state, no_solids, Scene<3, Bending, Confinement<Box3>, Brownian, Crosslinkers, Motors>(
+                                {.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}, crosslinkers(n), motors(n)));
+}
+void ladder_5_multilinkers(benchmark::State& state) { paper<6, false>(state); }
+void ladder_6_steric(benchmark::State& state) { paper<6, true>(state); }
+}  // namespace
+
+BENCHMARK(paper<2, false>)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(paper<2, true>)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(paper<6, false>)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(paper<6, true>)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(ladder_1_fibers)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(ladder_2_confinement)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(ladder_3_crosslinkers)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(ladder_4_motors)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(ladder_5_multilinkers)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(ladder_6_steric)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();
