@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <queue>
 #include <vector>
 
@@ -59,17 +60,16 @@ inline std::size_t compact_labels(std::vector<std::uint32_t>& label) {
 }
 
 /// What both row representations share: ΔQ row maxima, the lazy heap of row maxima (an entry is
-/// stale once its row's version moved on), the a_i, and the merge loop.
+/// stale once it no longer equals its row's maximum), the a_i, and the merge loop.
 class CnmHeap {
  protected:
   struct Best {
     double dq = -std::numeric_limits<double>::infinity();
     std::uint32_t key = UINT32_MAX;
   };
-  struct HeapEntry {
+  struct HeapEntry {  // 16 bytes: the heap's sifting is a good part of the cost
     double dq;
     std::uint32_t row, key;
-    std::uint64_t version;
     // priority_queue keeps the largest: larger dq, then smaller row, then smaller key
     friend bool operator<(const HeapEntry& x, const HeapEntry& y) {
       if (x.dq != y.dq) return x.dq < y.dq;
@@ -77,7 +77,7 @@ class CnmHeap {
       return x.key > y.key;
     }
   };
-  explicit CnmHeap(const NetworkGraph& g) : n_(g.vertex_count()), q0_(1.0 / double(g.edge_count())), a_(n_), best_(n_), version_(n_, 0) {
+  explicit CnmHeap(const NetworkGraph& g) : n_(g.vertex_count()), q0_(1.0 / double(g.edge_count())), a_(n_), best_(n_) {
     for (std::size_t v = 0; v < n_; ++v) a_[v] = double(g.degree_of(v)) * q0_ * 0.5;
   }
   static bool better(double dq, std::uint32_t key, const Best& b) { return dq > b.dq || (dq == b.dq && key < b.key); }
@@ -92,8 +92,7 @@ class CnmHeap {
   }
   void publish(std::uint32_t r, Best b) {
     best_[r] = b;
-    ++version_[r];
-    if (b.key != UINT32_MAX) heap_.push({b.dq, r, b.key, version_[r]});
+    if (b.key != UINT32_MAX) heap_.push({b.dq, r, b.key});
   }
   // After row w's entry for v became dq and its entry for u went away: keep its maximum right.
   template <class Rescan>
@@ -114,7 +113,8 @@ class CnmHeap {
     while (!heap_.empty()) {
       const HeapEntry top = heap_.top();
       heap_.pop();
-      if (top.version != version_[top.row]) continue;  // stale
+      // stale unless it is the row's current maximum (an identical copy is that maximum too)
+      if (best_[top.row].key != top.key || best_[top.row].dq != top.dq) continue;
       if (top.dq < 0) break;
       merge(top.row, top.key);
       a_[top.key] += a_[top.row];
@@ -133,7 +133,6 @@ class CnmHeap {
   double q0_;
   std::vector<double> a_;
   std::vector<Best> best_;
-  std::vector<std::uint64_t> version_;
   std::priority_queue<HeapEntry> heap_;
 };
 
@@ -235,7 +234,7 @@ class DenseCnm : CnmHeap {
  public:
   static constexpr std::size_t dense_limit = 2048;
   explicit DenseCnm(const NetworkGraph& g)
-      : CnmHeap(g), adj_(g), dq_(n_ * n_, 0.0) {
+      : CnmHeap(g), adj_(g), dq_(new double[n_ * n_]) {  // uninitialised: read only where adj_ has a bit
     for (std::size_t v = 0; v < n_; ++v) {
       for (auto u : g.neighbors(v)) dq_[v * n_ + u] = initial(std::uint32_t(v), u);
       rescan(std::uint32_t(v));
@@ -248,7 +247,7 @@ class DenseCnm : CnmHeap {
  private:
   void rescan(std::uint32_t r) {
     Best b;
-    const double* row = dq_.data() + std::size_t(r) * n_;
+    const double* row = dq_.get() + std::size_t(r) * n_;
     for_each_bit(adj_.row(r), adj_.words(), [&](std::size_t k) {
       if (row[k] > b.dq) b = {row[k], std::uint32_t(k)};  // ascending keys: ties keep the lowest
     });
@@ -258,8 +257,8 @@ class DenseCnm : CnmHeap {
     const std::size_t W = adj_.words();
     std::uint64_t* au = adj_.row(u);
     std::uint64_t* av = adj_.row(v);
-    const double* du = dq_.data() + std::size_t(u) * n_;
-    double* dv = dq_.data() + std::size_t(v) * n_;
+    const double* du = dq_.get() + std::size_t(u) * n_;
+    double* dv = dq_.get() + std::size_t(v) * n_;
     au[v >> 6] &= ~(std::uint64_t(1) << (v & 63));
     av[u >> 6] &= ~(std::uint64_t(1) << (u & 63));
     for (std::size_t k = 0; k < W; ++k) {
@@ -285,7 +284,7 @@ class DenseCnm : CnmHeap {
   }
 
   BitMatrix adj_;
-  std::vector<double> dq_;
+  std::unique_ptr<double[]> dq_;
 };
 
 inline Communities cnm_communities(const NetworkGraph& g) {
@@ -298,9 +297,9 @@ inline Communities cnm_communities(const NetworkGraph& g) {
     c.modularity = std::numeric_limits<double>::quiet_NaN();
     return c;
   }
-  // dense rows where they pay: small n (memory n²) and rows long enough for shifting to hurt
-  const bool dense = n <= DenseCnm::dense_limit && 2 * g.edge_count() >= 32 * n;
-  c.membership = dense ? DenseCnm(g).run() : SparseCnm(g).run();
+  // dense rows up to n = 2048 (at most 32 MiB, touched only where edges are): faster even on the
+  // sparse t = 0 graphs, where sorted rows spend their time in binary searches
+  c.membership = n <= DenseCnm::dense_limit ? DenseCnm(g).run() : SparseCnm(g).run();
   c.count = compact_labels(c.membership);
   c.modularity = modularity_of(g, c.membership, c.count);
   return c;
