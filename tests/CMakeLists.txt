@@ -19,7 +19,7 @@ function(acto_test name)
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 endfunction()
 
-set(ACTO_TEST_FOLDERS unit physics stability graph stats package example CACHE STRING "Test folders to build")
+set(ACTO_TEST_FOLDERS unit physics stability graph stats package example compile_fail CACHE STRING "Test folders to build")
 foreach(dir ${ACTO_TEST_FOLDERS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
