@@ -1,7 +1,9 @@
 #pragma once
 // Right-preconditioned BiCGStab (van der Vorst, SIAM J. Sci. Stat. Comput. 13, 631, 1992),
 // matrix-free, stopping on the infinity norm of the true residual as Cytosim does (SPEC §2).
+#include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include <Eigen/Core>
 
@@ -13,12 +15,16 @@ struct KrylovResult {
   bool converged = false;
 };
 
-/// Solves A x = b from x = 0; apply(v, out): out = A v; precondition(v, out): out ≈ A⁻¹ v.
-/// Stops when ‖r‖∞ ≤ threshold or after max_iterations (converged = false), or when the
-/// residual stops being finite.
+/// Marks an unpreconditioned solve: the iteration then skips the copies M⁻¹v = v.
+struct IdentityPreconditioner {};
+
+/// Solves A x = b from x = 0; apply(v, out): out = A v; precondition(v, out): out ≈ A⁻¹ v (or
+/// IdentityPreconditioner{}). Stops when ‖r‖∞ ≤ threshold or after max_iterations (converged =
+/// false), or when the residual stops being finite.
 template <class Apply, class Precondition>
 KrylovResult bicgstab(Apply&& apply, Precondition&& precondition, const Eigen::VectorXd& b, Eigen::VectorXd& x,
                       double threshold, int max_iterations) {
+  constexpr bool identity = std::is_same_v<std::decay_t<Precondition>, IdentityPreconditioner>;
   const Eigen::Index n = b.size();
   x.setZero(n);
   KrylovResult result;
@@ -28,55 +34,66 @@ KrylovResult bicgstab(Apply&& apply, Precondition&& precondition, const Eigen::V
     result.converged = std::isfinite(result.residual);
     return result;
   }
-  Eigen::VectorXd r0 = r, p = Eigen::VectorXd::Zero(n), v = Eigen::VectorXd::Zero(n), ph(n), s(n), sh(n), t(n);
+  Eigen::VectorXd r0 = r, p = Eigen::VectorXd::Zero(n), v = Eigen::VectorXd::Zero(n), s(n), t(n), ph, sh;
+  if constexpr (!identity) {
+    ph.resize(n);
+    sh.resize(n);
+  }
   double rho = 1, alpha = 1, omega = 1;
+  double rho_next = r0.dot(r);
+  auto restart = [&] {
+    r0 = r;
+    p.setZero();
+    v.setZero();
+    rho = alpha = omega = 1;
+    rho_next = r0.dot(r);
+  };
   while (result.iterations < max_iterations) {
     ++result.iterations;
-    const double rho_next = r0.dot(r);
     if (rho_next == 0 || !std::isfinite(rho_next)) {
-      // Breakdown: restart the shadow residual from the current residual.
-      r0 = r;
-      p.setZero();
-      v.setZero();
-      rho = alpha = omega = 1;
       if (!std::isfinite(rho_next)) break;
+      restart();  // breakdown: a new shadow residual from the current residual
       continue;
     }
     const double beta = (rho_next / rho) * (alpha / omega);
     rho = rho_next;
     p = r + beta * (p - omega * v);
-    precondition(p, ph);
-    apply(ph, v);
+    const Eigen::VectorXd* pp = &p;
+    if constexpr (!identity) {
+      precondition(p, ph);
+      pp = &ph;
+    }
+    apply(*pp, v);
     const double r0v = r0.dot(v);
     if (r0v == 0 || !std::isfinite(r0v)) break;
     alpha = rho / r0v;
     s = r - alpha * v;
     const double s_norm = s.lpNorm<Eigen::Infinity>();
     if (s_norm <= threshold) {
-      x += alpha * ph;
+      x += alpha * *pp;
       r = s;
       result.residual = s_norm;
       result.converged = true;
       return result;
     }
-    precondition(s, sh);
-    apply(sh, t);
+    const Eigen::VectorXd* ss = &s;
+    if constexpr (!identity) {
+      precondition(s, sh);
+      ss = &sh;
+    }
+    apply(*ss, t);
     const double tt = t.squaredNorm();
     omega = tt > 0 ? t.dot(s) / tt : 0.0;
-    x += alpha * ph + omega * sh;
+    x += alpha * *pp + omega * *ss;
     r = s - omega * t;
+    rho_next = r0.dot(r);
     result.residual = r.lpNorm<Eigen::Infinity>();
     if (!std::isfinite(result.residual)) break;
     if (result.residual <= threshold) {
       result.converged = true;
       return result;
     }
-    if (omega == 0) {
-      r0 = r;
-      p.setZero();
-      v.setZero();
-      rho = alpha = omega = 1;
-    }
+    if (omega == 0) restart();
   }
   return result;
 }

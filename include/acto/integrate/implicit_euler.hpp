@@ -105,10 +105,6 @@ class ImplicitEuler {
       out = v - (p_.theta * dt) * out;
     };
     auto precondition = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
-      if (p_.preconditioner == Preconditioner::none) {
-        out = v;
-        return;
-      }
       out.resize(n);
       // Explicit inverses: a small dense mat-vec per body is several times cheaper than two
       // triangular solves through Eigen's dynamic-size kernels (profiled on the paper scene).
@@ -135,7 +131,9 @@ class ImplicitEuler {
         }
       }
     };
-    const KrylovResult solve = bicgstab(apply, precondition, rhs_, dx_, threshold, p_.max_iterations);
+    const KrylovResult solve = p_.preconditioner == Preconditioner::none
+                                   ? bicgstab(apply, IdentityPreconditioner{}, rhs_, dx_, threshold, p_.max_iterations)
+                                   : bicgstab(apply, precondition, rhs_, dx_, threshold, p_.max_iterations);
     if (!solve.converged) {
       if (!std::isfinite(solve.residual) || !dx_.allFinite())
         throw error("step " + std::to_string(step) + ": the linear solve produced a non-finite residual after " +

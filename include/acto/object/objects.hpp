@@ -278,14 +278,16 @@ class Objects {
     }
     solve_tridiagonal(f, lambda);
     const double mu = (n + 1) / f.drag;
-    for (int j = 0; j <= n; ++j)
+    for (int k = 0; k < Dim * (n + 1); ++k) v[k] = mu * force[k];
+    // −(Jᵀλ): segment i adds λᵢtᵢ to its first point and takes it from its second.
+    for (int i = 0; i < n; ++i) {
+      const double m = mu * lambda[i];
       for (int d = 0; d < Dim; ++d) {
-        double t = force[Dim * j + d];
-        // (Jᵀλ)ⱼ = λⱼ₋₁ tⱼ₋₁ − λⱼ tⱼ
-        if (j > 0) t -= lambda[j - 1] * f.direction[Dim * (j - 1) + d];
-        if (j < n) t += lambda[j] * f.direction[Dim * j + d];
-        v[Dim * j + d] = mu * t;
+        const double w = m * f.direction[Dim * i + d];
+        v[Dim * i + d] += w;
+        v[Dim * (i + 1) + d] -= w;
       }
+    }
   }
   void restore_fiber(detail::FiberRecord& f, std::uint64_t step) {
     const int n = f.segments;
