@@ -45,21 +45,23 @@ TEMPLATE_TEST_CASE_SIG("Bending force is −∇E and its stiffness is exact", "[
   CHECK(check.stiffness_error < 1e-8);  // linear: differences are exact up to rounding
 }
 
-TEMPLATE_TEST_CASE_SIG("Box confinement force is −∇E and its stiffness the Jacobian", "[unit][gradient]", ((int D), D), 2, 3) {
-  // Fibers straddling the faces and corners of a small box: many points outside.
-  auto objects = bent_fibers<D>(12, 0.6);
-  Confinement<Box<D>> confinement(Box<D>(0.8), 100.0);
-  const auto check = testing::check_gradient(confinement, objects, random_direction(objects, 3), 1e-7);
+namespace {
+// Confinement of fibers straddling the shape's boundary: many points outside.
+template <int D, class Shape>
+void check_confinement(const Shape& shape, double stiffness, std::uint64_t seed) {
+  auto objects = bent_fibers<D>(seed, 0.6);
+  Confinement<Shape> confinement(shape, stiffness);
+  const auto check = testing::check_gradient(confinement, objects, random_direction(objects, seed + 1), 1e-7);
   CHECK(std::abs(check.force_along) > 1e-2);
   CHECK(check.force_error < 1e-6);
   CHECK(check.stiffness_error < 1e-6);
 }
+}  // namespace
+
+TEMPLATE_TEST_CASE_SIG("Box confinement force is −∇E and its stiffness the Jacobian", "[unit][gradient]", ((int D), D), 2, 3) {
+  check_confinement<D>(Box<D>(0.8), 100.0, 12);  // faces and corners
+}
 
 TEMPLATE_TEST_CASE_SIG("Sphere confinement force is −∇E and its stiffness the Jacobian", "[unit][gradient]", ((int D), D), 2, 3) {
-  auto objects = bent_fibers<D>(13, 0.6);
-  Confinement<Sphere<D>> confinement(Sphere<D>(0.5), 250.0);
-  const auto check = testing::check_gradient(confinement, objects, random_direction(objects, 4), 1e-7);
-  CHECK(std::abs(check.force_along) > 1e-2);
-  CHECK(check.force_error < 1e-6);
-  CHECK(check.stiffness_error < 1e-6);
+  check_confinement<D>(Sphere<D>(0.5), 250.0, 13);
 }

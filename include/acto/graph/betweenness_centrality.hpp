@@ -69,10 +69,11 @@ inline double masked_sum(const std::uint64_t* a, const std::uint64_t* b, std::si
                          double total_a, const double* x) {
   std::size_t inside = 0;
   for (std::size_t i = 0; i < words; ++i) inside += std::size_t(std::popcount(a[i] & b[i]));
-  double s0 = 0, s1 = 0;  // two accumulators: the adds are independent chains
-  if (2 * inside <= count_a) {
+  // Σ x over the set bits of mask(i), with two accumulators: the adds are independent chains.
+  auto sum_bits = [&](auto mask) {
+    double s0 = 0, s1 = 0;
     for (std::size_t i = 0; i < words; ++i) {
-      std::uint64_t m = a[i] & b[i];
+      std::uint64_t m = mask(i);
       const double* xi = x + (i << 6);
       while (m) {
         s0 += xi[std::countr_zero(m)];
@@ -83,19 +84,9 @@ inline double masked_sum(const std::uint64_t* a, const std::uint64_t* b, std::si
       }
     }
     return s0 + s1;
-  }
-  for (std::size_t i = 0; i < words; ++i) {
-    std::uint64_t m = a[i] & ~b[i];
-    const double* xi = x + (i << 6);
-    while (m) {
-      s0 += xi[std::countr_zero(m)];
-      m &= m - 1;
-      if (!m) break;
-      s1 += xi[std::countr_zero(m)];
-      m &= m - 1;
-    }
-  }
-  return total_a - (s0 + s1);
+  };
+  if (2 * inside <= count_a) return sum_bits([&](std::size_t i) { return a[i] & b[i]; });
+  return total_a - sum_bits([&](std::size_t i) { return a[i] & ~b[i]; });
 }
 
 /// Brandes with BFS levels as bit sets: the next level is the OR of the frontier's rows, and the
