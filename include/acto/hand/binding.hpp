@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "acto/core/random.hpp"
@@ -100,6 +101,35 @@ void binding_candidates(const Objects<Dim>& objects, const SegmentGrid<Dim>& gri
     detail::test_segment(objects.fiber(ref.fiber), ref.fiber, ref.segment, p, range2, accept, out);
   });
   detail::sort_candidates(out);
+}
+
+/// The candidates of a hand at p among the given segments only (a superset of those in range,
+/// e.g. from segments_near()), nearest first: what binding_candidates gives when the segments
+/// include all of p's grid cell that can be in range.
+template <int Dim, class Accept = AcceptAnySite>
+void binding_candidates_among(const Objects<Dim>& objects, std::span<const SegmentRef> segments, const Vec<Dim>& p,
+                              double range, std::vector<BindingCandidate>& out, Accept accept = {}) {
+  out.clear();
+  const double range2 = range * range;
+  for (const SegmentRef& ref : segments)
+    detail::test_segment(objects.fiber(ref.fiber), ref.fiber, ref.segment, p, range2, accept, out);
+  detail::sort_candidates(out);
+}
+
+/// The segments of a grid cell whose closest approach to `centre` is within `radius` (plus a
+/// 1e-9 µm margin against rounding): for hands grafted within r of a centre with range ρ,
+/// radius = r + ρ keeps every segment any of them can reach (the triangle inequality), so a
+/// multilinker scans its cell once instead of once per hand.
+template <int Dim>
+void segments_near(const Objects<Dim>& objects, std::span<const SegmentRef> cell, const Vec<Dim>& centre, double radius,
+                   std::vector<SegmentRef>& out) {
+  out.clear();
+  const double limit = (radius + 1e-9) * (radius + 1e-9);
+  for (const SegmentRef& ref : cell) {
+    const auto fiber = objects.fiber(ref.fiber);
+    const int s = static_cast<int>(ref.segment);
+    if (closest_on_segment<Dim>(centre, fiber.point(s), fiber.point(s + 1)).second <= limit) out.push_back(ref);
+  }
 }
 
 /// The same candidates by scanning every segment: the reference the grid is tested against.

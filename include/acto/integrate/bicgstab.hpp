@@ -48,6 +48,7 @@ KrylovResult bicgstab(Apply&& apply, Precondition&& precondition, const Eigen::V
     rho = alpha = omega = 1;
     rho_next = r0.dot(r);
   };
+  bool restarted = false;
   while (result.iterations < max_iterations) {
     ++result.iterations;
     if (rho_next == 0 || !std::isfinite(rho_next)) {
@@ -65,7 +66,16 @@ KrylovResult bicgstab(Apply&& apply, Precondition&& precondition, const Eigen::V
     }
     apply(*pp, v);
     const double r0v = r0.dot(v);
-    if (r0v == 0 || !std::isfinite(r0v)) break;
+    if (!std::isfinite(r0v)) break;
+    if (r0v == 0) {
+      // Breakdown (r₀ ⊥ A p, met near the roundoff floor): restart once from the current
+      // residual; a second breakdown in a row ends the solve.
+      if (restarted) break;
+      restart();
+      restarted = true;
+      continue;
+    }
+    restarted = false;
     alpha = rho / r0v;
     s = r - alpha * v;
     const double s_norm = s.lpNorm<Eigen::Infinity>();

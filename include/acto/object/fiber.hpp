@@ -55,7 +55,7 @@ struct FiberRecord {
   double drag = 0;            ///< total ξ (pN·s/µm)
   // Per-step projection cache: unit segment directions and the LDLᵀ of the tridiagonal JJᵀ.
   std::vector<double> direction;    // Dim × segments
-  std::vector<double> tri_diag;     // pivots
+  std::vector<double> tri_inverse;  // reciprocal pivots (multiplying is cheaper than dividing)
   std::vector<double> tri_lower;    // multipliers
   std::vector<double> multipliers;  // scratch: segment tensions
 };

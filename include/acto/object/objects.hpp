@@ -76,7 +76,7 @@ class Objects {
     r.segment_length = p.length / n;
     r.drag = fiber_drag(p.length, p.radius, medium_.viscosity);
     r.direction.assign(static_cast<std::size_t>(Dim * n), 0.0);
-    r.tri_diag.assign(static_cast<std::size_t>(n), 0.0);
+    r.tri_inverse.assign(static_cast<std::size_t>(n), 0.0);
     r.tri_lower.assign(static_cast<std::size_t>(n), 0.0);
     r.multipliers.assign(static_cast<std::size_t>(n), 0.0);
     append_points(points, /*confined=*/true);
@@ -154,7 +154,7 @@ class Objects {
   void apply_body_mobility(std::size_t body, const double* f, double* v) const {
     const BodyRef& b = bodies_[body];
     if (b.kind == BodyRef::Kind::fiber) project_fiber(fibers_[b.index], f, v);
-    else move_solid(solids_[b.index], b.first_point, f, v);
+    else move_solid(solids_[b.index], f, v);
   }
   /// Smallest per-step Brownian displacement √(2 kT μ dt) over all bodies (SPEC §2: the scale
   /// of the solver's tolerance).
@@ -252,42 +252,49 @@ class Objects {
   // LDLᵀ of JJᵀ: diagonal 2, off-diagonal −tᵢ·tᵢ₊₁ (always positive definite: pivots ≥ 1).
   static void factor_tridiagonal(detail::FiberRecord& f) {
     const int n = f.segments;
-    f.tri_diag[0] = 2;
+    double pivot = 2;
+    f.tri_inverse[0] = 0.5;
     for (int i = 0; i + 1 < n; ++i) {
       const double b = -Eigen::Map<const Vec<Dim>>(f.direction.data() + Dim * i)
                             .dot(Eigen::Map<const Vec<Dim>>(f.direction.data() + Dim * (i + 1)));
-      f.tri_lower[i] = b / f.tri_diag[i];
-      f.tri_diag[i + 1] = 2 - f.tri_lower[i] * b;
+      f.tri_lower[i] = b / pivot;
+      pivot = 2 - f.tri_lower[i] * b;
+      f.tri_inverse[i + 1] = 1 / pivot;
     }
   }
-  // Solves (JJᵀ) λ = r in place in f.multipliers (r given there).
+  // Solves (JJᵀ) λ = r in place (r given in lambda).
   static void solve_tridiagonal(const detail::FiberRecord& f, double* lambda) {
     const int n = f.segments;
     for (int i = 1; i < n; ++i) lambda[i] -= f.tri_lower[i - 1] * lambda[i - 1];
-    for (int i = 0; i < n; ++i) lambda[i] /= f.tri_diag[i];
-    for (int i = n - 2; i >= 0; --i) lambda[i] -= f.tri_lower[i] * lambda[i + 1];
+    lambda[n - 1] *= f.tri_inverse[n - 1];
+    for (int i = n - 2; i >= 0; --i) lambda[i] = lambda[i] * f.tri_inverse[i] - f.tri_lower[i] * lambda[i + 1];
   }
-  // v = μ (f − Jᵀ (JJᵀ)⁻¹ J f), μ = points / ξ.
+  // v = μ (f − Jᵀ (JJᵀ)⁻¹ J f), μ = points / ξ. The hottest loop of a step: the tension
+  // right-hand side and the forward elimination share one pass, and v is written once.
   void project_fiber(const detail::FiberRecord& f, const double* force, double* v) const {
     const int n = f.segments;
+    const double* t = f.direction.data();
     double* lambda = const_cast<double*>(f.multipliers.data());  // scratch, not logical state
+    double previous = 0;
     for (int i = 0; i < n; ++i) {
       double s = 0;
-      for (int d = 0; d < Dim; ++d) s += f.direction[Dim * i + d] * (force[Dim * (i + 1) + d] - force[Dim * i + d]);
-      lambda[i] = s;
+      for (int d = 0; d < Dim; ++d) s += t[Dim * i + d] * (force[Dim * (i + 1) + d] - force[Dim * i + d]);
+      if (i > 0) s -= f.tri_lower[i - 1] * previous;
+      lambda[i] = previous = s;
     }
-    solve_tridiagonal(f, lambda);
     const double mu = (n + 1) / f.drag;
-    for (int k = 0; k < Dim * (n + 1); ++k) v[k] = mu * force[k];
-    // −(Jᵀλ): segment i adds λᵢtᵢ to its first point and takes it from its second.
-    for (int i = 0; i < n; ++i) {
-      const double m = mu * lambda[i];
-      for (int d = 0; d < Dim; ++d) {
-        const double w = m * f.direction[Dim * i + d];
-        v[Dim * i + d] += w;
-        v[Dim * (i + 1) + d] -= w;
-      }
+    double next = lambda[n - 1] * f.tri_inverse[n - 1];
+    lambda[n - 1] = mu * next;
+    for (int i = n - 2; i >= 0; --i) {
+      next = lambda[i] * f.tri_inverse[i] - f.tri_lower[i] * next;
+      lambda[i] = mu * next;
     }
+    // −(Jᵀλ): segment i adds λᵢtᵢ to its first point and takes it from its second.
+    for (int d = 0; d < Dim; ++d) v[d] = mu * force[d] + lambda[0] * t[d];
+    for (int j = 1; j < n; ++j)
+      for (int d = 0; d < Dim; ++d)
+        v[Dim * j + d] = mu * force[Dim * j + d] + lambda[j] * t[Dim * j + d] - lambda[j - 1] * t[Dim * (j - 1) + d];
+    for (int d = 0; d < Dim; ++d) v[Dim * n + d] = mu * force[Dim * n + d] - lambda[n - 1] * t[Dim * (n - 1) + d];
   }
   void restore_fiber(detail::FiberRecord& f, std::uint64_t step) {
     const int n = f.segments;
@@ -334,30 +341,30 @@ class Objects {
       w += s.radius[i];
     }
     s.centre = c / w;
+    s.arm.resize(s.num_points());
+    for (std::size_t i = 0; i < s.num_points(); ++i) s.arm[i] = point(s.first_point + i) - s.centre;
     // Rotational drag about c: each bead's own rotation plus its translation around c.
     double rot = 0;
     for (std::size_t i = 0; i < s.num_points(); ++i) {
       const double r = s.radius[i];
-      rot += 8 * units::pi * medium_.viscosity * r * r * r +
-             6 * units::pi * medium_.viscosity * r * (point(s.first_point + i) - s.centre).squaredNorm();
+      rot += 8 * units::pi * medium_.viscosity * r * r * r + 6 * units::pi * medium_.viscosity * r * s.arm[i].squaredNorm();
     }
     s.drag_rotation = rot;
   }
   // Rigid motion from the total force and torque: v = F/ξₜ, ω = T/ξᵣ, vᵢ = v + ω × (xᵢ − c).
-  void move_solid(const detail::SolidRecord<Dim>& s, std::size_t first, const double* force, double* v) const {
+  void move_solid(const detail::SolidRecord<Dim>& s, const double* force, double* v) const {
     Vec<Dim> total = Vec<Dim>::Zero();
     Eigen::Matrix<double, Dim == 3 ? 3 : 1, 1> torque = decltype(torque)::Zero();
     for (std::size_t i = 0; i < s.num_points(); ++i) {
       const Eigen::Map<const Vec<Dim>> fi(force + Dim * i);
-      const Vec<Dim> r = point(first + i) - s.centre;
+      const Vec<Dim>& r = s.arm[i];
       total += fi;
       if constexpr (Dim == 3) torque += r.cross(fi);
       else torque[0] += r[0] * fi[1] - r[1] * fi[0];
     }
     const Vec<Dim> vt = total / s.drag_translation;
     const auto omega = (torque / s.drag_rotation).eval();
-    for (std::size_t i = 0; i < s.num_points(); ++i)
-      Eigen::Map<Vec<Dim>>(v + Dim * i) = vt + cross(omega, point(first + i) - s.centre);
+    for (std::size_t i = 0; i < s.num_points(); ++i) Eigen::Map<Vec<Dim>>(v + Dim * i) = vt + cross(omega, s.arm[i]);
   }
   void restore_solid(detail::SolidRecord<Dim>& s) {
     std::vector<Vec<Dim>> now(s.num_points());

@@ -1,6 +1,7 @@
 #pragma once
 // Solid<Dim>: a rigid set of points moving as one body (SPEC §2). Points with a radius carry
 // Stokes drag (6πηR translation, 8πηR³ rotation); massless points only carry forces (anchors).
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -22,6 +23,7 @@ struct SolidRecord {
   double drag_translation = 0;    ///< 6πη ΣRᵢ (pN·s/µm)
   double drag_rotation = 0;       ///< Σ 8πηRᵢ³ + 6πηRᵢ|xᵢ − c|² (pN·µm·s), refreshed each step
   Vec<Dim> centre = Vec<Dim>::Zero();  ///< drag-weighted centre c, refreshed each step
+  std::vector<Vec<Dim>> arm;      ///< xᵢ − c per point, refreshed each step (the mobility's lever arms)
   std::size_t num_points() const { return radius.size(); }
 };
 
@@ -30,8 +32,29 @@ struct SolidRecord {
 template <int Dim>
 Eigen::Matrix<double, Dim, Dim> best_rotation(const std::vector<Vec<Dim>>& shape,
                                               const std::vector<Vec<Dim>>& current) {
-  Eigen::Matrix<double, Dim, Dim> h = Eigen::Matrix<double, Dim, Dim>::Zero();
+  using Matrix = Eigen::Matrix<double, Dim, Dim>;
+  Matrix h = Matrix::Zero();
   for (std::size_t i = 0; i < shape.size(); ++i) h += current[i] * shape[i].transpose();
+  // The rotation is the orthogonal polar factor of h. Newton's iteration X ← ½(ζX + (ζX)⁻ᵀ)
+  // with the determinant scaling ζ = |det X|^(−1/Dim) (Higham, "Functions of Matrices", 2008,
+  // §8.6) converges in a few steps when h is well conditioned with det h > 0, the case of a
+  // solid that spans Dim dimensions, at a tenth of the cost of a Jacobi SVD; collinear or planar
+  // solids (h singular) and failures take the SVD.
+  // Well conditioned: det h not small against the Dim-th power of its RMS singular value.
+  const double det = h.determinant(), rms = std::sqrt(h.squaredNorm() / Dim);
+  if (det > 1e-3 * std::pow(rms, Dim)) {
+    Matrix x = h;
+    double scale_det = det;
+    for (int iteration = 0; iteration < 12; ++iteration) {
+      const double zeta = Dim == 3 ? 1 / std::cbrt(scale_det) : 1 / std::sqrt(scale_det);
+      const Matrix next = 0.5 * (zeta * x + (x.inverse().transpose() / zeta));
+      const double change = (next - x).cwiseAbs().maxCoeff();
+      x = next;
+      if (change < 1e-9) return 0.5 * (x + x.inverse().transpose());  // quadratic: one more step is exact
+      scale_det = x.determinant();
+      if (!(scale_det > 0)) break;
+    }
+  }
   Eigen::JacobiSVD<Eigen::Matrix<double, Dim, Dim>> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix<double, Dim, Dim> d = Eigen::Matrix<double, Dim, Dim>::Identity();
   d(Dim - 1, Dim - 1) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1 : 1;

@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "acto/core/error.hpp"
@@ -106,15 +107,24 @@ class SegmentGrid {
   /// segments within `reach` of p. Points outside the grid see nothing (nothing is in reach).
   template <class Visit>
   void for_each_candidate(const Vec<Dim>& p, Visit&& visit) const {
-    if (entries_.empty()) return;
+    for (const SegmentRef& ref : cell_segments(cell_of(p))) visit(ref);
+  }
+  /// The cell holding p, or outside_grid: points of one cell see the same segments.
+  static constexpr std::size_t outside_grid = static_cast<std::size_t>(-1);
+  std::size_t cell_of(const Vec<Dim>& p) const {
+    if (entries_.empty()) return outside_grid;
     std::array<std::int64_t, 3> c{0, 0, 0};
     for (int d = 0; d < Dim; ++d) {
       const double u = (p[d] - origin_[d]) / cell_;
-      if (!(u >= 0 && u < static_cast<double>(dims_[d]))) return;
+      if (!(u >= 0 && u < static_cast<double>(dims_[d]))) return outside_grid;
       c[d] = static_cast<std::int64_t>(u);
     }
-    const std::size_t cell = flat(c);
-    for (std::size_t k = start_[cell]; k < start_[cell + 1]; ++k) visit(entries_[k]);
+    return flat(c);
+  }
+  /// The segments registered in a cell (none outside the grid).
+  std::span<const SegmentRef> cell_segments(std::size_t cell) const {
+    if (cell == outside_grid) return {};
+    return {entries_.data() + start_[cell], entries_.data() + start_[cell + 1]};
   }
   double reach() const { return reach_; }
   double cell_size() const { return cell_; }
