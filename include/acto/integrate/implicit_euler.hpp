@@ -101,8 +101,7 @@ class ImplicitEuler {
         if constexpr (has_stiffness<std::decay_t<decltype(e)>, Dim>) e.add_stiffness(objects, v, work_);
       });
       out.resize(n);
-      objects.apply_mobility(work_, out);
-      out = v - (p_.theta * dt) * out;
+      objects.apply_mobility_update(work_, v, -(p_.theta * dt), out);
     };
     auto precondition = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
       out.resize(n);

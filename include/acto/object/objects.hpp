@@ -21,6 +21,18 @@
 
 namespace acto {
 
+namespace detail {
+// How a body's mobility writes its result: v = μPf, or out = v + a μPf (one pass fewer).
+struct AssignStore {
+  void operator()(double* out, std::ptrdiff_t k, double value) const { out[k] = value; }
+};
+struct UpdateStore {
+  const double* base;
+  double a;
+  void operator()(double* out, std::ptrdiff_t k, double value) const { out[k] = base[k] + a * value; }
+};
+}  // namespace detail
+
 /// Physical constants shared by all objects of a scene.
 struct Medium {
   double kT = units::kT_default;                ///< thermal energy (pN·µm)
@@ -150,6 +162,15 @@ class Objects {
     for (std::size_t b = 0; b < bodies_.size(); ++b)
       apply_body_mobility(b, f.data() + Dim * bodies_[b].first_point, v.data() + Dim * bodies_[b].first_point);
   }
+  /// out = v + a μ P f in one pass (v may alias out, f may not): the implicit operator's update.
+  void apply_mobility_update(const Coordinates& f, const Coordinates& v, double a, Coordinates& out) const {
+    for (const BodyRef& b : bodies_) {
+      const std::size_t first = Dim * b.first_point;
+      const detail::UpdateStore store{v.data() + first, a};
+      if (b.kind == BodyRef::Kind::fiber) project_fiber(fibers_[b.index], f.data() + first, out.data() + first, store);
+      else move_solid(solids_[b.index], f.data() + first, out.data() + first, store);
+    }
+  }
   /// v = μ P f for one body; f and v point at the body's first coordinate.
   void apply_body_mobility(std::size_t body, const double* f, double* v) const {
     const BodyRef& b = bodies_[body];
@@ -271,7 +292,8 @@ class Objects {
   }
   // v = μ (f − Jᵀ (JJᵀ)⁻¹ J f), μ = points / ξ. The hottest loop of a step: the tension
   // right-hand side and the forward elimination share one pass, and v is written once.
-  void project_fiber(const detail::FiberRecord& f, const double* force, double* v) const {
+  template <class Store = detail::AssignStore>
+  void project_fiber(const detail::FiberRecord& f, const double* force, double* v, Store store = {}) const {
     const int n = f.segments;
     const double* t = f.direction.data();
     double* lambda = const_cast<double*>(f.multipliers.data());  // scratch, not logical state
@@ -290,11 +312,11 @@ class Objects {
       lambda[i] = mu * next;
     }
     // −(Jᵀλ): segment i adds λᵢtᵢ to its first point and takes it from its second.
-    for (int d = 0; d < Dim; ++d) v[d] = mu * force[d] + lambda[0] * t[d];
+    for (int d = 0; d < Dim; ++d) store(v, d, mu * force[d] + lambda[0] * t[d]);
     for (int j = 1; j < n; ++j)
       for (int d = 0; d < Dim; ++d)
-        v[Dim * j + d] = mu * force[Dim * j + d] + lambda[j] * t[Dim * j + d] - lambda[j - 1] * t[Dim * (j - 1) + d];
-    for (int d = 0; d < Dim; ++d) v[Dim * n + d] = mu * force[Dim * n + d] - lambda[n - 1] * t[Dim * (n - 1) + d];
+        store(v, Dim * j + d, mu * force[Dim * j + d] + lambda[j] * t[Dim * j + d] - lambda[j - 1] * t[Dim * (j - 1) + d]);
+    for (int d = 0; d < Dim; ++d) store(v, Dim * n + d, mu * force[Dim * n + d] - lambda[n - 1] * t[Dim * (n - 1) + d]);
   }
   void restore_fiber(detail::FiberRecord& f, std::uint64_t step) {
     const int n = f.segments;
@@ -352,7 +374,8 @@ class Objects {
     s.drag_rotation = rot;
   }
   // Rigid motion from the total force and torque: v = F/ξₜ, ω = T/ξᵣ, vᵢ = v + ω × (xᵢ − c).
-  void move_solid(const detail::SolidRecord<Dim>& s, const double* force, double* v) const {
+  template <class Store = detail::AssignStore>
+  void move_solid(const detail::SolidRecord<Dim>& s, const double* force, double* v, Store store = {}) const {
     Vec<Dim> total = Vec<Dim>::Zero();
     Eigen::Matrix<double, Dim == 3 ? 3 : 1, 1> torque = decltype(torque)::Zero();
     for (std::size_t i = 0; i < s.num_points(); ++i) {
@@ -364,7 +387,10 @@ class Objects {
     }
     const Vec<Dim> vt = total / s.drag_translation;
     const auto omega = (torque / s.drag_rotation).eval();
-    for (std::size_t i = 0; i < s.num_points(); ++i) Eigen::Map<Vec<Dim>>(v + Dim * i) = vt + cross(omega, s.arm[i]);
+    for (std::size_t i = 0; i < s.num_points(); ++i) {
+      const Vec<Dim> vi = vt + cross(omega, s.arm[i]);
+      for (int d = 0; d < Dim; ++d) store(v, static_cast<std::ptrdiff_t>(Dim * i + d), vi[d]);
+    }
   }
   void restore_solid(detail::SolidRecord<Dim>& s) {
     std::vector<Vec<Dim>> now(s.num_points());
