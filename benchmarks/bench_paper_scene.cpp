@@ -1,7 +1,8 @@
 // The paper's scene (1:1:1:1 in the 2 µm box): ms per step for 250, 500, 1000 filaments,
 // V = 2 and 6, steric on and off; the cost of each effect added one at a time at 1000 filaments
 // (fibers → + confinement → + crosslinkers → + motors → + multilinkers → + steric); memory per
-// filament. Each scene is first run for 1 s so that binding has started, as in a real run.
+// filament. Each scene is first run for 1 s so that binding has started, as in a real run;
+// paper_after_20s runs 20 s first, where most of a long trajectory's time goes.
 #include <benchmark/benchmark.h>
 
 #include <malloc.h>
@@ -24,13 +25,13 @@ constexpr int warmup = 250;  // 1 s of the paper's dt
 double heap_bytes() { return static_cast<double>(mallinfo2().uordblks); }
 
 template <class Scene, class Populate>
-void measure(benchmark::State& state, Populate&& populate, Scene&& scene_arguments) {
+void measure(benchmark::State& state, Populate&& populate, Scene&& scene_arguments, int warmup_steps = warmup) {
   const double before = heap_bytes();
   Scene scene = std::move(scene_arguments);
   const auto n = static_cast<std::size_t>(state.range(0));
   place_fibers(scene.objects(), n, FiberParameters{}, box, 1);
   populate(scene, n);
-  bench::run_steps(state, scene, {.dt = 0.004}, warmup);
+  bench::run_steps(state, scene, {.dt = 0.004}, warmup_steps);
   state.counters["bytes_per_filament"] = (heap_bytes() - before) / static_cast<double>(n);
 }
 
@@ -52,6 +53,16 @@ void paper(benchmark::State& state) {
             Scene<3, Bending, Confinement<Box3>, Brownian, Crosslinkers, Motors, Multilinkers<V>>(
                 {.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}, crosslinkers(n), motors(n), Multilinkers<V>{}));
   }
+}
+
+// The same scene after 20 s, when ~85% of the multilinker hands are bound (5% after 1 s): the
+// cost of most of a long trajectory. A fixed iteration count, so the warm-up runs once.
+void paper_after_20s(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  measure(state, multilinkers<6>,
+          Scene<3, Bending, Confinement<Box3>, Brownian, Crosslinkers, Motors, Multilinkers<6>, Steric>(
+              {.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}, crosslinkers(n), motors(n), Multilinkers<6>{}, Steric{}),
+          5000);
 }
 
 // The ladder, one effect more each rung.
@@ -79,6 +90,7 @@ BENCHMARK(paper<2, false>)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kMill
 BENCHMARK(paper<2, true>)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(paper<6, false>)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(paper<6, true>)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(paper_after_20s)->Arg(1000)->Iterations(250)->Unit(benchmark::kMillisecond);
 BENCHMARK(ladder_1_fibers)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(ladder_2_confinement)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(ladder_3_crosslinkers)->Arg(1000)->Unit(benchmark::kMillisecond);
