@@ -265,17 +265,29 @@ int run(const Options& o) {
     record_order_parameters();
   }
   const auto start = std::chrono::steady_clock::now();
-  long iterations = 0;
+  // Progress over the last interval, not since the start: the step cost grows as the
+  // multilinkers bind (2.3× between 1 s and 20 s on the paper scene), so the ETA uses it.
+  auto interval_start = start;
+  long iterations = 0, interval_iterations = 0;
+  std::uint64_t interval_steps = 0;
   for (std::uint64_t s = 1; s <= steps; ++s) {
-    iterations += integrate.step(scene).iterations;
+    const int solve_iterations = integrate.step(scene).iterations;
+    iterations += solve_iterations;
+    interval_iterations += solve_iterations;
+    ++interval_steps;
     const std::uint64_t step = scene.step_count();
     if (step % frame_every == 0 || s == steps) record_frame();
     if (due(step)) record_order_parameters();
     if (s % 250 == 0 || s == steps) {
-      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const double rate = double(s) / elapsed;
+      const auto now = std::chrono::steady_clock::now();
+      const double elapsed = std::chrono::duration<double>(now - interval_start).count();
+      const double rate = elapsed > 0 ? double(interval_steps) / elapsed : 0.0;
       std::fprintf(stderr, "\r  t = %7.2f s  %6.0f steps/s  %4.1f iter/step  ETA %6.0f s  %s ", scene.time(), rate,
-                   double(iterations) / double(s), double(steps - s) / rate, fractions().c_str());
+                   double(interval_iterations) / double(interval_steps), rate > 0 ? double(steps - s) / rate : 0.0,
+                   fractions().c_str());
+      interval_start = now;
+      interval_iterations = 0;
+      interval_steps = 0;
     }
   }
   if (!o.checkpoint.empty()) save_checkpoint(scene, o.checkpoint);
