@@ -131,8 +131,12 @@ class SegmentGrid {
   std::size_t num_entries() const { return entries_.size(); }
 
  private:
+  // ⌊u⌋ clamped to [0, dims − 1]; truncation is the floor once u > 0, and it avoids a libm call
+  // per cell bound (floor is not inlined without SSE4.1). NaN maps to 0.
   std::int64_t clamp_cell(int d, double u) const {
-    return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor(u)), 0, dims_[d] - 1);
+    if (!(u > 0)) return 0;
+    const auto last = static_cast<double>(dims_[d] - 1);
+    return u >= last ? dims_[d] - 1 : static_cast<std::int64_t>(u);
   }
   std::size_t flat(const std::array<std::int64_t, 3>& c) const {
     std::size_t index = static_cast<std::size_t>(c[Dim - 1]);
