@@ -26,7 +26,7 @@ struct Bending {
     constexpr double w[3] = {1, -2, 1};
     for (std::size_t i = 0; i < objects.num_fibers(); ++i) {
       const auto fiber = objects.fiber(i);
-      const double k = coefficient(fiber);
+      const double k = fiber.bending_stiffness();
       for (int c = 1; c < fiber.num_segments(); ++c)
         for (int a = 0; a < 3; ++a)
           for (int b = 0; b < 3; ++b)
@@ -39,23 +39,18 @@ struct Bending {
     for (std::size_t i = 0; i < objects.num_fibers(); ++i) {
       const auto fiber = objects.fiber(i);
       for (int c = 1; c < fiber.num_segments(); ++c)
-        e += 0.5 * coefficient(fiber) * (fiber.point(c - 1) - 2 * fiber.point(c) + fiber.point(c + 1)).squaredNorm();
+        e += 0.5 * fiber.bending_stiffness() * (fiber.point(c - 1) - 2 * fiber.point(c) + fiber.point(c + 1)).squaredNorm();
     }
     return e;
   }
 
  private:
-  template <int Dim>
-  static double coefficient(const Fiber<Dim>& fiber) {
-    const double l = fiber.segment_length();
-    return fiber.rigidity() / (l * l * l);
-  }
   // out += −(κ/ℓ³) D₂ᵀ D₂ u on every fiber: the force for u = x, the Jacobian product for u = v.
   template <int Dim>
   static void apply(const Objects<Dim>& objects, const Coordinates& u, Coordinates& out) {
     for (std::size_t i = 0; i < objects.num_fibers(); ++i) {
       const auto fiber = objects.fiber(i);
-      const double k = coefficient(fiber);
+      const double k = fiber.bending_stiffness();
       const auto first = static_cast<Eigen::Index>(fiber.first_point());
       for (int c = 1; c < fiber.num_segments(); ++c) {
         const Eigen::Index p = Dim * (first + c);

@@ -52,6 +52,7 @@ struct FiberRecord {
   std::size_t first_point = 0;  ///< index of the minus end in the flat storage
   int segments = 1;
   double segment_length = 0;  ///< µm, exact after each step
+  double bending_stiffness = 0;  ///< κ/ℓ³ (pN/µm), the discrete bending modulus (SPEC §2)
   double drag = 0;            ///< total ξ (pN·s/µm)
   // Per-step projection cache: unit segment directions and the LDLᵀ of the tridiagonal JJᵀ.
   std::vector<double> direction;    // Dim × segments
@@ -74,6 +75,8 @@ class Fiber {
   double segment_length() const { return record_->segment_length; }
   double rigidity() const { return record_->parameters.rigidity; }
   double radius() const { return record_->parameters.radius; }
+  /// κ/ℓ³ (pN/µm): E = (κ/2ℓ³) Σ |xᵢ₊₁ − 2xᵢ + xᵢ₋₁|² (SPEC §2).
+  double bending_stiffness() const { return record_->bending_stiffness; }
   /// Total drag ξ (pN·s/µm); each point has mobility num_points() / ξ.
   double drag() const { return record_->drag; }
   /// Index of the minus end in the scene's flat point storage.

@@ -86,6 +86,7 @@ class Objects {
     r.first_point = num_points();
     r.segments = n;
     r.segment_length = p.length / n;
+    r.bending_stiffness = p.rigidity / (r.segment_length * r.segment_length * r.segment_length);
     r.drag = fiber_drag(p.length, p.radius, medium_.viscosity);
     r.direction.assign(static_cast<std::size_t>(Dim * n), 0.0);
     r.tri_inverse.assign(static_cast<std::size_t>(n), 0.0);
