@@ -38,8 +38,9 @@ Eigen::Matrix<double, Dim, Dim> best_rotation(const std::vector<Vec<Dim>>& shape
   // The rotation is the orthogonal polar factor of h. Newton's iteration X ← ½(ζX + (ζX)⁻ᵀ)
   // with the determinant scaling ζ = |det X|^(−1/Dim) (Higham, "Functions of Matrices", 2008,
   // §8.6) converges in a few steps when h is well conditioned with det h > 0, the case of a
-  // solid that spans Dim dimensions, at a tenth of the cost of a Jacobi SVD; collinear or planar
-  // solids (h singular) and failures take the SVD.
+  // solid that spans Dim dimensions (profiled on the paper scene: 7.3% of a step with the
+  // Jacobi SVD, 3.6% with this); collinear or planar solids (h singular) and failures take the
+  // SVD.
   // Well conditioned: det h not small against the Dim-th power of its RMS singular value.
   const double det = h.determinant(), rms = std::sqrt(h.squaredNorm() / Dim);
   if (det > 1e-3 * std::pow(rms, Dim)) {
