@@ -98,4 +98,3 @@ void check_shape_preserved() {
 
 TEST_CASE("Solid shape is preserved to 1e-9 after every step (3D)", "[solid]") { check_shape_preserved<3>(); }
 TEST_CASE("Solid shape is preserved to 1e-9 after every step (2D)", "[solid]") { check_shape_preserved<2>(); }
-

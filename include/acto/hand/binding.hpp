@@ -88,24 +88,8 @@ inline void sort_candidates(std::vector<BindingCandidate>& out) {
 }
 }  // namespace detail
 
-/// The candidates of a hand at p with range r, nearest first, through the segment grid (whose
-/// reach must be ≥ r). accept(fiber, abscissa) may exclude sites (e.g. a couple's min_loop).
-template <int Dim, class Accept = AcceptAnySite>
-void binding_candidates(const Objects<Dim>& objects, const SegmentGrid<Dim>& grid, const Vec<Dim>& p, double range,
-                        std::vector<BindingCandidate>& out, Accept accept = {}) {
-  out.clear();
-  if (range > grid.reach())
-    throw_parameter("binding range (µm)", range, "<= the segment grid's reach " + detail::to_text(grid.reach()));
-  const double range2 = range * range;
-  grid.for_each_candidate(p, [&](SegmentRef ref) {
-    detail::test_segment(objects.fiber(ref.fiber), ref.fiber, ref.segment, p, range2, accept, out);
-  });
-  detail::sort_candidates(out);
-}
-
-/// The candidates of a hand at p among the given segments only (a superset of those in range,
-/// e.g. from segments_near()), nearest first: what binding_candidates gives when the segments
-/// include all of p's grid cell that can be in range.
+/// The candidates of a hand at p among the given segments only (a superset of those in range:
+/// p's grid cell, or what segments_near() kept of it), nearest first.
 template <int Dim, class Accept = AcceptAnySite>
 void binding_candidates_among(const Objects<Dim>& objects, std::span<const SegmentRef> segments, const Vec<Dim>& p,
                               double range, std::vector<BindingCandidate>& out, Accept accept = {}) {
@@ -114,6 +98,16 @@ void binding_candidates_among(const Objects<Dim>& objects, std::span<const Segme
   for (const SegmentRef& ref : segments)
     detail::test_segment(objects.fiber(ref.fiber), ref.fiber, ref.segment, p, range2, accept, out);
   detail::sort_candidates(out);
+}
+
+/// The candidates of a hand at p with range r, nearest first, through the segment grid (whose
+/// reach must be ≥ r). accept(fiber, abscissa) may exclude sites (e.g. a couple's min_loop).
+template <int Dim, class Accept = AcceptAnySite>
+void binding_candidates(const Objects<Dim>& objects, const SegmentGrid<Dim>& grid, const Vec<Dim>& p, double range,
+                        std::vector<BindingCandidate>& out, Accept accept = {}) {
+  if (range > grid.reach())
+    throw_parameter("binding range (µm)", range, "<= the segment grid's reach " + detail::to_text(grid.reach()));
+  binding_candidates_among(objects, grid.cell_segments(grid.cell_of(p)), p, range, out, accept);
 }
 
 /// The segments of a grid cell whose closest approach to `centre` is within `radius` (plus a

@@ -160,23 +160,25 @@ class Objects {
   }
   /// v = μ P f for every body (v may not alias f).
   void apply_mobility(const Coordinates& f, Coordinates& v) const {
-    for (std::size_t b = 0; b < bodies_.size(); ++b)
-      apply_body_mobility(b, f.data() + Dim * bodies_[b].first_point, v.data() + Dim * bodies_[b].first_point);
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+      const std::size_t first = Dim * bodies_[b].first_point;
+      apply_body_mobility(b, f.data() + first, v.data() + first);
+    }
   }
   /// out = v + a μ P f in one pass (v may alias out, f may not): the implicit operator's update.
   void apply_mobility_update(const Coordinates& f, const Coordinates& v, double a, Coordinates& out) const {
-    for (const BodyRef& b : bodies_) {
-      const std::size_t first = Dim * b.first_point;
-      const detail::UpdateStore store{v.data() + first, a};
-      if (b.kind == BodyRef::Kind::fiber) project_fiber(fibers_[b.index], f.data() + first, out.data() + first, store);
-      else move_solid(solids_[b.index], f.data() + first, out.data() + first, store);
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+      const std::size_t first = Dim * bodies_[b].first_point;
+      apply_body_mobility(b, f.data() + first, out.data() + first, detail::UpdateStore{v.data() + first, a});
     }
   }
-  /// v = μ P f for one body; f and v point at the body's first coordinate.
-  void apply_body_mobility(std::size_t body, const double* f, double* v) const {
+  /// v = μ P f for one body; f and v point at the body's first coordinate (Store: how v is
+  /// written, see detail::UpdateStore).
+  template <class Store = detail::AssignStore>
+  void apply_body_mobility(std::size_t body, const double* f, double* v, Store store = {}) const {
     const BodyRef& b = bodies_[body];
-    if (b.kind == BodyRef::Kind::fiber) project_fiber(fibers_[b.index], f, v);
-    else move_solid(solids_[b.index], f, v);
+    if (b.kind == BodyRef::Kind::fiber) project_fiber(fibers_[b.index], f, v, store);
+    else move_solid(solids_[b.index], f, v, store);
   }
   /// Smallest per-step Brownian displacement √(2 kT μ dt) over all bodies (SPEC §2: the scale
   /// of the solver's tolerance).

@@ -103,13 +103,9 @@ class SegmentGrid {
       }
     }
   }
-  /// Calls visit(SegmentRef) for every segment registered in p's cell: a superset of the
-  /// segments within `reach` of p. Points outside the grid see nothing (nothing is in reach).
-  template <class Visit>
-  void for_each_candidate(const Vec<Dim>& p, Visit&& visit) const {
-    for (const SegmentRef& ref : cell_segments(cell_of(p))) visit(ref);
-  }
-  /// The cell holding p, or outside_grid: points of one cell see the same segments.
+  /// The cell holding p, or outside_grid: its segments (cell_segments) are a superset of those
+  /// within `reach` of p, the same for every point of the cell; outside the grid nothing is in
+  /// reach.
   static constexpr std::size_t outside_grid = static_cast<std::size_t>(-1);
   std::size_t cell_of(const Vec<Dim>& p) const {
     if (entries_.empty()) return outside_grid;
