@@ -7,6 +7,7 @@
 //                    [--steric on|off] [--frame-interval T] [--out DIR]
 //                    [--record-interval T] [--vtk] [--graphml-at t1,t2,...]
 //                    [--checkpoint FILE] [--restart FILE]
+//                    [--preconditioner none|block|isotropic|solids]
 //
 // Defaults: the paper's high-motor composition 1000:1000:1000:1000, V = 6, a 2 µm cube (the
 // paper's configuration; SPEC §3 explains why not the 1 µm of its text: --box 1), dt = 4 ms.
@@ -51,6 +52,7 @@ struct Options {
   bool vtk = false;
   std::vector<double> graphml_at;
   std::string checkpoint, restart;
+  acto::Preconditioner preconditioner = acto::Preconditioner::none;
 };
 
 struct UsageError {
@@ -109,6 +111,14 @@ Options parse(int argc, char** argv) {
     } else if (flag == "--out") {
       if (value.empty()) throw UsageError{"--out: expected a directory"};
       o.out = value;
+    } else if (flag == "--preconditioner") {
+      const std::map<std::string, acto::Preconditioner> names{{"none", acto::Preconditioner::none},
+                                                              {"block", acto::Preconditioner::block},
+                                                              {"isotropic", acto::Preconditioner::isotropic},
+                                                              {"solids", acto::Preconditioner::solids}};
+      const auto found = names.find(value);
+      if (found == names.end()) throw UsageError{"--preconditioner = " + value + ": expected none, block, isotropic or solids"};
+      o.preconditioner = found->second;
     } else if (flag == "--record-interval") o.record_interval = parse_positive(flag, value);
     else if (flag == "--graphml-at") {
       std::stringstream list(value);
@@ -170,7 +180,7 @@ int run(const Options& o) {
       Motors(o.motors, box, CouplesParameters{.stiffness = 250}, paper_motor(), paper_motor()), ML{}, Extra{}...);
   place_fibers(scene.objects(), o.filaments, FiberParameters{}, box, o.seed);
   scene.template effect<ML>().place(scene.objects(), o.multilinkers, box, o.seed);
-  ImplicitEuler integrate({.dt = o.dt, .tolerance = 0.05});
+  ImplicitEuler integrate({.dt = o.dt, .tolerance = 0.05, .preconditioner = o.preconditioner});
   if (!o.restart.empty()) load_checkpoint(scene, o.restart);
 
   const std::filesystem::path dir(o.out);
@@ -316,7 +326,7 @@ int main(int argc, char** argv) {
                  "usage: acto_paper_scene [--filaments N] [--motors N] [--crosslinkers N] [--multilinkers N]\n"
                  "       [--valency 2..7] [--box SIDE_um] [--time T_s] [--dt DT_s] [--seed S] [--steric on|off]\n"
                  "       [--frame-interval T_s] [--out DIR] [--record-interval T_s] [--vtk] [--graphml-at t1,t2,...]\n"
-                 "       [--checkpoint FILE] [--restart FILE]\n");
+                 "       [--checkpoint FILE] [--restart FILE] [--preconditioner none|block|isotropic|solids]\n");
     return e.message.empty() ? 0 : 2;
   }
   try {

@@ -31,9 +31,11 @@ namespace acto {
 
 /// none: plain BiCGStab (Cytosim's default). block: the exact dense block (I − θτ μP K_body)⁻¹
 /// of every body. isotropic: for fibers, the axis-averaged (I − θτ μ K_body)⁻¹ without the
-/// projection, an (n+1)² matrix applied to each axis (Dim³ times cheaper to build); for solids
-/// the exact block (leaving them out triples the iterations on the paper scene).
-enum class Preconditioner { none, block, isotropic };
+/// projection, an (n+1)² matrix applied to each axis (Dim³ times cheaper to build). solids:
+/// fibers left alone. Every mode but none gives each solid its exact block, in its rigid
+/// coordinates: J (I − θτ Ξ⁻¹ JᵀK J)⁻¹ (JᵀJ)⁻¹ Jᵀ, a 6×6 matrix where the point block is 21×21
+/// for a multilinker of valency 6 (the Krylov vectors of a solid are rigid motions, J w).
+enum class Preconditioner { none, block, isotropic, solids };
 
 struct IntegratorParameters {
   double dt = 0.004;              ///< time step τ (s)
@@ -112,20 +114,32 @@ class ImplicitEuler {
         const double* m = inverses_.data() + inverse_offset_[b];
         const double* in = v.data() + Dim * body.first_point;
         double* o = out.data() + Dim * body.first_point;
-        if (isotropic_[b]) {
-          const std::size_t size = body.num_points;
-          for (std::size_t r = 0; r < size; ++r) {
-            double sum[Dim] = {};
-            for (std::size_t c = 0; c < size; ++c)
-              for (int d = 0; d < Dim; ++d) sum[d] += m[r * size + c] * in[Dim * c + d];
-            for (int d = 0; d < Dim; ++d) o[Dim * r + d] = sum[d];
+        switch (block_kind_[b]) {
+          case BlockKind::identity: std::copy(in, in + Dim * body.num_points, o); break;
+          case BlockKind::rigid: {
+            constexpr int R = Objects<Dim>::rigid_dofs;
+            const Eigen::Map<const Eigen::Matrix<double, R, R, Eigen::RowMajor>> c(m);
+            objects.solid_motion(body.index, c * objects.solid_load(body.index, in), o);
+            break;
           }
-        } else {
-          const std::size_t size = Dim * body.num_points;
-          for (std::size_t r = 0; r < size; ++r) {
-            double sum = 0;
-            for (std::size_t c = 0; c < size; ++c) sum += m[r * size + c] * in[c];
-            o[r] = sum;
+          case BlockKind::per_axis: {
+            const std::size_t size = body.num_points;
+            for (std::size_t r = 0; r < size; ++r) {
+              double sum[Dim] = {};
+              for (std::size_t c = 0; c < size; ++c)
+                for (int d = 0; d < Dim; ++d) sum[d] += m[r * size + c] * in[Dim * c + d];
+              for (int d = 0; d < Dim; ++d) o[Dim * r + d] = sum[d];
+            }
+            break;
+          }
+          case BlockKind::dense: {
+            const std::size_t size = Dim * body.num_points;
+            for (std::size_t r = 0; r < size; ++r) {
+              double sum = 0;
+              for (std::size_t c = 0; c < size; ++c) sum += m[r * size + c] * in[c];
+              o[r] = sum;
+            }
+            break;
           }
         }
       }
@@ -168,48 +182,90 @@ class ImplicitEuler {
     constexpr int Dim = Scene::dimension;
     auto& objects = scene.objects();
     auto& blocks = std::get<BlockStiffness<Dim>>(blocks_);
-    blocks.reset(objects);
+    const bool fibers_alone = p_.preconditioner == Preconditioner::solids;
+    blocks.reset(objects, [&](const BodyRef& body) { return body.kind == BodyRef::Kind::solid || !fibers_alone; });
     scene.for_each_effect([&](const auto& e, std::uint32_t) {
       if constexpr (has_preconditioner<std::decay_t<decltype(e)>, Dim>) e.add_preconditioner(objects, blocks);
     });
+    constexpr auto rigid_size = static_cast<std::size_t>(Objects<Dim>::rigid_dofs * Objects<Dim>::rigid_dofs);
     inverse_offset_.resize(blocks.size());
-    isotropic_.assign(blocks.size(), 0);
+    block_kind_.resize(blocks.size());
     std::size_t total = 0;
     for (std::size_t b = 0; b < blocks.size(); ++b) {
       const auto& body = objects.bodies()[b];
-      isotropic_[b] = p_.preconditioner == Preconditioner::isotropic && body.kind == BodyRef::Kind::fiber;
+      BlockKind& kind = block_kind_[b];
+      if (body.kind == BodyRef::Kind::solid) kind = BlockKind::rigid;
+      else kind = fibers_alone ? BlockKind::identity : p_.preconditioner == Preconditioner::isotropic ? BlockKind::per_axis : BlockKind::dense;
       inverse_offset_[b] = total;
-      total += isotropic_[b] ? body.num_points * body.num_points : static_cast<std::size_t>(blocks.block(b).size());
+      total += kind == BlockKind::identity ? 0
+               : kind == BlockKind::rigid  ? rigid_size
+               : kind == BlockKind::per_axis ? body.num_points * body.num_points
+                                             : static_cast<std::size_t>(blocks.block(b).size());
     }
     inverses_.resize(total);
     using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
     for (std::size_t b = 0; b < blocks.size(); ++b) {
       Eigen::MatrixXd& k = blocks.block(b);
-      if (isotropic_[b]) {
-        // B = I − θτ μ K̄, K̄ᵢⱼ = tr(K_ij)/Dim; μ = points/ξ of the fiber.
-        const auto& body = objects.bodies()[b];
-        const auto m = static_cast<Eigen::Index>(body.num_points);
-        const auto fiber = objects.fiber(body.index);
-        const double scale = p_.theta * p_.dt * static_cast<double>(fiber.num_points()) / fiber.drag() / Dim;
-        matrix_.setIdentity(m, m);
-        for (Eigen::Index i = 0; i < m; ++i)
-          for (Eigen::Index j = 0; j < m; ++j) matrix_(i, j) -= scale * k.block<Dim, Dim>(Dim * i, Dim * j).trace();
-        lu_.compute(matrix_);
-        Eigen::Map<RowMajor>(inverses_.data() + inverse_offset_[b], m, m) = lu_.inverse();
-        continue;
+      const auto& body = objects.bodies()[b];
+      switch (block_kind_[b]) {
+        case BlockKind::identity: break;
+        case BlockKind::rigid: factor_rigid(objects, body, k, inverses_.data() + inverse_offset_[b]); break;
+        case BlockKind::per_axis: {
+          // B = I − θτ μ K̄, K̄ᵢⱼ = tr(K_ij)/Dim; μ = points/ξ of the fiber.
+          const auto m = static_cast<Eigen::Index>(body.num_points);
+          const auto fiber = objects.fiber(body.index);
+          const double scale = p_.theta * p_.dt * static_cast<double>(fiber.num_points()) / fiber.drag() / Dim;
+          matrix_.setIdentity(m, m);
+          for (Eigen::Index i = 0; i < m; ++i)
+            for (Eigen::Index j = 0; j < m; ++j) matrix_(i, j) -= scale * k.block<Dim, Dim>(Dim * i, Dim * j).trace();
+          lu_.compute(matrix_);
+          Eigen::Map<RowMajor>(inverses_.data() + inverse_offset_[b], m, m) = lu_.inverse();
+          break;
+        }
+        case BlockKind::dense: {
+          const Eigen::Index size = k.rows();
+          matrix_.resize(size, size);
+          column_.resize(size);
+          // B = I − θτ μP K: μP applied to each column of K.
+          for (Eigen::Index c = 0; c < size; ++c) {
+            objects.apply_body_mobility(b, k.col(c).data(), column_.data());
+            matrix_.col(c) = -(p_.theta * p_.dt) * column_;
+            matrix_(c, c) += 1;
+          }
+          lu_.compute(matrix_);
+          Eigen::Map<RowMajor>(inverses_.data() + inverse_offset_[b], size, size) = lu_.inverse();
+          break;
+        }
       }
-      const Eigen::Index size = k.rows();
-      matrix_.resize(size, size);
-      column_.resize(size);
-      // B = I − θτ μP K: μP applied to each column of K.
-      for (Eigen::Index c = 0; c < size; ++c) {
-        objects.apply_body_mobility(b, k.col(c).data(), column_.data());
-        matrix_.col(c) = -(p_.theta * p_.dt) * column_;
-        matrix_(c, c) += 1;
-      }
-      lu_.compute(matrix_);
-      Eigen::Map<RowMajor>(inverses_.data() + inverse_offset_[b], size, size) = lu_.inverse();
     }
+  }
+  // A solid's block in rigid coordinates w (points move by J w): B = I − θτ Ξ⁻¹ JᵀK J, and the
+  // stored C = B⁻¹ (JᵀJ)⁻¹ = (JᵀJ B)⁻¹ maps the load Jᵀr of a rigid motion r to the motion's
+  // preconditioned coordinates. A collinear solid (JᵀJ singular: no rotation about its axis)
+  // takes the pseudo-inverse of JᵀJ, which drops that motionless mode.
+  template <int Dim>
+  void factor_rigid(const Objects<Dim>& objects, const BodyRef& body, const Eigen::MatrixXd& k, double* out) const {
+    constexpr int R = Objects<Dim>::rigid_dofs;
+    using Square = Eigen::Matrix<double, R, R>;
+    const auto solid = objects.solid(body.index);
+    std::vector<typename Objects<Dim>::RigidJacobian> jacobian(body.num_points);
+    Square gram = Square::Zero(), reduced = Square::Zero();
+    for (std::size_t i = 0; i < body.num_points; ++i) {
+      jacobian[i] = objects.solid_jacobian(body.index, i);
+      gram.noalias() += jacobian[i].transpose() * jacobian[i];
+    }
+    for (std::size_t i = 0; i < body.num_points; ++i)
+      for (std::size_t j = 0; j < body.num_points; ++j) {
+        const auto kij = k.block<Dim, Dim>(Dim * static_cast<Eigen::Index>(i), Dim * static_cast<Eigen::Index>(j));
+        if (!kij.isZero(0)) reduced.noalias() += jacobian[i].transpose() * kij * jacobian[j];
+      }
+    Square block = Square::Identity();
+    block.template topRows<Dim>() -= (p_.theta * p_.dt / solid.drag_translation()) * reduced.template topRows<Dim>();
+    block.template bottomRows<R - Dim>() -= (p_.theta * p_.dt / solid.drag_rotation()) * reduced.template bottomRows<R - Dim>();
+    Eigen::Map<Eigen::Matrix<double, R, R, Eigen::RowMajor>> c(out);
+    const Eigen::FullPivLU<Square> lu(gram * block);
+    if (lu.isInvertible()) c = lu.inverse();
+    else c = block.inverse() * gram.completeOrthogonalDecomposition().pseudoInverse();
   }
   template <int Dim>
   static void check_finite_positions(const Objects<Dim>& objects, std::uint64_t step, const char* when) {
@@ -251,7 +307,10 @@ class ImplicitEuler {
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   std::vector<double> inverses_;             // B⁻¹ of every body, row-major, back to back
   std::vector<std::size_t> inverse_offset_;
-  std::vector<std::uint8_t> isotropic_;      // per body: fiber block applied per axis
+  // Per body, how its block acts: not at all, per axis (isotropic fibers), in rigid coordinates
+  // (solids), or as a dense matrix.
+  enum class BlockKind : std::uint8_t { identity, per_axis, rigid, dense };
+  std::vector<BlockKind> block_kind_;
 };
 
 }  // namespace acto

@@ -180,6 +180,24 @@ class Objects {
     if (b.kind == BodyRef::Kind::fiber) project_fiber(fibers_[b.index], f, v, store);
     else move_solid(solids_[b.index], f, v, store);
   }
+  /// A solid's rigid coordinates: translation then rotation (Dim + 1 in 2D, 6 in 3D).
+  static constexpr int rotations = Dim == 3 ? 3 : 1;
+  static constexpr int rigid_dofs = Dim + rotations;
+  using RigidVector = Eigen::Matrix<double, rigid_dofs, 1>;
+  using RigidJacobian = Eigen::Matrix<double, Dim, rigid_dofs>;
+  /// Jᵢ = ∂vᵢ/∂(v, ω) of point i of a solid at this step's arms: vᵢ = v + ω × (xᵢ − c).
+  RigidJacobian solid_jacobian(std::size_t solid, std::size_t i) const {
+    const Vec<Dim>& r = solids_[solid].arm[i];
+    RigidJacobian j = RigidJacobian::Zero();
+    j.template leftCols<Dim>().setIdentity();
+    if constexpr (Dim == 3) j.template rightCols<3>() << 0, r[2], -r[1], -r[2], 0, r[0], r[1], -r[0], 0;
+    else j.template rightCols<1>() << -r[1], r[0];
+    return j;
+  }
+  /// Jᵀ f over a solid's points (f points at its first coordinate): force and torque about c.
+  RigidVector solid_load(std::size_t solid, const double* f) const { return load(solids_[solid], f); }
+  /// v = J w over a solid's points (v points at its first coordinate).
+  void solid_motion(std::size_t solid, const RigidVector& w, double* v) const { rigid_motion(solids_[solid], w, v); }
   /// Smallest per-step Brownian displacement √(2 kT μ dt) over all bodies (SPEC §2: the scale
   /// of the solver's tolerance).
   double min_brownian_displacement(double dt) const {
@@ -379,17 +397,28 @@ class Objects {
   // Rigid motion from the total force and torque: v = F/ξₜ, ω = T/ξᵣ, vᵢ = v + ω × (xᵢ − c).
   template <class Store = detail::AssignStore>
   void move_solid(const detail::SolidRecord<Dim>& s, const double* force, double* v, Store store = {}) const {
-    Vec<Dim> total = Vec<Dim>::Zero();
-    Eigen::Matrix<double, Dim == 3 ? 3 : 1, 1> torque = decltype(torque)::Zero();
+    RigidVector w = load(s, force);
+    w.template head<Dim>() /= s.drag_translation;
+    w.template tail<rotations>() /= s.drag_rotation;
+    rigid_motion(s, w, v, store);
+  }
+  // Jᵀf = (Σ fᵢ, Σ (xᵢ − c) × fᵢ): the total force and torque about c.
+  RigidVector load(const detail::SolidRecord<Dim>& s, const double* force) const {
+    RigidVector w = RigidVector::Zero();
     for (std::size_t i = 0; i < s.num_points(); ++i) {
       const Eigen::Map<const Vec<Dim>> fi(force + Dim * i);
       const Vec<Dim>& r = s.arm[i];
-      total += fi;
-      if constexpr (Dim == 3) torque += r.cross(fi);
-      else torque[0] += r[0] * fi[1] - r[1] * fi[0];
+      w.template head<Dim>() += fi;
+      if constexpr (Dim == 3) w.template tail<3>() += r.cross(fi);
+      else w[2] += r[0] * fi[1] - r[1] * fi[0];
     }
-    const Vec<Dim> vt = total / s.drag_translation;
-    const auto omega = (torque / s.drag_rotation).eval();
+    return w;
+  }
+  // vᵢ = J w = w_t + w_r × (xᵢ − c).
+  template <class Store = detail::AssignStore>
+  void rigid_motion(const detail::SolidRecord<Dim>& s, const RigidVector& w, double* v, Store store = {}) const {
+    const Vec<Dim> vt = w.template head<Dim>();
+    const Eigen::Matrix<double, rotations, 1> omega = w.template tail<rotations>();
     for (std::size_t i = 0; i < s.num_points(); ++i) {
       const Vec<Dim> vi = vt + cross(omega, s.arm[i]);
       for (int d = 0; d < Dim; ++d) store(v, static_cast<std::ptrdiff_t>(Dim * i + d), vi[d]);
