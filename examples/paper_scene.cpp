@@ -7,7 +7,7 @@
 //                    [--steric on|off] [--frame-interval T] [--out DIR]
 //                    [--record-interval T] [--vtk] [--graphml-at t1,t2,...]
 //                    [--checkpoint FILE] [--restart FILE]
-//                    [--preconditioner none|block|isotropic|solids]
+//                    [--preconditioner none|block|isotropic|solids|schur]
 //
 // Defaults: the paper's high-motor composition 1000:1000:1000:1000, V = 6, a 2 µm cube (the
 // paper's configuration; SPEC §3 explains why not the 1 µm of its text: --box 1), dt = 4 ms.
@@ -115,9 +115,10 @@ Options parse(int argc, char** argv) {
       const std::map<std::string, acto::Preconditioner> names{{"none", acto::Preconditioner::none},
                                                               {"block", acto::Preconditioner::block},
                                                               {"isotropic", acto::Preconditioner::isotropic},
-                                                              {"solids", acto::Preconditioner::solids}};
+                                                              {"solids", acto::Preconditioner::solids},
+                                                              {"schur", acto::Preconditioner::schur}};
       const auto found = names.find(value);
-      if (found == names.end()) throw UsageError{"--preconditioner = " + value + ": expected none, block, isotropic or solids"};
+      if (found == names.end()) throw UsageError{"--preconditioner = " + value + ": expected none, block, isotropic, solids or schur"};
       o.preconditioner = found->second;
     } else if (flag == "--record-interval") o.record_interval = parse_positive(flag, value);
     else if (flag == "--graphml-at") {
@@ -326,7 +327,7 @@ int main(int argc, char** argv) {
                  "usage: acto_paper_scene [--filaments N] [--motors N] [--crosslinkers N] [--multilinkers N]\n"
                  "       [--valency 2..7] [--box SIDE_um] [--time T_s] [--dt DT_s] [--seed S] [--steric on|off]\n"
                  "       [--frame-interval T_s] [--out DIR] [--record-interval T_s] [--vtk] [--graphml-at t1,t2,...]\n"
-                 "       [--checkpoint FILE] [--restart FILE] [--preconditioner none|block|isotropic|solids]\n");
+                 "       [--checkpoint FILE] [--restart FILE] [--preconditioner none|block|isotropic|solids|schur]\n");
     return e.message.empty() ? 0 : 2;
   }
   try {

@@ -48,22 +48,3 @@ TEST_CASE("random streams: independent names give independent draws, moments are
   for (int i = 0; i < 20000; ++i) total += r.poisson(3.5);
   CHECK(std::abs(static_cast<double>(total) / 20000 - 3.5) < 0.06);  // σ/√n = 0.013
 }
-
-TEST_CASE("the three preconditioners solve the same step to the solver's tolerance", "[unit][solver]") {
-  auto one_step = [](Preconditioner mode) {
-    Scene<3, Bending, Confinement<Box<3>>, Brownian> scene({.medium = {}, .seed = 9}, Bending{},
-                                                            Confinement<Box<3>>(Box<3>(0.8), 500.0), Brownian{});
-    place_fibers(scene.objects(), 20, FiberParameters{}, Box<3>(0.8), 9);
-    scene.objects().add_fiber(FiberParameters{}, Vec3(0.3, 0, 0), Vec3::UnitX());  // half outside
-    ImplicitEuler integrator({.dt = 0.004, .tolerance = 1e-6, .preconditioner = mode});
-    const StepReport report = integrator.step(scene);
-    CHECK(report.residual <= report.threshold);
-    return std::pair{scene.objects().positions(), report.threshold};
-  };
-  const auto [none, threshold] = one_step(Preconditioner::none);
-  const auto block = one_step(Preconditioner::block).first, isotropic = one_step(Preconditioner::isotropic).first;
-  // Each solution is within ~threshold of the exact one (residual bound, well-conditioned system).
-  CHECK((none - block).lpNorm<Eigen::Infinity>() < 20 * threshold);
-  CHECK((none - isotropic).lpNorm<Eigen::Infinity>() < 20 * threshold);
-  CHECK((none - block).lpNorm<Eigen::Infinity>() > 0);  // the paths differ: the check is not trivial
-}

@@ -74,6 +74,7 @@ template <class HandA, class HandB = HandA>
 class Couples {
  public:
   static constexpr std::string_view name = "Couples";
+  static constexpr bool stiffness_couples_solids = false;  // its stiffness keeps within bodies or fibers
   using hand_a_type = HandA;
   using hand_b_type = HandB;
 

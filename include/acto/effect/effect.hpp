@@ -16,6 +16,9 @@
 //   double binding_reach() const           range its kinetics search; asks for the segment grid
 //   void after_step(Objects<Dim>&, const StepContext<Dim>&)  kinetics after the mechanical step
 //   double energy(const Objects<Dim>&) const   its energy, so tests check f = −∇E
+//   static constexpr bool stiffness_couples_solids = false   declares that its stiffness
+//                                          couples no solid point to another body (the schur
+//                                          preconditioner then skips it); absent: it may
 #include <string_view>
 
 #include "acto/core/vector.hpp"
@@ -48,6 +51,12 @@ template <class E>
 concept has_binding_reach = requires(const E& e) { { e.binding_reach() } -> std::convertible_to<double>; };
 template <class E, int Dim>
 concept has_after_step = requires(E& e, Objects<Dim>& o, const StepContext<Dim>& c) { e.after_step(o, c); };
+/// Whether an effect's stiffness may couple a solid to another body (unless it declares not).
+template <class E>
+constexpr bool couples_solids() {
+  if constexpr (requires { E::stiffness_couples_solids; }) return E::stiffness_couples_solids;
+  else return true;
+}
 template <class E, int Dim>
 concept has_energy = requires(const E& e, const Objects<Dim>& o) { { e.energy(o) } -> std::convertible_to<double>; };
 

@@ -1,12 +1,20 @@
 #pragma once
 // BlockStiffness<Dim>: the part of the force Jacobian ∂f/∂x that couples points of the same
-// body, as one dense block per body. The block preconditioner inverts I − dt μP K_body for
-// each body (Nedelec & Foethke 2007, §3: per-fiber blocks).
+// body, one block per body, for the block preconditioners (Nedelec & Foethke 2007, §3: per-fiber
+// blocks). Each body's block takes the form its preconditioner needs, accumulated as the
+// effects add their terms, so that nothing larger is ever stored or cleared:
+//   dense     the (Dim·n)² block K_body;
+//   per_axis  the n² matrix K̄ᵢⱼ = tr(K_ij)/Dim (isotropic fibers);
+//   rigid     the R² matrix JᵀK J in the solid's rigid coordinates (R = 6 in 3D, 3 in 2D);
+//   none      nothing (terms on the body are dropped).
 #include <cstddef>
+#include <cstdint>
+#include <string>
 #include <vector>
 
 #include <Eigen/Dense>
 
+#include "acto/core/error.hpp"
 #include "acto/object/objects.hpp"
 
 namespace acto {
@@ -14,42 +22,95 @@ namespace acto {
 template <int Dim>
 class BlockStiffness {
  public:
-  /// Resizes and zeroes one block per body of `objects`; bodies that `wanted(body)` declines
-  /// get an empty block, and terms on them are dropped (no work for unpreconditioned bodies).
-  template <class Wanted>
-  void reset(const Objects<Dim>& objects, Wanted&& wanted) {
+  enum class Form : std::uint8_t { none, dense, per_axis, rigid };
+  using Block = Eigen::Map<Eigen::MatrixXd>;
+
+  /// Zeroes one block per body of `objects`, of the form `form_of(body)` (a rigid block only
+  /// for a solid), at the arms of the last objects.prepare().
+  template <class FormOf>
+  void reset(const Objects<Dim>& objects, FormOf&& form_of) {
     objects_ = &objects;
-    blocks_.resize(objects.bodies().size());
-    for (std::size_t b = 0; b < blocks_.size(); ++b) {
-      const auto n = static_cast<Eigen::Index>(wanted(objects.bodies()[b]) ? Dim * objects.bodies()[b].num_points : 0);
-      blocks_[b].setZero(n, n);
+    const auto& bodies = objects.bodies();
+    forms_.resize(bodies.size());
+    offsets_.resize(bodies.size() + 1);
+    std::size_t total = 0;
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      forms_[b] = form_of(bodies[b]);
+      if (forms_[b] == Form::rigid && bodies[b].kind != BodyRef::Kind::solid)
+        throw_parameter("preconditioner block form of a fiber", std::string("rigid"), "dense, per_axis or none");
+      offsets_[b] = total;
+      const auto side = static_cast<std::size_t>(this->side(b));
+      total += side * side;
     }
+    offsets_.back() = total;
+    values_.assign(total, 0.0);
   }
+  /// Every block dense.
   void reset(const Objects<Dim>& objects) {
-    reset(objects, [](const BodyRef&) { return true; });
+    reset(objects, [](const BodyRef&) { return Form::dense; });
   }
-  /// K(i, j) += k·I (isotropic coupling of points i and j); ignored across bodies and on declined bodies.
+
+  /// K(i, j) += k·I (isotropic coupling of points i and j); ignored across bodies.
   void add_isotropic(std::size_t i, std::size_t j, double k) {
     const std::size_t b = objects_->body_index_of(i);
-    if (objects_->body_index_of(j) != b || blocks_[b].size() == 0) return;
-    const auto first = objects_->bodies()[b].first_point;
-    for (int d = 0; d < Dim; ++d)
-      blocks_[b](static_cast<Eigen::Index>(Dim * (i - first) + d), static_cast<Eigen::Index>(Dim * (j - first) + d)) += k;
+    if (objects_->body_index_of(j) != b) return;
+    const std::size_t first = objects_->bodies()[b].first_point;
+    Block m = block(b);
+    switch (forms_[b]) {
+      case Form::none: break;
+      case Form::dense:
+        for (int d = 0; d < Dim; ++d) m(index(i - first) + d, index(j - first) + d) += k;
+        break;
+      case Form::per_axis: m(local(i - first), local(j - first)) += k; break;
+      case Form::rigid: {
+        const std::size_t solid = objects_->bodies()[b].index;
+        m.noalias() += k * objects_->solid_jacobian(solid, i - first).transpose() * objects_->solid_jacobian(solid, j - first);
+        break;
+      }
+    }
   }
-  /// K(i, j) += m; ignored across bodies and on declined bodies.
-  void add(std::size_t i, std::size_t j, const Eigen::Matrix<double, Dim, Dim>& m) {
+  /// K(i, j) += m; ignored across bodies.
+  void add(std::size_t i, std::size_t j, const Eigen::Matrix<double, Dim, Dim>& k) {
     const std::size_t b = objects_->body_index_of(i);
-    if (objects_->body_index_of(j) != b || blocks_[b].size() == 0) return;
-    const auto first = objects_->bodies()[b].first_point;
-    blocks_[b].template block<Dim, Dim>(static_cast<Eigen::Index>(Dim * (i - first)),
-                                        static_cast<Eigen::Index>(Dim * (j - first))) += m;
+    if (objects_->body_index_of(j) != b) return;
+    const std::size_t first = objects_->bodies()[b].first_point;
+    Block m = block(b);
+    switch (forms_[b]) {
+      case Form::none: break;
+      case Form::dense: m.template block<Dim, Dim>(index(i - first), index(j - first)) += k; break;
+      case Form::per_axis: m(local(i - first), local(j - first)) += k.trace() / Dim; break;
+      case Form::rigid: {
+        const std::size_t solid = objects_->bodies()[b].index;
+        m.noalias() += objects_->solid_jacobian(solid, i - first).transpose() * k * objects_->solid_jacobian(solid, j - first);
+        break;
+      }
+    }
   }
-  Eigen::MatrixXd& block(std::size_t body) { return blocks_[body]; }
-  std::size_t size() const { return blocks_.size(); }
+  /// The block of a body, in its form (empty for none).
+  Block block(std::size_t body) {
+    const Eigen::Index n = side(body);
+    return Block(values_.data() + offsets_[body], n, n);
+  }
+  Form form(std::size_t body) const { return forms_[body]; }
+  std::size_t size() const { return forms_.size(); }
 
  private:
+  static Eigen::Index index(std::size_t local_point) { return static_cast<Eigen::Index>(Dim * local_point); }
+  static Eigen::Index local(std::size_t local_point) { return static_cast<Eigen::Index>(local_point); }
+  Eigen::Index side(std::size_t b) const {
+    const auto n = static_cast<Eigen::Index>(objects_->bodies()[b].num_points);
+    switch (forms_[b]) {
+      case Form::dense: return Dim * n;
+      case Form::per_axis: return n;
+      case Form::rigid: return Objects<Dim>::rigid_dofs;
+      default: return 0;
+    }
+  }
+
   const Objects<Dim>* objects_ = nullptr;
-  std::vector<Eigen::MatrixXd> blocks_;
+  std::vector<Form> forms_;
+  std::vector<std::size_t> offsets_;
+  std::vector<double> values_;
 };
 
 }  // namespace acto

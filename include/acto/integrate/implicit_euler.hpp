@@ -24,6 +24,7 @@
 #include "acto/effect/effect.hpp"
 #include "acto/integrate/bicgstab.hpp"
 #include "acto/integrate/block_stiffness.hpp"
+#include "acto/integrate/small_inverse.hpp"
 #include "acto/integrate/step_report.hpp"
 #include "acto/object/objects.hpp"
 
@@ -35,15 +36,20 @@ namespace acto {
 /// fibers left alone. Every mode but none gives each solid its exact block, in its rigid
 /// coordinates: J (I − θτ Ξ⁻¹ JᵀK J)⁻¹ (JᵀJ)⁻¹ Jᵀ, a 6×6 matrix where the point block is 21×21
 /// for a multilinker of valency 6 (the Krylov vectors of a solid are rigid motions, J w).
-enum class Preconditioner { none, block, isotropic, solids };
+/// schur: isotropic, but solids after fibers (block Gauss–Seidel): the solids then see the
+/// fibers' correction through their links, and the preconditioned operator is the Schur
+/// complement on the fibers (the solids eliminated), at one more stiffness product.
+enum class Preconditioner { none, block, isotropic, solids, schur };
 
 struct IntegratorParameters {
   double dt = 0.004;              ///< time step τ (s)
   double tolerance = 0.05;        ///< ‖r‖∞ ≤ tolerance × smallest Brownian step (SPEC §2)
   int max_iterations = 1000;      ///< Krylov iteration limit; exceeded → acto::error
-  /// Measured on the paper scene (250 filaments, 1:1:1:1, V = 6): none 3.4 ms/step (15.4
-  /// iterations), isotropic 7.8 ms (13.3), block 10.7 ms (12.6): the stiff terms couple bodies,
-  /// which per-body blocks cannot capture, so plain BiCGStab is the default.
+  /// Measured on the paper scene (1000 filaments, 1:1:1:1, V = 6, steric), ms/step (BiCGStab
+  /// iterations), after 1 s / after 20 s (84% of the multilinker hands bound): none 10.8 (20.0)
+  /// / 19.4 (35.1); schur 12.8 (13.4) / 17.6 (15.8); isotropic 13.8 (16.5) / 20.0 (22.5); block
+  /// 20.7 (16.3) / 26.0 (20.3); solids 61 (94.5) at 20 s. Only schur sees the sphere–fiber
+  /// coupling, and it pays once the multilinkers are bound; plain BiCGStab stays the default.
   Preconditioner preconditioner = Preconditioner::none;
   double theta = 1.0;             ///< implicitness: 1 backward Euler (Cytosim), ½ trapezoidal
   /// Without noise there is no Brownian scale: the threshold is tolerance × ‖rhs‖∞, floored here.
@@ -105,43 +111,71 @@ class ImplicitEuler {
       out.resize(n);
       objects.apply_mobility_update(work_, v, -(p_.theta * dt), out);
     };
+    // Explicit inverses: a small dense mat-vec per body is several times cheaper than two
+    // triangular solves through Eigen's dynamic-size kernels (profiled on the paper scene).
+    auto apply_block = [&](std::size_t b, const double* in, double* o) {
+      const auto& body = objects.bodies()[b];
+      const double* m = inverses_.data() + inverse_offset_[b];
+      switch (block_kind_[b]) {
+        case BlockKind::identity: std::copy(in, in + Dim * body.num_points, o); break;
+        case BlockKind::rigid: {
+          constexpr int R = Objects<Dim>::rigid_dofs;
+          const Eigen::Map<const Eigen::Matrix<double, R, R, Eigen::RowMajor>> c(m);
+          objects.solid_motion(body.index, c * objects.solid_load(body.index, in), o);
+          break;
+        }
+        case BlockKind::per_axis: {
+          const std::size_t size = body.num_points;
+          for (std::size_t r = 0; r < size; ++r) {
+            double sum[Dim] = {};
+            for (std::size_t c = 0; c < size; ++c)
+              for (int d = 0; d < Dim; ++d) sum[d] += m[r * size + c] * in[Dim * c + d];
+            for (int d = 0; d < Dim; ++d) o[Dim * r + d] = sum[d];
+          }
+          break;
+        }
+        case BlockKind::dense: {
+          const std::size_t size = Dim * body.num_points;
+          for (std::size_t r = 0; r < size; ++r) {
+            double sum = 0;
+            for (std::size_t c = 0; c < size; ++c) sum += m[r * size + c] * in[c];
+            o[r] = sum;
+          }
+          break;
+        }
+      }
+    };
+    const bool coupled = p_.preconditioner == Preconditioner::schur;
     auto precondition = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
       out.resize(n);
-      // Explicit inverses: a small dense mat-vec per body is several times cheaper than two
-      // triangular solves through Eigen's dynamic-size kernels (profiled on the paper scene).
       for (std::size_t b = 0; b < inverse_offset_.size(); ++b) {
         const auto& body = objects.bodies()[b];
-        const double* m = inverses_.data() + inverse_offset_[b];
-        const double* in = v.data() + Dim * body.first_point;
         double* o = out.data() + Dim * body.first_point;
-        switch (block_kind_[b]) {
-          case BlockKind::identity: std::copy(in, in + Dim * body.num_points, o); break;
-          case BlockKind::rigid: {
-            constexpr int R = Objects<Dim>::rigid_dofs;
-            const Eigen::Map<const Eigen::Matrix<double, R, R, Eigen::RowMajor>> c(m);
-            objects.solid_motion(body.index, c * objects.solid_load(body.index, in), o);
-            break;
-          }
-          case BlockKind::per_axis: {
-            const std::size_t size = body.num_points;
-            for (std::size_t r = 0; r < size; ++r) {
-              double sum[Dim] = {};
-              for (std::size_t c = 0; c < size; ++c)
-                for (int d = 0; d < Dim; ++d) sum[d] += m[r * size + c] * in[Dim * c + d];
-              for (int d = 0; d < Dim; ++d) o[Dim * r + d] = sum[d];
-            }
-            break;
-          }
-          case BlockKind::dense: {
-            const std::size_t size = Dim * body.num_points;
-            for (std::size_t r = 0; r < size; ++r) {
-              double sum = 0;
-              for (std::size_t c = 0; c < size; ++c) sum += m[r * size + c] * in[c];
-              o[r] = sum;
-            }
-            break;
-          }
-        }
+        if (coupled && body.kind == BodyRef::Kind::solid) std::fill(o, o + Dim * body.num_points, 0.0);
+        else apply_block(b, v.data() + Dim * body.first_point, o);
+      }
+      if (!coupled) return;
+      // Block Gauss–Seidel, fibers then solids: z_s = B_s⁻¹ (v_s − A_sf z_f), so that the
+      // preconditioned operator is the solids' Schur complement (one stiffness product more).
+      // Only the solids' entries are read: the fibers' are scratch, so only the former are cleared.
+      if (coupling_.size() != n) coupling_.setZero(n);
+      for (const auto& body : objects.bodies())
+        if (body.kind == BodyRef::Kind::solid)
+          std::fill_n(coupling_.data() + Dim * body.first_point, Dim * body.num_points, 0.0);
+      scene.for_each_effect([&](const auto& e, std::uint32_t) {
+        using E = std::decay_t<decltype(e)>;
+        if constexpr (has_stiffness<E, Dim> && couples_solids<E>()) e.add_stiffness(objects, out, coupling_);
+      });
+      constexpr int R = Objects<Dim>::rigid_dofs;
+      using Square = Eigen::Map<const Eigen::Matrix<double, R, R, Eigen::RowMajor>>;
+      for (std::size_t b = 0; b < inverse_offset_.size(); ++b) {
+        const auto& body = objects.bodies()[b];
+        if (body.kind != BodyRef::Kind::solid) continue;
+        const std::size_t first = Dim * body.first_point;
+        const double* m = inverses_.data() + inverse_offset_[b];
+        objects.solid_motion(body.index, Square(m) * objects.solid_load(body.index, v.data() + first) +
+                                             Square(m + R * R) * objects.solid_load(body.index, coupling_.data() + first),
+                             out.data() + first);
       }
     };
     const KrylovResult solve = p_.preconditioner == Preconditioner::none
@@ -180,46 +214,52 @@ class ImplicitEuler {
   template <class Scene>
   void factor_blocks(Scene& scene) {
     constexpr int Dim = Scene::dimension;
+    using Form = typename BlockStiffness<Dim>::Form;
     auto& objects = scene.objects();
     auto& blocks = std::get<BlockStiffness<Dim>>(blocks_);
-    const bool fibers_alone = p_.preconditioner == Preconditioner::solids;
-    blocks.reset(objects, [&](const BodyRef& body) { return body.kind == BodyRef::Kind::solid || !fibers_alone; });
+    blocks.reset(objects, [&](const BodyRef& body) {
+      if (body.kind == BodyRef::Kind::solid) return Form::rigid;
+      switch (p_.preconditioner) {
+        case Preconditioner::solids: return Form::none;
+        case Preconditioner::block: return Form::dense;
+        default: return Form::per_axis;
+      }
+    });
     scene.for_each_effect([&](const auto& e, std::uint32_t) {
       if constexpr (has_preconditioner<std::decay_t<decltype(e)>, Dim>) e.add_preconditioner(objects, blocks);
     });
-    constexpr auto rigid_size = static_cast<std::size_t>(Objects<Dim>::rigid_dofs * Objects<Dim>::rigid_dofs);
+    constexpr auto rigid = static_cast<std::size_t>(Objects<Dim>::rigid_dofs);
     inverse_offset_.resize(blocks.size());
     block_kind_.resize(blocks.size());
     std::size_t total = 0;
     for (std::size_t b = 0; b < blocks.size(); ++b) {
-      const auto& body = objects.bodies()[b];
-      BlockKind& kind = block_kind_[b];
-      if (body.kind == BodyRef::Kind::solid) kind = BlockKind::rigid;
-      else kind = fibers_alone ? BlockKind::identity : p_.preconditioner == Preconditioner::isotropic ? BlockKind::per_axis : BlockKind::dense;
+      const std::size_t side = static_cast<std::size_t>(blocks.block(b).rows());
       inverse_offset_[b] = total;
-      total += kind == BlockKind::identity ? 0
-               : kind == BlockKind::rigid  ? rigid_size
-               : kind == BlockKind::per_axis ? body.num_points * body.num_points
-                                             : static_cast<std::size_t>(blocks.block(b).size());
+      switch (blocks.form(b)) {
+        case Form::none: block_kind_[b] = BlockKind::identity; break;
+        case Form::dense: block_kind_[b] = BlockKind::dense, total += side * side; break;
+        case Form::per_axis: block_kind_[b] = BlockKind::per_axis, total += side * side; break;
+        case Form::rigid: block_kind_[b] = BlockKind::rigid, total += 2 * rigid * rigid; break;  // C, then its coupling
+      }
     }
     inverses_.resize(total);
     using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
     for (std::size_t b = 0; b < blocks.size(); ++b) {
-      Eigen::MatrixXd& k = blocks.block(b);
+      const auto k = blocks.block(b);
       const auto& body = objects.bodies()[b];
+      double* out = inverses_.data() + inverse_offset_[b];
       switch (block_kind_[b]) {
         case BlockKind::identity: break;
-        case BlockKind::rigid: factor_rigid(objects, body, k, inverses_.data() + inverse_offset_[b]); break;
+        case BlockKind::rigid: factor_rigid(objects, body, k, out); break;
         case BlockKind::per_axis: {
-          // B = I − θτ μ K̄, K̄ᵢⱼ = tr(K_ij)/Dim; μ = points/ξ of the fiber.
-          const auto m = static_cast<Eigen::Index>(body.num_points);
+          // B = I − θτ μ K̄ (symmetric, definite for stable forces); μ = points/ξ of the fiber.
           const auto fiber = objects.fiber(body.index);
-          const double scale = p_.theta * p_.dt * static_cast<double>(fiber.num_points()) / fiber.drag() / Dim;
-          matrix_.setIdentity(m, m);
-          for (Eigen::Index i = 0; i < m; ++i)
-            for (Eigen::Index j = 0; j < m; ++j) matrix_(i, j) -= scale * k.block<Dim, Dim>(Dim * i, Dim * j).trace();
-          lu_.compute(matrix_);
-          Eigen::Map<RowMajor>(inverses_.data() + inverse_offset_[b], m, m) = lu_.inverse();
+          const double scale = p_.theta * p_.dt * static_cast<double>(fiber.num_points()) / fiber.drag();
+          const auto m = static_cast<Eigen::Index>(body.num_points);
+          Eigen::Map<RowMajor> inverse(out, m, m);
+          inverse = -scale * k;
+          inverse.diagonal().array() += 1;
+          if (!invert_in_place(out, static_cast<int>(m), pivots_)) Eigen::Map<RowMajor>(out, m, m).setIdentity();  // left alone
           break;
         }
         case BlockKind::dense: {
@@ -233,39 +273,39 @@ class ImplicitEuler {
             matrix_(c, c) += 1;
           }
           lu_.compute(matrix_);
-          Eigen::Map<RowMajor>(inverses_.data() + inverse_offset_[b], size, size) = lu_.inverse();
+          Eigen::Map<RowMajor>(out, size, size) = lu_.inverse();
           break;
         }
       }
     }
   }
-  // A solid's block in rigid coordinates w (points move by J w): B = I − θτ Ξ⁻¹ JᵀK J, and the
+  // A solid's block in rigid coordinates w (points move by J w): B = I − θτ Ξ⁻¹ JᵀK J (JᵀK J
+  // accumulated by BlockStiffness), and the
   // stored C = B⁻¹ (JᵀJ)⁻¹ = (JᵀJ B)⁻¹ maps the load Jᵀr of a rigid motion r to the motion's
   // preconditioned coordinates. A collinear solid (JᵀJ singular: no rotation about its axis)
-  // takes the pseudo-inverse of JᵀJ, which drops that motionless mode.
+  // takes the pseudo-inverse of JᵀJ, which drops that motionless mode. Then, for the schur
+  // mode, θτ C JᵀJ Ξ⁻¹: it maps the load Jᵀc of a force c to C Jᵀ(θτ Ξ-mobility motion of c).
   template <int Dim>
-  void factor_rigid(const Objects<Dim>& objects, const BodyRef& body, const Eigen::MatrixXd& k, double* out) const {
+  void factor_rigid(const Objects<Dim>& objects, const BodyRef& body, const Eigen::Map<Eigen::MatrixXd>& reduced, double* out) {
     constexpr int R = Objects<Dim>::rigid_dofs;
     using Square = Eigen::Matrix<double, R, R>;
     const auto solid = objects.solid(body.index);
-    std::vector<typename Objects<Dim>::RigidJacobian> jacobian(body.num_points);
-    Square gram = Square::Zero(), reduced = Square::Zero();
+    Square gram = Square::Zero();
     for (std::size_t i = 0; i < body.num_points; ++i) {
-      jacobian[i] = objects.solid_jacobian(body.index, i);
-      gram.noalias() += jacobian[i].transpose() * jacobian[i];
+      const auto j = objects.solid_jacobian(body.index, i);
+      gram.noalias() += j.transpose() * j;
     }
-    for (std::size_t i = 0; i < body.num_points; ++i)
-      for (std::size_t j = 0; j < body.num_points; ++j) {
-        const auto kij = k.block<Dim, Dim>(Dim * static_cast<Eigen::Index>(i), Dim * static_cast<Eigen::Index>(j));
-        if (!kij.isZero(0)) reduced.noalias() += jacobian[i].transpose() * kij * jacobian[j];
-      }
-    Square block = Square::Identity();
-    block.template topRows<Dim>() -= (p_.theta * p_.dt / solid.drag_translation()) * reduced.template topRows<Dim>();
-    block.template bottomRows<R - Dim>() -= (p_.theta * p_.dt / solid.drag_rotation()) * reduced.template bottomRows<R - Dim>();
-    Eigen::Map<Eigen::Matrix<double, R, R, Eigen::RowMajor>> c(out);
-    const Eigen::FullPivLU<Square> lu(gram * block);
-    if (lu.isInvertible()) c = lu.inverse();
+    Eigen::Matrix<double, R, 1> mobility;
+    mobility.template head<Dim>().setConstant(1 / solid.drag_translation());
+    mobility.template tail<R - Dim>().setConstant(1 / solid.drag_rotation());
+    const Square block = Square::Identity() - (p_.theta * p_.dt) * mobility.asDiagonal() * reduced;
+    Eigen::Map<Eigen::Matrix<double, R, R, Eigen::RowMajor>> c(out), coupling(out + R * R);
+    // JᵀJ is positive definite unless the solid is collinear (or a single point).
+    const Eigen::LLT<Square> gram_factor(gram);
+    const auto pivots = gram_factor.matrixLLT().diagonal();
+    if (gram_factor.info() == Eigen::Success && pivots.minCoeff() > 1e-8 * pivots.maxCoeff()) c = (gram * block).partialPivLu().inverse();
     else c = block.inverse() * gram.completeOrthogonalDecomposition().pseudoInverse();
+    coupling = (p_.theta * p_.dt) * c * gram * mobility.asDiagonal();
   }
   template <int Dim>
   static void check_finite_positions(const Objects<Dim>& objects, std::uint64_t step, const char* when) {
@@ -301,10 +341,11 @@ class ImplicitEuler {
   }
 
   IntegratorParameters p_;
-  Eigen::VectorXd force_, rhs_, dx_, work_, column_;
+  Eigen::VectorXd force_, rhs_, dx_, work_, column_, coupling_;
   Eigen::MatrixXd matrix_;
   std::tuple<BlockStiffness<2>, BlockStiffness<3>> blocks_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  std::vector<int> pivots_;                  // scratch of invert_in_place
   std::vector<double> inverses_;             // B⁻¹ of every body, row-major, back to back
   std::vector<std::size_t> inverse_offset_;
   // Per body, how its block acts: not at all, per axis (isotropic fibers), in rigid coordinates

@@ -1,0 +1,46 @@
+#pragma once
+// invert_in_place: Gauss–Jordan inversion with partial pivoting of a small row-major n×n matrix
+// (Golub & Van Loan, "Matrix Computations", 4th ed., §3.2 and §3.4). A fiber's preconditioner
+// block has ~6 rows, where Eigen's dynamic-size LU spends more in overhead than in arithmetic
+// (profiled on the paper scene).
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+namespace acto {
+
+/// Replaces a (row-major, n×n) by its inverse; `pivots` is scratch. Returns false, with a in an
+/// unspecified state, if a is singular (a zero pivot) or not finite.
+inline bool invert_in_place(double* a, int n, std::vector<int>& pivots) {
+  pivots.resize(static_cast<std::size_t>(n));
+  for (int c = 0; c < n; ++c) {
+    int pivot = c;
+    for (int r = c + 1; r < n; ++r)
+      if (std::abs(a[r * n + c]) > std::abs(a[pivot * n + c])) pivot = r;
+    const double value = a[pivot * n + c];
+    if (!(std::abs(value) > 0) || !std::isfinite(value)) return false;
+    if (pivot != c) std::swap_ranges(a + c * n, a + c * n + n, a + pivot * n);
+    pivots[static_cast<std::size_t>(c)] = pivot;
+    // Column c becomes column c of the inverse as the row operations act on the identity.
+    a[c * n + c] = 1;
+    for (int j = 0; j < n; ++j) a[c * n + j] /= value;
+    for (int r = 0; r < n; ++r) {
+      if (r == c) continue;
+      const double factor = a[r * n + c];
+      if (factor == 0) continue;
+      a[r * n + c] = 0;
+      for (int j = 0; j < n; ++j) a[r * n + j] -= factor * a[c * n + j];
+    }
+  }
+  // The row swaps of the factorisation are column swaps of the inverse, undone last first.
+  for (int c = n - 1; c >= 0; --c) {
+    const int pivot = pivots[static_cast<std::size_t>(c)];
+    if (pivot != c)
+      for (int r = 0; r < n; ++r) std::swap(a[r * n + c], a[r * n + pivot]);
+  }
+  return true;
+}
+
+}  // namespace acto
