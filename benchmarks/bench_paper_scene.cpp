@@ -8,7 +8,10 @@
 #include <malloc.h>
 
 #include <acto/abp.hpp>
+#include <acto/io/checkpoint.hpp>
 #include <acto/mechanics.hpp>
+
+#include <filesystem>
 
 #include "step_loop.hpp"
 
@@ -56,13 +59,28 @@ void paper(benchmark::State& state) {
 }
 
 // The same scene after 20 s, when ~85% of the multilinker hands are bound (5% after 1 s): the
-// cost of most of a long trajectory. A fixed iteration count, so the warm-up runs once.
+// cost of most of a long trajectory. The 20 s state is computed once (plain BiCGStab) and kept
+// as a checkpoint, from which each preconditioner (second argument: none 0, schur 4) runs.
+using PaperScene = Scene<3, Bending, Confinement<Box3>, Brownian, Crosslinkers, Motors, Multilinkers<6>, Steric>;
+PaperScene paper_scene(std::size_t n) {
+  PaperScene scene({.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}, crosslinkers(n), motors(n), Multilinkers<6>{}, Steric{});
+  place_fibers(scene.objects(), n, FiberParameters{}, box, 1);
+  multilinkers<6>(scene, n);
+  return scene;
+}
 void paper_after_20s(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  measure(state, multilinkers<6>,
-          Scene<3, Bending, Confinement<Box3>, Brownian, Crosslinkers, Motors, Multilinkers<6>, Steric>(
-              {.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}, crosslinkers(n), motors(n), Multilinkers<6>{}, Steric{}),
-          5000);
+  static const std::filesystem::path state_at_20s = [n] {
+    PaperScene scene = paper_scene(n);
+    ImplicitEuler integrate({.dt = 0.004});
+    for (int i = 0; i < 5000; ++i) integrate.step(scene);
+    const auto file = std::filesystem::temp_directory_path() / "acto_bench_paper_20s.ckpt";
+    save_checkpoint(scene, file);
+    return file;
+  }();
+  PaperScene scene = paper_scene(n);
+  load_checkpoint(scene, state_at_20s);
+  bench::run_steps(state, scene, {.dt = 0.004, .preconditioner = static_cast<Preconditioner>(state.range(1))}, 0);
 }
 
 // The ladder, one effect more each rung.
@@ -90,7 +108,7 @@ BENCHMARK(paper<2, false>)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kMill
 BENCHMARK(paper<2, true>)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(paper<6, false>)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(paper<6, true>)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond);
-BENCHMARK(paper_after_20s)->Arg(1000)->Iterations(250)->Unit(benchmark::kMillisecond);
+BENCHMARK(paper_after_20s)->Args({1000, 0})->Args({1000, 4})->Iterations(250)->Unit(benchmark::kMillisecond);
 BENCHMARK(ladder_1_fibers)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(ladder_2_confinement)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(ladder_3_crosslinkers)->Arg(1000)->Unit(benchmark::kMillisecond);
