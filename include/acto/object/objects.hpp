@@ -402,38 +402,29 @@ class Objects {
     w.template tail<rotations>() /= s.drag_rotation;
     rigid_motion(s, w, v, store);
   }
-  // Jᵀf = (Σ fᵢ, Σ (xᵢ − c) × fᵢ): the total force and torque about c. Plain scalar loops:
-  // Eigen's fixed-size cross products did not inline here (10% of a step, profiled).
+  // Jᵀf = (Σ fᵢ, Σ (xᵢ − c) × fᵢ): the total force and torque about c.
   RigidVector load(const detail::SolidRecord<Dim>& s, const double* force) const {
-    static_assert(sizeof(Vec<Dim>) == Dim * sizeof(double), "arms are read as one flat array");
-    const double* r = s.arm.data()->data();
-    double w[rigid_dofs] = {};
-    for (std::size_t i = 0; i < s.num_points(); ++i, r += Dim, force += Dim) {
-      for (int d = 0; d < Dim; ++d) w[d] += force[d];
-      if constexpr (Dim == 3) {
-        w[3] += r[1] * force[2] - r[2] * force[1];
-        w[4] += r[2] * force[0] - r[0] * force[2];
-        w[5] += r[0] * force[1] - r[1] * force[0];
-      } else {
-        w[2] += r[0] * force[1] - r[1] * force[0];
-      }
+    Vec<Dim> total = Vec<Dim>::Zero();
+    Eigen::Matrix<double, rotations, 1> torque = decltype(torque)::Zero();
+    for (std::size_t i = 0; i < s.num_points(); ++i) {
+      const Eigen::Map<const Vec<Dim>> fi(force + Dim * i);
+      const Vec<Dim>& r = s.arm[i];
+      total += fi;
+      if constexpr (Dim == 3) torque += r.cross(fi);
+      else torque[0] += r[0] * fi[1] - r[1] * fi[0];
     }
-    return Eigen::Map<const RigidVector>(w);
+    RigidVector w;
+    w << total, torque;
+    return w;
   }
   // vᵢ = J w = w_t + w_r × (xᵢ − c).
   template <class Store = detail::AssignStore>
   void rigid_motion(const detail::SolidRecord<Dim>& s, const RigidVector& w, double* v, Store store = {}) const {
-    const double* r = s.arm.data()->data();
-    for (std::size_t i = 0; i < s.num_points(); ++i, r += Dim) {
-      const auto k = static_cast<std::ptrdiff_t>(Dim * i);
-      if constexpr (Dim == 3) {
-        store(v, k, w[0] + (w[4] * r[2] - w[5] * r[1]));
-        store(v, k + 1, w[1] + (w[5] * r[0] - w[3] * r[2]));
-        store(v, k + 2, w[2] + (w[3] * r[1] - w[4] * r[0]));
-      } else {
-        store(v, k, w[0] + (-w[2] * r[1]));
-        store(v, k + 1, w[1] + w[2] * r[0]);
-      }
+    const Vec<Dim> vt = w.template head<Dim>();
+    const Eigen::Matrix<double, rotations, 1> omega = w.template tail<rotations>();
+    for (std::size_t i = 0; i < s.num_points(); ++i) {
+      const Vec<Dim> vi = vt + cross(omega, s.arm[i]);
+      for (int d = 0; d < Dim; ++d) store(v, static_cast<std::ptrdiff_t>(Dim * i + d), vi[d]);
     }
   }
   void restore_solid(detail::SolidRecord<Dim>& s) {
