@@ -144,3 +144,31 @@ TEST_CASE("every preconditioner solves the same step to the solver's tolerance",
   CHECK(schur < isotropic);
   CHECK(schur < none_iterations);
 }
+
+TEST_CASE("in 2D too, every preconditioner solves the same step (solids in 3 rigid coordinates)", "[unit][solver]") {
+  auto one_step = [](Preconditioner mode) {
+    Scene<2, Bending, Confinement<Box<2>>, Brownian> scene({.medium = {}, .seed = 4}, Bending{},
+                                                            Confinement<Box<2>>(Box<2>(0.8), 500.0), Brownian{});
+    auto& o = scene.objects();
+    place_fibers(o, 10, FiberParameters{}, Box<2>(0.8), 4);
+    // Triangles straddling the wall: confinement on their drag-carrying corners gives each a
+    // stiff block in (v, ω), and a collinear pair takes the pseudo-inverse path.
+    for (int i = 0; i < 4; ++i) {
+      const Vec2 c(0.38 + 0.01 * i, -0.3 + 0.2 * i);
+      o.add_solid({c, c + Vec2(0.02, 0.005), c + Vec2(-0.004, 0.015)}, {0.01, 0.01, 0});
+    }
+    o.add_solid({Vec2(0.39, 0.35), Vec2(0.42, 0.35)}, {0.01, 0.01});
+    ImplicitEuler integrator({.dt = 0.004, .tolerance = 1e-6, .preconditioner = mode});
+    const StepReport report = integrator.step(scene);
+    CHECK(report.residual <= report.threshold);
+    CHECK(o.max_shape_error() < 1e-9);
+    return std::pair{o.positions(), report.threshold};
+  };
+  const auto [none, threshold] = one_step(Preconditioner::none);
+  for (Preconditioner mode : {Preconditioner::block, Preconditioner::isotropic, Preconditioner::solids, Preconditioner::schur}) {
+    CAPTURE(static_cast<int>(mode));
+    const Coordinates x = one_step(mode).first;
+    CHECK((none - x).lpNorm<Eigen::Infinity>() < 20 * threshold);
+    CHECK((none - x).lpNorm<Eigen::Infinity>() > 0);
+  }
+}
