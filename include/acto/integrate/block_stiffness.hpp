@@ -19,10 +19,13 @@
 
 namespace acto {
 
+/// The form of one body's block (see the top of this file).
+enum class BlockForm : std::uint8_t { none, dense, per_axis, rigid };
+
 template <int Dim>
 class BlockStiffness {
  public:
-  enum class Form : std::uint8_t { none, dense, per_axis, rigid };
+  using Form = BlockForm;
   using Block = Eigen::Map<Eigen::MatrixXd>;
 
   /// Zeroes one block per body of `objects`, of the form `form_of(body)` (a rigid block only
@@ -52,22 +55,7 @@ class BlockStiffness {
 
   /// K(i, j) += k·I (isotropic coupling of points i and j); ignored across bodies.
   void add_isotropic(std::size_t i, std::size_t j, double k) {
-    const std::size_t b = objects_->body_index_of(i);
-    if (objects_->body_index_of(j) != b) return;
-    const std::size_t first = objects_->bodies()[b].first_point;
-    Block m = block(b);
-    switch (forms_[b]) {
-      case Form::none: break;
-      case Form::dense:
-        for (int d = 0; d < Dim; ++d) m(index(i - first) + d, index(j - first) + d) += k;
-        break;
-      case Form::per_axis: m(local(i - first), local(j - first)) += k; break;
-      case Form::rigid: {
-        const std::size_t solid = objects_->bodies()[b].index;
-        m.noalias() += k * objects_->solid_jacobian(solid, i - first).transpose() * objects_->solid_jacobian(solid, j - first);
-        break;
-      }
-    }
+    add(i, j, k * Eigen::Matrix<double, Dim, Dim>::Identity());
   }
   /// K(i, j) += m; ignored across bodies.
   void add(std::size_t i, std::size_t j, const Eigen::Matrix<double, Dim, Dim>& k) {

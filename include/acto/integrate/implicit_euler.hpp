@@ -116,15 +116,15 @@ class ImplicitEuler {
     auto apply_block = [&](std::size_t b, const double* in, double* o) {
       const auto& body = objects.bodies()[b];
       const double* m = inverses_.data() + inverse_offset_[b];
-      switch (block_kind_[b]) {
-        case BlockKind::identity: std::copy(in, in + Dim * body.num_points, o); break;
-        case BlockKind::rigid: {
+      switch (block_form_[b]) {
+        case BlockForm::none: std::copy(in, in + Dim * body.num_points, o); break;
+        case BlockForm::rigid: {
           constexpr int R = Objects<Dim>::rigid_dofs;
           const Eigen::Map<const Eigen::Matrix<double, R, R, Eigen::RowMajor>> c(m);
           objects.solid_motion(body.index, c * objects.solid_load(body.index, in), o);
           break;
         }
-        case BlockKind::per_axis: {
+        case BlockForm::per_axis: {
           const std::size_t size = body.num_points;
           for (std::size_t r = 0; r < size; ++r) {
             double sum[Dim] = {};
@@ -134,7 +134,7 @@ class ImplicitEuler {
           }
           break;
         }
-        case BlockKind::dense: {
+        case BlockForm::dense: {
           const std::size_t size = Dim * body.num_points;
           for (std::size_t r = 0; r < size; ++r) {
             double sum = 0;
@@ -214,7 +214,7 @@ class ImplicitEuler {
   template <class Scene>
   void factor_blocks(Scene& scene) {
     constexpr int Dim = Scene::dimension;
-    using Form = typename BlockStiffness<Dim>::Form;
+    using Form = BlockForm;
     auto& objects = scene.objects();
     auto& blocks = std::get<BlockStiffness<Dim>>(blocks_);
     blocks.reset(objects, [&](const BodyRef& body) {
@@ -230,16 +230,16 @@ class ImplicitEuler {
     });
     constexpr auto rigid = static_cast<std::size_t>(Objects<Dim>::rigid_dofs);
     inverse_offset_.resize(blocks.size());
-    block_kind_.resize(blocks.size());
+    block_form_.resize(blocks.size());
     std::size_t total = 0;
     for (std::size_t b = 0; b < blocks.size(); ++b) {
       const std::size_t side = static_cast<std::size_t>(blocks.block(b).rows());
       inverse_offset_[b] = total;
-      switch (blocks.form(b)) {
-        case Form::none: block_kind_[b] = BlockKind::identity; break;
-        case Form::dense: block_kind_[b] = BlockKind::dense, total += side * side; break;
-        case Form::per_axis: block_kind_[b] = BlockKind::per_axis, total += side * side; break;
-        case Form::rigid: block_kind_[b] = BlockKind::rigid, total += 2 * rigid * rigid; break;  // C, then its coupling
+      block_form_[b] = blocks.form(b);
+      switch (block_form_[b]) {
+        case BlockForm::none: break;
+        case BlockForm::rigid: total += 2 * rigid * rigid; break;  // C, then its coupling
+        default: total += side * side; break;
       }
     }
     inverses_.resize(total);
@@ -248,10 +248,10 @@ class ImplicitEuler {
       const auto k = blocks.block(b);
       const auto& body = objects.bodies()[b];
       double* out = inverses_.data() + inverse_offset_[b];
-      switch (block_kind_[b]) {
-        case BlockKind::identity: break;
-        case BlockKind::rigid: factor_rigid(objects, body, k, out); break;
-        case BlockKind::per_axis: {
+      switch (block_form_[b]) {
+        case BlockForm::none: break;
+        case BlockForm::rigid: factor_rigid(objects, body, k, out); break;
+        case BlockForm::per_axis: {
           // B = I − θτ μ K̄ (symmetric, definite for stable forces); μ = points/ξ of the fiber.
           const auto fiber = objects.fiber(body.index);
           const double scale = p_.theta * p_.dt * static_cast<double>(fiber.num_points()) / fiber.drag();
@@ -262,7 +262,7 @@ class ImplicitEuler {
           if (!invert_in_place(out, static_cast<int>(m), pivots_)) Eigen::Map<RowMajor>(out, m, m).setIdentity();  // left alone
           break;
         }
-        case BlockKind::dense: {
+        case BlockForm::dense: {
           const Eigen::Index size = k.rows();
           matrix_.resize(size, size);
           column_.resize(size);
@@ -348,10 +348,7 @@ class ImplicitEuler {
   std::vector<int> pivots_;                  // scratch of invert_in_place
   std::vector<double> inverses_;             // B⁻¹ of every body, row-major, back to back
   std::vector<std::size_t> inverse_offset_;
-  // Per body, how its block acts: not at all, per axis (isotropic fibers), in rigid coordinates
-  // (solids), or as a dense matrix.
-  enum class BlockKind : std::uint8_t { identity, per_axis, rigid, dense };
-  std::vector<BlockKind> block_kind_;
+  std::vector<BlockForm> block_form_;        // per body: how its inverse acts (none: identity)
 };
 
 }  // namespace acto
