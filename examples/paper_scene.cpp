@@ -7,7 +7,7 @@
 //                    [--steric on|off] [--frame-interval T] [--out DIR]
 //                    [--record-interval T] [--vtk] [--graphml-at t1,t2,...]
 //                    [--checkpoint FILE] [--restart FILE]
-//                    [--preconditioner none|block|isotropic|solids|schur]
+//                    [--preconditioner none|block|isotropic|solids|schur] [--solver bicgstab|cg]
 //
 // Defaults: the paper's high-motor composition 1000:1000:1000:1000, V = 6, a 2 µm cube (the
 // paper's configuration; SPEC §3 explains why not the 1 µm of its text: --box 1), dt = 4 ms.
@@ -53,6 +53,7 @@ struct Options {
   std::vector<double> graphml_at;
   std::string checkpoint, restart;
   acto::Preconditioner preconditioner = acto::Preconditioner::none;
+  acto::Solver solver = acto::Solver::bicgstab;
 };
 
 struct UsageError {
@@ -120,6 +121,9 @@ Options parse(int argc, char** argv) {
       const auto found = names.find(value);
       if (found == names.end()) throw UsageError{"--preconditioner = " + value + ": expected none, block, isotropic, solids or schur"};
       o.preconditioner = found->second;
+    } else if (flag == "--solver") {
+      if (value != "bicgstab" && value != "cg") throw UsageError{"--solver = " + value + ": expected bicgstab or cg"};
+      o.solver = value == "cg" ? acto::Solver::conjugate_gradient : acto::Solver::bicgstab;
     } else if (flag == "--record-interval") o.record_interval = parse_positive(flag, value);
     else if (flag == "--graphml-at") {
       std::stringstream list(value);
@@ -181,7 +185,7 @@ int run(const Options& o) {
       Motors(o.motors, box, CouplesParameters{.stiffness = 250}, paper_motor(), paper_motor()), ML{}, Extra{}...);
   place_fibers(scene.objects(), o.filaments, FiberParameters{}, box, o.seed);
   scene.template effect<ML>().place(scene.objects(), o.multilinkers, box, o.seed);
-  ImplicitEuler integrate({.dt = o.dt, .tolerance = 0.05, .preconditioner = o.preconditioner});
+  ImplicitEuler integrate({.dt = o.dt, .tolerance = 0.05, .preconditioner = o.preconditioner, .solver = o.solver});
   if (!o.restart.empty()) load_checkpoint(scene, o.restart);
 
   const std::filesystem::path dir(o.out);
@@ -327,7 +331,8 @@ int main(int argc, char** argv) {
                  "usage: acto_paper_scene [--filaments N] [--motors N] [--crosslinkers N] [--multilinkers N]\n"
                  "       [--valency 2..7] [--box SIDE_um] [--time T_s] [--dt DT_s] [--seed S] [--steric on|off]\n"
                  "       [--frame-interval T_s] [--out DIR] [--record-interval T_s] [--vtk] [--graphml-at t1,t2,...]\n"
-                 "       [--checkpoint FILE] [--restart FILE] [--preconditioner none|block|isotropic|solids|schur]\n");
+                 "       [--checkpoint FILE] [--restart FILE] [--preconditioner none|block|isotropic|solids|schur]\n"
+                 "       [--solver bicgstab|cg]\n");
     return e.message.empty() ? 0 : 2;
   }
   try {

@@ -1,1 +1,2 @@
 acto_test(test_preconditioners LABEL unit SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_preconditioners.cpp)
+acto_test(test_conjugate_gradient LABEL unit SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_conjugate_gradient.cpp)

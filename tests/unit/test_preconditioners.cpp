@@ -1,5 +1,6 @@
 // The block preconditioners: the small inverse they use, their blocks as reductions of the dense
-// per-body block, and every mode solving the same step to the solver's tolerance.
+// per-body block, and every mode (and the conjugate-gradient solver) solving the same step to
+// the solver's tolerance.
 #include <catch2/catch.hpp>
 
 #include <random>
@@ -108,7 +109,7 @@ TEST_CASE("per-axis and rigid blocks are the reductions of the dense block", "[u
 
 TEST_CASE("every preconditioner solves the same step to the solver's tolerance", "[unit][solver]") {
   using ML = Multilinkers<4>;
-  auto one_step = [](Preconditioner mode) {
+  auto one_step = [](Preconditioner mode, Solver solver = Solver::bicgstab) {
     Scene<3, Bending, Confinement<Box<3>>, Brownian, ML> scene(
         {.medium = {}, .seed = 9}, Bending{}, Confinement<Box<3>>(Box<3>(0.8), 500.0), Brownian{},
         ML({}, {.binding_rate = 0, .binding_range = 0.006, .unbinding = {.rate = 0}}));
@@ -125,7 +126,7 @@ TEST_CASE("every preconditioner solves the same step to the solver's tolerance",
       if (m % 2 == 0) ml.attach(o, m, 2, m + 1, 0.25, 1.0);
       if (m % 3 == 0) ml.attach(o, m, 3, m + 2, 0.3, 1.0);
     }
-    ImplicitEuler integrator({.dt = 0.004, .tolerance = 1e-6, .preconditioner = mode});
+    ImplicitEuler integrator({.dt = 0.004, .tolerance = 1e-6, .preconditioner = mode, .solver = solver});
     const StepReport report = integrator.step(scene);
     CHECK(report.residual <= report.threshold);
     return std::tuple{scene.objects().positions(), report.threshold, report.iterations};
@@ -143,10 +144,19 @@ TEST_CASE("every preconditioner solves the same step to the solver's tolerance",
   INFO("iterations: none " << none_iterations << ", isotropic " << isotropic << ", schur " << schur);
   CHECK(schur < isotropic);
   CHECK(schur < none_iterations);
+  // Conjugate gradients: the same solution, at one operator product per iteration where
+  // BiCGStab takes two (its symmetric form sees the stiff spheres as well).
+  const auto [cg, cg_threshold, cg_iterations] = one_step(Preconditioner::none, Solver::conjugate_gradient);
+  INFO("products: BiCGStab " << 2 * none_iterations << ", CG " << cg_iterations);
+  CHECK((none - cg).lpNorm<Eigen::Infinity>() < 20 * threshold);
+  CHECK((none - cg).lpNorm<Eigen::Infinity>() > 0);
+  CHECK(cg_iterations < 2 * none_iterations);
+  // CG takes no block preconditioner (they are not symmetric in its inner product).
+  CHECK_THROWS_AS(ImplicitEuler({.preconditioner = Preconditioner::schur, .solver = Solver::conjugate_gradient}), acto::error);
 }
 
 TEST_CASE("in 2D too, every preconditioner solves the same step (solids in 3 rigid coordinates)", "[unit][solver]") {
-  auto one_step = [](Preconditioner mode) {
+  auto one_step = [](Preconditioner mode, Solver solver = Solver::bicgstab) {
     Scene<2, Bending, Confinement<Box<2>>, Brownian> scene({.medium = {}, .seed = 4}, Bending{},
                                                             Confinement<Box<2>>(Box<2>(0.8), 500.0), Brownian{});
     auto& o = scene.objects();
@@ -158,7 +168,7 @@ TEST_CASE("in 2D too, every preconditioner solves the same step (solids in 3 rig
       o.add_solid({c, c + Vec2(0.02, 0.005), c + Vec2(-0.004, 0.015)}, {0.01, 0.01, 0});
     }
     o.add_solid({Vec2(0.39, 0.35), Vec2(0.42, 0.35)}, {0.01, 0.01});
-    ImplicitEuler integrator({.dt = 0.004, .tolerance = 1e-6, .preconditioner = mode});
+    ImplicitEuler integrator({.dt = 0.004, .tolerance = 1e-6, .preconditioner = mode, .solver = solver});
     const StepReport report = integrator.step(scene);
     CHECK(report.residual <= report.threshold);
     CHECK(o.max_shape_error() < 1e-9);
@@ -171,4 +181,7 @@ TEST_CASE("in 2D too, every preconditioner solves the same step (solids in 3 rig
     CHECK((none - x).lpNorm<Eigen::Infinity>() < 20 * threshold);
     CHECK((none - x).lpNorm<Eigen::Infinity>() > 0);
   }
+  const Coordinates cg = one_step(Preconditioner::none, Solver::conjugate_gradient).first;
+  CHECK((none - cg).lpNorm<Eigen::Infinity>() < 20 * threshold);
+  CHECK((none - cg).lpNorm<Eigen::Infinity>() > 0);
 }

@@ -24,6 +24,7 @@
 #include "acto/effect/effect.hpp"
 #include "acto/integrate/bicgstab.hpp"
 #include "acto/integrate/block_stiffness.hpp"
+#include "acto/integrate/conjugate_gradient.hpp"
 #include "acto/integrate/small_inverse.hpp"
 #include "acto/integrate/step_report.hpp"
 #include "acto/object/objects.hpp"
@@ -41,6 +42,11 @@ namespace acto {
 /// complement on the fibers (the solids eliminated), at one more stiffness product.
 enum class Preconditioner { none, block, isotropic, solids, schur };
 
+/// bicgstab: Cytosim's solver, for any force Jacobian. conjugate_gradient: for a symmetric,
+/// negative semi-definite one (every effect of acto), one product per iteration instead of
+/// two; a step whose Jacobian turns out otherwise falls back to BiCGStab.
+enum class Solver { bicgstab, conjugate_gradient };
+
 struct IntegratorParameters {
   double dt = 0.004;              ///< time step τ (s)
   double tolerance = 0.05;        ///< ‖r‖∞ ≤ tolerance × smallest Brownian step (SPEC §2)
@@ -51,6 +57,7 @@ struct IntegratorParameters {
   /// 20.7 (16.3) / 26.0 (20.3); solids 61 (94.5) at 20 s. Only schur sees the sphere–fiber
   /// coupling, and it pays once the multilinkers are bound; plain BiCGStab stays the default.
   Preconditioner preconditioner = Preconditioner::none;
+  Solver solver = Solver::bicgstab;
   double theta = 1.0;             ///< implicitness: 1 backward Euler (Cytosim), ½ trapezoidal
   /// Without noise there is no Brownian scale: the threshold is tolerance × ‖rhs‖∞, floored here.
   double deterministic_floor = 1e-15;
@@ -60,6 +67,8 @@ struct IntegratorParameters {
     require_positive("tolerance", tolerance);
     if (max_iterations < 1) throw_parameter("max_iterations", max_iterations, ">= 1");
     if (!(theta >= 0.5 && theta <= 1)) throw_parameter("theta", theta, "[0.5, 1] (unconditionally stable range)");
+    if (solver == Solver::conjugate_gradient && preconditioner != Preconditioner::none)
+      throw_parameter("preconditioner with the conjugate-gradient solver", static_cast<int>(preconditioner), "none (0)");
   }
 };
 
@@ -178,9 +187,26 @@ class ImplicitEuler {
                              out.data() + first);
       }
     };
-    const KrylovResult solve = p_.preconditioner == Preconditioner::none
-                                   ? bicgstab(apply, IdentityPreconditioner{}, rhs_, dx_, threshold, p_.max_iterations)
-                                   : bicgstab(apply, precondition, rhs_, dx_, threshold, p_.max_iterations);
+    KrylovResult solve;
+    bool breakdown = true;
+    if (p_.solver == Solver::conjugate_gradient) {
+      auto stiffness = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
+        out.setZero(n);
+        scene.for_each_effect([&](const auto& e, std::uint32_t) {
+          if constexpr (has_stiffness<std::decay_t<decltype(e)>, Dim>) e.add_stiffness(objects, v, out);
+        });
+      };
+      auto mobility = [&](const Eigen::VectorXd& f, Eigen::VectorXd& out) { objects.apply_mobility(f, out); };
+      objects.apply_mobility_preimage(rhs_, preimage_);
+      solve = conjugate_gradient(stiffness, mobility, p_.theta * dt, rhs_, preimage_, dx_, threshold, p_.max_iterations, breakdown);
+    }
+    if (breakdown) {
+      const int spent = solve.iterations;
+      solve = p_.preconditioner == Preconditioner::none
+                  ? bicgstab(apply, IdentityPreconditioner{}, rhs_, dx_, threshold, p_.max_iterations)
+                  : bicgstab(apply, precondition, rhs_, dx_, threshold, p_.max_iterations);
+      solve.iterations += spent;
+    }
     if (!solve.converged) {
       if (!std::isfinite(solve.residual) || !dx_.allFinite())
         throw error("step " + std::to_string(step) + ": the linear solve produced a non-finite residual after " +
@@ -341,7 +367,7 @@ class ImplicitEuler {
   }
 
   IntegratorParameters p_;
-  Eigen::VectorXd force_, rhs_, dx_, work_, column_, coupling_;
+  Eigen::VectorXd force_, rhs_, dx_, work_, column_, coupling_, preimage_;
   Eigen::MatrixXd matrix_;
   std::tuple<BlockStiffness<2>, BlockStiffness<3>> blocks_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;

@@ -194,6 +194,81 @@ class Objects {
     else j.template rightCols<1>() << -r[1], r[0];
     return j;
   }
+  /// Solves (JᵀJ) y = q for one solid, JᵀJ = Σᵢ JᵢᵀJᵢ at this step's arms rᵢ = xᵢ − c, through
+  /// the Schur complement of its translation block n·I: with s = Σ rᵢ, the rotation solves
+  /// S y_r = q_r − s × q_t / n, S = Σ (|rᵢ|² I − rᵢrᵢᵀ) + [s]×²/n (the inertia of the points
+  /// about their centroid), then y_t = (q_t + s × y_r)/n. S is singular only for rotations that
+  /// move no point (about a collinear solid's axis, or any for a single point): adding their
+  /// projector gives the pseudo-inverse's answer for the loads Jᵀf, which have no such part.
+  class GramSolver {
+   public:
+    GramSolver(const Objects& objects, std::size_t solid) {
+      const auto& arms = objects.solids_[solid].arm;
+      n_ = static_cast<double>(arms.size());
+      s_.setZero();
+      for (const auto& r : arms) s_ += r;
+      const Vec<Dim> centroid = s_ / n_;
+      Rotation inertia = Rotation::Zero();
+      double reach = 0;
+      Vec<Dim> far = Vec<Dim>::Zero();
+      for (const auto& arm : arms) {
+        const Vec<Dim> r = arm - centroid;
+        if constexpr (Dim == 3) inertia += r.squaredNorm() * Rotation::Identity() - r * r.transpose();
+        else inertia(0, 0) += r.squaredNorm();
+        if (r.squaredNorm() > reach) reach = (far = r).squaredNorm();
+      }
+      if (reach == 0) inertia += Rotation::Identity();
+      else if constexpr (Dim == 3) {
+        const Vec<Dim> axis = far / std::sqrt(reach);
+        bool collinear = true;
+        for (const auto& arm : arms) collinear = collinear && (arm - centroid).cross(axis).squaredNorm() <= 1e-18 * reach;
+        if (collinear) inertia.noalias() += reach * axis * axis.transpose();
+      }
+      inverse_ = inertia.inverse();
+    }
+    RigidVector solve(const RigidVector& q) const {
+      const Vec<Dim> qt = q.template head<Dim>();
+      RigidVector y;
+      if constexpr (Dim == 3) {
+        y.template tail<3>() = inverse_ * (q.template tail<3>() - s_.cross(qt) / n_);
+        y.template head<3>() = (qt + s_.cross(Vec<3>(y.template tail<3>()))) / n_;
+      } else {
+        // 2D: J_i = [I, perp(rᵢ)], perp(r) = (−r_y, r_x); the coupling is perp(s).
+        const Vec<2> u(-s_[1], s_[0]);
+        y[2] = inverse_(0, 0) * (q[2] - u.dot(qt) / n_);
+        y.template head<2>() = (qt - u * y[2]) / n_;
+      }
+      return y;
+    }
+
+   private:
+    using Rotation = Eigen::Matrix<double, rotations, rotations>;
+    double n_ = 1;
+    Vec<Dim> s_;
+    Rotation inverse_;
+  };
+  /// A force f whose mobility is v (μPf = v) for a v the bodies can take: a fiber motion along
+  /// its constraints, a solid's rigid motion. f = M⁺v: P v/μ on a fiber, J (JᵀJ)⁺ Ξ (JᵀJ)⁺ Jᵀ v
+  /// on a solid. The conjugate-gradient solve starts from it.
+  void apply_mobility_preimage(const Coordinates& v, Coordinates& f) const {
+    f.resize(v.size());
+    for (const BodyRef& b : bodies_) {
+      const std::size_t first = Dim * b.first_point;
+      if (b.kind == BodyRef::Kind::fiber) {
+        const auto& fiber = fibers_[b.index];
+        const double mu = static_cast<double>(fiber.segments + 1) / fiber.drag;
+        project_fiber(fiber, v.data() + first, f.data() + first);
+        f.segment(static_cast<Eigen::Index>(first), static_cast<Eigen::Index>(Dim * b.num_points)) /= mu * mu;
+      } else {
+        const auto& s = solids_[b.index];
+        const GramSolver gram(*this, b.index);
+        RigidVector w = gram.solve(load(s, v.data() + first));
+        w.template head<Dim>() *= s.drag_translation;
+        w.template tail<rotations>() *= s.drag_rotation;
+        rigid_motion(s, gram.solve(w), f.data() + first);
+      }
+    }
+  }
   /// Jᵀ f over a solid's points (f points at its first coordinate): force and torque about c.
   RigidVector solid_load(std::size_t solid, const double* f) const { return load(solids_[solid], f); }
   /// v = J w over a solid's points (v points at its first coordinate).

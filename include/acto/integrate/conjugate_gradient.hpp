@@ -1,0 +1,70 @@
+#pragma once
+// Conjugate gradients for the implicit step (I − c M K) x = b, c = θτ, where the mobility M is
+// symmetric positive semi-definite and the force Jacobian K symmetric negative semi-definite
+// (the Hessian of the elastic energies, SPEC §2). On the range of M this operator is
+// self-adjoint and positive in the inner product ⟨u, v⟩ = uᵀM⁺v, so CG applies: it is PCG
+// (Hestenes & Stiefel 1952; Saad, Iterative Methods, 2nd ed., Alg. 9.1) on the symmetric
+// system (M⁺ − cK) x = M⁺b with M as preconditioner. One stiffness product and one mobility
+// pass per iteration, where BiCGStab takes two of each; M⁺ is applied once, to b.
+//
+// The preconditioned residual z = M r̃ is the residual b − A x of the original system, so the
+// solve stops on the same ‖b − A x‖∞ ≤ threshold as BiCGStab (SPEC §2).
+#include <cmath>
+
+#include <Eigen/Core>
+
+#include "acto/integrate/bicgstab.hpp"
+
+namespace acto {
+
+/// Solves (I − c M K) x = b from x = 0, given preimage with M·preimage = b (b must lie in the
+/// range of M). stiffness(v, out): out = K v; mobility(f, out): out = M f. Stops when
+/// ‖b − A x‖∞ ≤ threshold or after max_iterations. `breakdown` is set when a search direction
+/// has pᵀÃp ≤ 0 (K not negative semi-definite, or not symmetric): the caller solves otherwise.
+template <class Stiffness, class Mobility>
+KrylovResult conjugate_gradient(Stiffness&& stiffness, Mobility&& mobility, double c, const Eigen::VectorXd& b,
+                                const Eigen::VectorXd& preimage, Eigen::VectorXd& x, double threshold,
+                                int max_iterations, bool& breakdown) {
+  const Eigen::Index n = b.size();
+  breakdown = false;
+  x.setZero(n);
+  KrylovResult result;
+  result.residual = n ? b.lpNorm<Eigen::Infinity>() : 0.0;
+  if (!(result.residual > threshold)) {
+    result.converged = std::isfinite(result.residual);
+    return result;
+  }
+  // r: residual of the symmetric system; z = M r, the residual b − A x; u = M⁺p, carried
+  // along (M⁺z = r up to components outside the range of M, and only u's products with
+  // vectors in that range are used, so those components do no harm).
+  Eigen::VectorXd r = preimage, z = b, p = b, u = preimage, k(n);
+  double gamma = r.dot(z);
+  while (result.iterations < max_iterations) {
+    ++result.iterations;
+    stiffness(p, k);
+    const double curvature = p.dot(u) - c * p.dot(k);
+    if (!(curvature > 0) || !std::isfinite(gamma)) {
+      breakdown = std::isfinite(curvature) && std::isfinite(gamma);
+      if (!breakdown) result.residual = curvature + gamma;  // non-finite: reported as such
+      return result;
+    }
+    const double alpha = gamma / curvature;
+    x += alpha * p;
+    r -= alpha * (u - c * k);
+    mobility(r, z);
+    result.residual = z.lpNorm<Eigen::Infinity>();
+    if (!std::isfinite(result.residual)) return result;
+    if (result.residual <= threshold) {
+      result.converged = true;
+      return result;
+    }
+    const double next = r.dot(z);
+    const double beta = next / gamma;
+    gamma = next;
+    u = r + beta * u;
+    p = z + beta * p;
+  }
+  return result;
+}
+
+}  // namespace acto

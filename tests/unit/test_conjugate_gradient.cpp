@@ -1,0 +1,121 @@
+// The conjugate-gradient solve of the implicit step: the kernel against a dense solve (with a
+// singular mobility, as fibers' projections make it), its breakdown on an indefinite operator,
+// the solids' Gram solve, and the mobility preimage M⁺v it starts from.
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include <acto/integrate/conjugate_gradient.hpp>
+#include <acto/mechanics.hpp>
+
+using namespace acto;
+
+namespace {
+Eigen::MatrixXd random_matrix(Eigen::Index rows, Eigen::Index cols, std::mt19937& generator) {
+  std::normal_distribution<double> gaussian;
+  Eigen::MatrixXd m(rows, cols);
+  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = gaussian(generator);
+  return m;
+}
+}  // namespace
+
+TEST_CASE("conjugate gradients solve (I − cMK)x = b with a singular M, and flag an indefinite operator", "[unit][solver]") {
+  std::mt19937 generator(11);
+  const Eigen::Index n = 14, rank = 10;
+  const Eigen::MatrixXd basis = random_matrix(n, rank, generator);
+  const Eigen::MatrixXd mobility = basis * basis.transpose() / n;  // PSD, rank 10
+  const Eigen::MatrixXd a = random_matrix(n, n, generator);
+  const Eigen::MatrixXd stiffness = -(a * a.transpose());  // symmetric, negative definite
+  const double c = 0.05;
+  const Eigen::VectorXd force = random_matrix(n, 1, generator);
+  const Eigen::VectorXd b = mobility * force;
+  const Eigen::VectorXd preimage = mobility.completeOrthogonalDecomposition().pseudoInverse() * b;
+  const Eigen::MatrixXd op = Eigen::MatrixXd::Identity(n, n) - c * mobility * stiffness;
+  const Eigen::VectorXd exact = op.partialPivLu().solve(b);
+  auto apply_k = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) { out = stiffness * v; };
+  auto apply_m = [&](const Eigen::VectorXd& f, Eigen::VectorXd& out) { out = mobility * f; };
+  Eigen::VectorXd x;
+  bool breakdown = true;
+  const double threshold = 1e-11 * b.lpNorm<Eigen::Infinity>();
+  const KrylovResult result = conjugate_gradient(apply_k, apply_m, c, b, preimage, x, threshold, 100, breakdown);
+  CHECK_FALSE(breakdown);
+  REQUIRE(result.converged);
+  CAPTURE(result.iterations);
+  CHECK(result.iterations <= rank + 4);  // exact in ≤ rank steps, plus roundoff
+  CHECK((b - op * x).lpNorm<Eigen::Infinity>() <= 2 * threshold);  // the reported residual is the true one
+  CHECK((x - exact).lpNorm<Eigen::Infinity>() < 1e-8 * exact.lpNorm<Eigen::Infinity>());
+  // Any preimage does: one shifted by a null vector of M gives the same iterates.
+  const Eigen::VectorXd null = basis.transpose().fullPivLu().kernel().col(0);
+  Eigen::VectorXd shifted;
+  conjugate_gradient(apply_k, apply_m, c, b, Eigen::VectorXd(preimage + null), shifted, threshold, 100, breakdown);
+  CHECK((shifted - x).lpNorm<Eigen::Infinity>() < 1e-10 * x.lpNorm<Eigen::Infinity>());
+
+  // A Jacobian with positive curvature (an unstable force) makes M⁺ − cK indefinite.
+  auto unstable = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) { out = -1000 * stiffness * v; };
+  const KrylovResult failed = conjugate_gradient(unstable, apply_m, c, b, preimage, x, threshold, 100, breakdown);
+  CHECK(breakdown);
+  CHECK_FALSE(failed.converged);
+}
+
+TEST_CASE("a solid's Gram solve agrees with the pseudo-inverse, collinear and single-point solids too", "[unit][solver]") {
+  Objects<3> objects;
+  objects.add_solid({Vec3(0.1, 0, 0), Vec3(0.106, 0.001, 0), Vec3(0.1, 0.007, 0.002), Vec3(0.1, 0.001, 0.006)}, {0.006, 0.001, 0, 0});
+  objects.add_solid({Vec3(0, 0, 0), Vec3(0.003, 0.004, 0), Vec3(-0.006, -0.008, 0)}, {0.006, 0, 0});  // collinear
+  objects.add_solid({Vec3(0.2, 0.1, 0)}, {0.01});                                                    // one point
+  objects.prepare();
+  std::mt19937 generator(5);
+  for (std::size_t s = 0; s < objects.num_solids(); ++s) {
+    CAPTURE(s);
+    Eigen::Matrix<double, 6, 6> gram = Eigen::Matrix<double, 6, 6>::Zero();
+    const std::size_t points = objects.solid(s).num_points();
+    for (std::size_t i = 0; i < points; ++i) gram += objects.solid_jacobian(s, i).transpose() * objects.solid_jacobian(s, i);
+    const Eigen::VectorXd f = random_matrix(static_cast<Eigen::Index>(3 * points), 1, generator);
+    const auto load = objects.solid_load(s, f.data());  // Jᵀf: no part along a motionless rotation
+    const Eigen::Matrix<double, 6, 1> expected = gram.completeOrthogonalDecomposition().pseudoInverse() * load;
+    const Objects<3>::GramSolver solver(objects, s);
+    const Eigen::Matrix<double, 6, 1> y = solver.solve(load);
+    CHECK((gram * y - load).norm() < 1e-10 * load.norm());
+    // The motion J y of the points is the pseudo-inverse's (y itself may differ by a motionless rotation).
+    Eigen::VectorXd motion(3 * points), expected_motion(3 * points);
+    objects.solid_motion(s, y, motion.data());
+    objects.solid_motion(s, expected, expected_motion.data());
+    CHECK((motion - expected_motion).norm() < 1e-10 * expected_motion.norm());
+  }
+}
+
+TEST_CASE("the mobility preimage: μP(M⁺v) = v on fibers and on solids, in 3D and 2D", "[unit][solver]") {
+  auto check = [](auto& objects) {
+    objects.prepare();
+    std::mt19937 generator(8);
+    const Eigen::VectorXd f = random_matrix(objects.positions().size(), 1, generator);
+    Eigen::VectorXd v(f.size()), preimage, again(f.size());
+    objects.apply_mobility(f, v);
+    objects.apply_mobility_preimage(v, preimage);
+    objects.apply_mobility(preimage, again);
+    CHECK((again - v).lpNorm<Eigen::Infinity>() < 1e-10 * v.lpNorm<Eigen::Infinity>());
+    // And it is M⁺v itself, the least-norm preimage: against the pseudo-inverse of the dense M.
+    const Eigen::Index n = f.size();
+    Eigen::MatrixXd dense(n, n);
+    Eigen::VectorXd unit = Eigen::VectorXd::Zero(n), column(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      unit[i] = 1;
+      objects.apply_mobility(unit, column);
+      dense.col(i) = column;
+      unit[i] = 0;
+    }
+    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> decomposition(dense);
+    decomposition.setThreshold(1e-10);
+    const Eigen::VectorXd expected = decomposition.pseudoInverse() * v;
+    CHECK((preimage - expected).lpNorm<Eigen::Infinity>() < 1e-8 * expected.lpNorm<Eigen::Infinity>());
+  };
+  Objects<3> three;
+  three.add_fiber(FiberParameters{}, Vec3(-0.25, 0, 0), Vec3(1, 0.3, 0.1));
+  three.add_solid({Vec3(0.05, 0.03, 0), Vec3(0.056, 0.03, 0), Vec3(0.05, 0.036, 0), Vec3(0.05, 0.03, 0.006)}, {0.006, 0, 0, 0});
+  three.add_solid({Vec3(0, 0, 0), Vec3(0.006, 0, 0), Vec3(-0.006, 0, 0)}, {0.006, 0, 0});  // a V = 2 multilinker
+  check(three);
+  Objects<2> two;
+  two.add_fiber(FiberParameters{}, Vec2(-0.25, 0), Vec2(1, 0.3));
+  two.add_solid({Vec2(0.05, 0.03), Vec2(0.056, 0.03), Vec2(0.05, 0.036)}, {0.006, 0, 0});
+  two.add_solid({Vec2(0.1, 0.1)}, {0.006});
+  check(two);
+}
