@@ -188,7 +188,7 @@ class ImplicitEuler {
       }
     };
     KrylovResult solve;
-    bool breakdown = true;
+    bool solved = false;
     if (p_.solver == Solver::conjugate_gradient) {
       auto stiffness = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
         out.setZero(n);
@@ -198,9 +198,13 @@ class ImplicitEuler {
       };
       auto mobility = [&](const Eigen::VectorXd& f, Eigen::VectorXd& out) { objects.apply_mobility(f, out); };
       objects.apply_mobility_preimage(rhs_, preimage_);
+      bool breakdown = false;
       solve = conjugate_gradient(stiffness, mobility, p_.theta * dt, rhs_, preimage_, dx_, threshold, p_.max_iterations, breakdown);
+      // A breakdown or a stall (a Jacobian that is not symmetric negative semi-definite): BiCGStab
+      // takes the step over; a non-finite residual is reported below.
+      solved = solve.converged || !std::isfinite(solve.residual);
     }
-    if (breakdown) {
+    if (!solved) {
       const int spent = solve.iterations;
       solve = p_.preconditioner == Preconditioner::none
                   ? bicgstab(apply, IdentityPreconditioner{}, rhs_, dx_, threshold, p_.max_iterations)
@@ -316,21 +320,20 @@ class ImplicitEuler {
     constexpr int R = Objects<Dim>::rigid_dofs;
     using Square = Eigen::Matrix<double, R, R>;
     const auto solid = objects.solid(body.index);
-    Square gram = Square::Zero();
-    for (std::size_t i = 0; i < body.num_points; ++i) {
-      const auto j = objects.solid_jacobian(body.index, i);
-      gram.noalias() += j.transpose() * j;
-    }
     Eigen::Matrix<double, R, 1> mobility;
     mobility.template head<Dim>().setConstant(1 / solid.drag_translation());
     mobility.template tail<R - Dim>().setConstant(1 / solid.drag_rotation());
     const Square block = Square::Identity() - (p_.theta * p_.dt) * mobility.asDiagonal() * reduced;
     Eigen::Map<Eigen::Matrix<double, R, R, Eigen::RowMajor>> c(out), coupling(out + R * R);
-    // JᵀJ is positive definite unless the solid is collinear (or a single point).
-    const Eigen::LLT<Square> gram_factor(gram);
-    const auto pivots = gram_factor.matrixLLT().diagonal();
-    if (gram_factor.info() == Eigen::Success && pivots.minCoeff() > 1e-8 * pivots.maxCoeff()) c = (gram * block).partialPivLu().inverse();
-    else c = block.inverse() * gram.completeOrthogonalDecomposition().pseudoInverse();
+    // (JᵀJ)⁺ column by column: on loads Jᵀr it is the pseudo-inverse, collinear solids included.
+    const typename Objects<Dim>::GramSolver gram_solver(objects, body.index);
+    Square gram_inverse, gram = Square::Zero();
+    for (int k = 0; k < R; ++k) gram_inverse.col(k) = gram_solver.solve(Square::Identity().col(k));
+    for (std::size_t i = 0; i < body.num_points; ++i) {
+      const auto j = objects.solid_jacobian(body.index, i);
+      gram.noalias() += j.transpose() * j;
+    }
+    c = block.partialPivLu().inverse() * gram_inverse;
     coupling = (p_.theta * p_.dt) * c * gram * mobility.asDiagonal();
   }
   template <int Dim>
