@@ -75,6 +75,11 @@ TEST_CASE("a solid's Gram solve agrees with the pseudo-inverse, collinear and si
     const Objects<3>::GramSolver solver(objects, s);
     const Eigen::Matrix<double, 6, 1> y = solver.solve(load);
     CHECK((gram * y - load).norm() < 1e-10 * load.norm());
+    // matrix() is what solve() inverts: JᵀJ, plus the motionless rotations' projector if any.
+    const Eigen::Matrix<double, 6, 6> counted = solver.matrix();
+    CHECK((counted * y - load).norm() < 1e-10 * load.norm());
+    if (s == 0) CHECK((counted - gram).norm() < 1e-12 * gram.norm());
+    else CHECK((counted - gram).norm() > 1e-6 * gram.norm());  // the regulariser is there
     // The motion J y of the points is the pseudo-inverse's (y itself may differ by a motionless rotation).
     Eigen::VectorXd motion(3 * points), expected_motion(3 * points);
     objects.solid_motion(s, y, motion.data());

@@ -310,11 +310,11 @@ class ImplicitEuler {
     }
   }
   // A solid's block in rigid coordinates w (points move by J w): B = I − θτ Ξ⁻¹ JᵀK J (JᵀK J
-  // accumulated by BlockStiffness), and the
-  // stored C = B⁻¹ (JᵀJ)⁻¹ = (JᵀJ B)⁻¹ maps the load Jᵀr of a rigid motion r to the motion's
-  // preconditioned coordinates. A collinear solid (JᵀJ singular: no rotation about its axis)
-  // takes the pseudo-inverse of JᵀJ, which drops that motionless mode. Then, for the schur
-  // mode, θτ C JᵀJ Ξ⁻¹: it maps the load Jᵀc of a force c to C Jᵀ(θτ Ξ-mobility motion of c).
+  // accumulated by BlockStiffness), and the stored C = B⁻¹ (JᵀJ)⁻¹ = (JᵀJ B)⁻¹ maps the load
+  // Jᵀr of a rigid motion r to the motion's preconditioned coordinates. A collinear solid's
+  // JᵀJ is singular (no rotation about its axis moves a point): that rotation is made to count
+  // (GramSolver::matrix), which changes nothing for loads, since they never excite it. Then,
+  // for the schur mode, θτ C JᵀJ Ξ⁻¹: it maps the load Jᵀc of a force c to C Jᵀ(θτ Ξ⁻¹Jᵀc).
   template <int Dim>
   void factor_rigid(const Objects<Dim>& objects, const BodyRef& body, const Eigen::Map<Eigen::MatrixXd>& reduced, double* out) {
     constexpr int R = Objects<Dim>::rigid_dofs;
@@ -325,15 +325,10 @@ class ImplicitEuler {
     mobility.template tail<R - Dim>().setConstant(1 / solid.drag_rotation());
     const Square block = Square::Identity() - (p_.theta * p_.dt) * mobility.asDiagonal() * reduced;
     Eigen::Map<Eigen::Matrix<double, R, R, Eigen::RowMajor>> c(out), coupling(out + R * R);
-    // (JᵀJ)⁺ column by column: on loads Jᵀr it is the pseudo-inverse, collinear solids included.
-    const typename Objects<Dim>::GramSolver gram_solver(objects, body.index);
-    Square gram_inverse, gram = Square::Zero();
-    for (int k = 0; k < R; ++k) gram_inverse.col(k) = gram_solver.solve(Square::Identity().col(k));
-    for (std::size_t i = 0; i < body.num_points; ++i) {
-      const auto j = objects.solid_jacobian(body.index, i);
-      gram.noalias() += j.transpose() * j;
-    }
-    c = block.partialPivLu().inverse() * gram_inverse;
+    // JᵀJ with a collinear solid's motionless rotation made to count: on loads Jᵀr, which have
+    // no part along it, its inverse is the pseudo-inverse.
+    const Square gram = typename Objects<Dim>::GramSolver(objects, body.index).matrix();
+    c = (gram * block).partialPivLu().inverse();
     coupling = (p_.theta * p_.dt) * c * gram * mobility.asDiagonal();
   }
   template <int Dim>

@@ -194,6 +194,7 @@ class Objects {
     else j.template rightCols<1>() << -r[1], r[0];
     return j;
   }
+  using RigidSquare = Eigen::Matrix<double, rigid_dofs, rigid_dofs>;
   /// Solves (JᵀJ) y = q for one solid, JᵀJ = Σᵢ JᵢᵀJᵢ at this step's arms rᵢ = xᵢ − c, through
   /// the Schur complement of its translation block n·I: with s = Σ rᵢ, the rotation solves
   /// S y_r = q_r − s × q_t / n, S = Σ (|rᵢ|² I − rᵢrᵢᵀ) + [s]×²/n (the inertia of the points
@@ -224,7 +225,26 @@ class Objects {
         for (const auto& arm : arms) collinear = collinear && (arm - centroid).cross(axis).squaredNorm() <= 1e-18 * reach;
         if (collinear) inertia.noalias() += reach * axis * axis.transpose();
       }
+      inertia_ = inertia;
       inverse_ = inertia.inverse();
+    }
+    /// JᵀJ itself, with the same motionless rotations made to count: the matrix solve() inverts.
+    RigidSquare matrix() const {
+      RigidSquare m = RigidSquare::Zero();
+      m.template topLeftCorner<Dim, Dim>().diagonal().setConstant(n_);
+      if constexpr (Dim == 3) {
+        Eigen::Matrix3d sx;
+        sx << 0, -s_[2], s_[1], s_[2], 0, -s_[0], -s_[1], s_[0], 0;
+        m.template topRightCorner<3, 3>() = -sx;
+        m.template bottomLeftCorner<3, 3>() = sx;
+        m.template bottomRightCorner<3, 3>() = inertia_ - sx * sx / n_;
+      } else {
+        const Vec<2> u(-s_[1], s_[0]);
+        m.template topRightCorner<2, 1>() = u;
+        m.template bottomLeftCorner<1, 2>() = u.transpose();
+        m(2, 2) = inertia_(0, 0) + u.squaredNorm() / n_;
+      }
+      return m;
     }
     RigidVector solve(const RigidVector& q) const {
       const Vec<Dim> qt = q.template head<Dim>();
@@ -245,7 +265,7 @@ class Objects {
     using Rotation = Eigen::Matrix<double, rotations, rotations>;
     double n_ = 1;
     Vec<Dim> s_;
-    Rotation inverse_;
+    Rotation inertia_, inverse_;
   };
   /// A force f whose mobility is v (μPf = v) for a v the bodies can take: a fiber motion along
   /// its constraints, a solid's rigid motion. f = M⁺v: P v/μ on a fiber, J (JᵀJ)⁺ Ξ (JᵀJ)⁺ Jᵀ v
