@@ -1,6 +1,6 @@
 // What accuracy costs in time (issue 6). Sweeps the integrator's settings — time step τ, solver
 // tolerance, segmentation, implicitness θ (1 = Cytosim's backward Euler, ½ = trapezoidal) and
-// the preconditioner — over reference scenes whose answer is exact or computed once at the
+// the solver (preconditioners, conjugate gradients) — over reference scenes whose answer is exact or computed once at the
 // finest setting, and prints one CSV row per setting and observable: the error with its
 // statistical uncertainty, the mean solver iterations per step and the wall and processor time
 // per simulated second (stepping only; setup and measurement excluded).
@@ -9,8 +9,8 @@
 //
 // CSV on stdout (and in FILE.csv): one row per setting and observable; `sweep` says which
 // parameter the row varies from the paper's setting. Tolerance rows are also compared, paired
-// (same random numbers), with the tightest tolerance at the same τ, and preconditioner rows with
-// no preconditioner: `paired_difference` isolates the effect of that one setting.
+// (same random numbers), with the tightest tolerance at the same τ, and preconditioner rows (CG's
+// too) with plain BiCGStab: `paired_difference` isolates the effect of that one setting.
 //
 // Scenes (paper's filaments: L = 0.5 µm, κ = 0.075 pN·µm², η = 0.5 pN·s/µm², kT = 0.0042 pN·µm):
 //  thermal_fiber  free fibers in 3D; ⟨cos θ⟩ of consecutive segments. The bending energy
@@ -62,14 +62,24 @@ struct Setting {
   double segmentation = 0.1;
   double theta = 1.0;
   Preconditioner preconditioner = Preconditioner::none;
+  Solver solver = Solver::bicgstab;
 };
 
 const char* name_of(Preconditioner p) {
   switch (p) {
     case Preconditioner::block: return "block";
     case Preconditioner::isotropic: return "isotropic";
+    case Preconditioner::solids: return "solids";
+    case Preconditioner::schur: return "schur";
     default: return "none";
   }
+}
+const char* name_of(Solver s) { return s == Solver::conjugate_gradient ? "cg" : "bicgstab"; }
+
+/// The solver settings the preconditioner sweep compares with plain BiCGStab (Cytosim's).
+std::vector<Setting> solver_settings() {
+  return {{.preconditioner = Preconditioner::block}, {.preconditioner = Preconditioner::isotropic},
+          {.preconditioner = Preconditioner::schur}, {.solver = Solver::conjugate_gradient}};
 }
 
 /// Sizes of the runs: the full sweep, or the CI smoke test (--quick).
@@ -145,7 +155,7 @@ Estimate estimate(const std::vector<double>& x) {
 }
 
 IntegratorParameters integrator(const Setting& s) {
-  return {.dt = s.dt, .tolerance = s.tolerance, .preconditioner = s.preconditioner, .theta = s.theta};
+  return {.dt = s.dt, .tolerance = s.tolerance, .preconditioner = s.preconditioner, .solver = s.solver, .theta = s.theta};
 }
 
 /// Steps to reach `time` (τ divides the times used here); sampling starts after `burn_in` (s),
@@ -445,7 +455,7 @@ std::string quoted(const std::string& s) {
 class Table {
  public:
   explicit Table(std::string path) : path_(std::move(path)) {
-    add("scene,observable,sweep,dt_s,tolerance,segmentation_um,theta,preconditioner,samples,status,value,value_error,"
+    add("scene,observable,sweep,dt_s,tolerance,segmentation_um,theta,preconditioner,solver,samples,status,value,value_error,"
         "reference,reference_error,relative_error,relative_error_uncertainty,paired_with,paired_difference,"
         "paired_difference_uncertainty,iterations_per_step,wall_s_per_simulated_s,cpu_s_per_simulated_s,message\n");
   }
@@ -479,7 +489,7 @@ class Table {
       }
       std::string line = scene + "," + observables[k] + "," + name_of(r.point.sweep) + "," + number(s.dt, 6) + "," +
                          number(s.tolerance, 3) + "," + number(s.segmentation, 4) + "," + number(s.theta, 3) + "," +
-                         name_of(s.preconditioner) + "," + std::to_string(ok ? o.samples[k].size() : 0) + "," +
+                         name_of(s.preconditioner) + "," + name_of(s.solver) + "," + std::to_string(ok ? o.samples[k].size() : 0) + "," +
                          (ok ? "ok" : "error") + "," + number(e.mean, 6) + "," + number(e.error, 3) + "," +
                          number(ref.mean, 6) + "," + number(ref.error, 3) + "," + number(rel, 4) + "," + number(unc, 3) +
                          "," + with + "," + number(paired.mean, 4) + "," + number(paired.error, 3) + "," +
@@ -511,14 +521,15 @@ struct Study {
 
 void progress(const std::string& scene, const Point& p, const Outcome& o) {
   const Setting& s = p.setting;
-  std::fprintf(stderr, "%-13s %-14s dt %-8g tol %-6g seg %-5g theta %-3g %-9s %7.2f s (cpu %.2f s), %5.1f iter/step%s%.160s\n",
+  std::fprintf(stderr, "%-13s %-14s dt %-8g tol %-6g seg %-5g theta %-3g %-9s %-8s %7.2f s (cpu %.2f s), %5.1f iter/step%s%.160s\n",
                scene.c_str(), name_of(p.sweep), s.dt, s.tolerance, s.segmentation, s.theta, name_of(s.preconditioner),
-               o.cost.wall, o.cost.cpu, o.cost.steps ? double(o.cost.iterations) / double(o.cost.steps) : 0.0,
+               name_of(s.solver), o.cost.wall, o.cost.cpu, o.cost.steps ? double(o.cost.iterations) / double(o.cost.steps) : 0.0,
                o.failure.empty() ? "" : "  ERROR: ", o.failure.c_str());
 }
 
 bool same_except_tolerance(const Setting& a, const Setting& b) {
-  return a.dt == b.dt && a.segmentation == b.segmentation && a.theta == b.theta && a.preconditioner == b.preconditioner;
+  return a.dt == b.dt && a.segmentation == b.segmentation && a.theta == b.theta && a.preconditioner == b.preconditioner &&
+         a.solver == b.solver;
 }
 
 /// Runs every point of `study` and prints its rows. Tolerance points are paired with the
@@ -549,6 +560,7 @@ bool sweep(const Study& study, const std::vector<Point>& points, const Sizes& z,
           t.tolerance < s.tolerance && (!r.companion || t.tolerance < r.companion->point.setting.tolerance))
         r.companion = &c;
       if (r.point.sweep == Sweep::preconditioner && c.point.sweep == Sweep::dt && t.preconditioner == Preconditioner::none &&
+          t.solver == Solver::bicgstab &&
           t.dt == s.dt && t.tolerance == s.tolerance && t.segmentation == s.segmentation && t.theta == s.theta)
         r.companion = &c;
     }
@@ -567,8 +579,7 @@ std::vector<Point> points_for(const std::vector<double>& dts, const std::vector<
     for (double dt : dts) out.push_back({Sweep::dt, {.dt = dt, .theta = theta}});
   for (double tol : tolerances) out.push_back({Sweep::tolerance, {.tolerance = tol}});
   if (preconditioners)
-    for (Preconditioner p : {Preconditioner::block, Preconditioner::isotropic})
-      out.push_back({Sweep::preconditioner, {.preconditioner = p}});
+    for (const Setting& s : solver_settings()) out.push_back({Sweep::preconditioner, s});
   for (double theta : thetas)
     for (double seg : segmentations) out.push_back({Sweep::segmentation, {.segmentation = seg, .theta = theta}});
   return out;
@@ -647,7 +658,7 @@ int main(int argc, char** argv) {
       for (double dt : {0.002, 0.004, 0.008, 0.016, 0.032}) points.push_back({Sweep::dt, {.dt = dt}});
       for (double dt : {0.004, 0.016}) points.push_back({Sweep::dt, {.dt = dt, .theta = 0.5}});
       for (double tol : {1e-1, 1e-2, 1e-3, 1e-4}) points.push_back({Sweep::tolerance, {.tolerance = tol}});
-      for (Preconditioner p : {Preconditioner::block, Preconditioner::isotropic}) points.push_back({Sweep::preconditioner, {.preconditioner = p}});
+      for (const Setting& s : solver_settings()) points.push_back({Sweep::preconditioner, s});
       for (double seg : {0.05, 0.25}) points.push_back({Sweep::segmentation, {.segmentation = seg}});
     }
     ok &= sweep({"paper", paper_observables, paper, {}}, points, z, table);

@@ -38,7 +38,7 @@ SERIES = [
     ("dt", 0.5, dict(color="tab:orange", marker="s", label="τ, θ = ½ (trapezoidal)"), "dt"),
     ("tolerance", None, dict(color="tab:green", marker="^", label="tolerance (τ = 4 ms), paired with the tightest"),
      "tolerance"),
-    ("preconditioner", None, dict(color="tab:purple", marker="D", label="preconditioner (τ = 4 ms), paired with none"),
+    ("preconditioner", None, dict(color="tab:purple", marker="D", label="preconditioner or CG (τ = 4 ms), paired with plain BiCGStab"),
      "preconditioner"),
     ("segmentation", 1.0, dict(color="tab:brown", marker="*", label="segmentation, θ = 1"), "segmentation"),
     ("segmentation", 0.5, dict(color="tab:pink", marker="*", label="segmentation, θ = ½"), "segmentation"),
@@ -58,7 +58,7 @@ def point_label(row, what):
     if what == "tolerance":
         return f"{number(row['tolerance']):.0e}".replace("e-0", "e-")
     if what == "preconditioner":
-        return row["preconditioner"][:5]
+        return "cg" if row.get("solver") == "cg" else row["preconditioner"][:5]
     return f"{number(row['segmentation_um']):g}µm"
 
 
