@@ -8,8 +8,8 @@
 // rate λ by 1/(1 + λτ/2)); θ = ½ is the trapezoidal rule (A-stable; for linear forces it
 // samples the exact equilibrium variance at any τ, but stiff modes decay by alternating sign).
 //
-// solved matrix-free by BiCGStab with one dense block per body (I − τ μP K_body)⁻¹ as
-// preconditioner; then segment lengths and solid shapes are restored exactly and the effects'
+// solved matrix-free by BiCGStab (optionally preconditioned by per-body blocks) or by conjugate
+// gradients in the (μP)⁺ inner product (integrate/conjugate_gradient.hpp); then segment lengths and solid shapes are restored exactly and the effects'
 // kinetics run. The integrator knows effects only through the hooks of effect/effect.hpp.
 #include <algorithm>
 #include <cmath>
@@ -44,7 +44,9 @@ enum class Preconditioner { none, block, isotropic, solids, schur };
 
 /// bicgstab: Cytosim's solver, for any force Jacobian. conjugate_gradient: for a symmetric,
 /// negative semi-definite one (every effect of acto), one product per iteration instead of
-/// two; a step whose Jacobian turns out otherwise falls back to BiCGStab.
+/// two; a step whose Jacobian turns out otherwise (breakdown or stall) is redone by BiCGStab.
+/// Paper scene, 1000 filaments, V = 6, steric, same run, ms/step (iterations): after 1 s, CG
+/// 10.1 (38.5) against BiCGStab 10.3 (21.5); after 20 s, 15.8 (56.8) against 18.5 (35.1).
 enum class Solver { bicgstab, conjugate_gradient };
 
 struct IntegratorParameters {
