@@ -6,11 +6,11 @@
 using namespace acto;
 
 namespace {
-Coordinates run(std::uint64_t seed, int steps) {
+Coordinates run(std::uint64_t seed, int steps, Solver solver = Solver::bicgstab) {
   Scene<3, Bending, Confinement<Box<3>>, Brownian> scene({.medium = {}, .seed = seed}, Bending{},
                                                           Confinement<Box<3>>(Box<3>(1.0), 100.0), Brownian{});
   place_fibers(scene.objects(), 50, FiberParameters{}, Box<3>(1.0), seed);
-  ImplicitEuler integrator({.dt = 0.004});
+  ImplicitEuler integrator({.dt = 0.004, .solver = solver});
   for (int i = 0; i < steps; ++i) integrator.step(scene);
   CHECK(scene.step_count() == static_cast<std::uint64_t>(steps));
   CHECK(scene.time() == Approx(0.004 * steps));
@@ -23,6 +23,10 @@ TEST_CASE("same seed, same trajectory bit for bit", "[unit][random]") {
   REQUIRE(a.size() == b.size());
   CHECK(std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0);
   CHECK((a - c).norm() > 1e-3);
+  // Conjugate gradients too; its trajectory is another one (the same within the tolerance).
+  const Coordinates d = run(42, 30, Solver::conjugate_gradient), e = run(42, 30, Solver::conjugate_gradient);
+  CHECK(std::memcmp(d.data(), e.data(), sizeof(double) * static_cast<std::size_t>(d.size())) == 0);
+  CHECK((a - d).norm() > 0);
 }
 
 TEST_CASE("random streams: independent names give independent draws, moments are right", "[unit][random]") {
