@@ -1,5 +1,6 @@
 // Hard cases of the paper's scene (issue 6): each asserts a finite state, constraints held, and
-// a report or a clear error where the physics cannot hold.
+// a report or a clear error where the physics cannot hold; with both solvers (conjugate
+// gradients must keep every step: the effects' Jacobians are symmetric, negative semi-definite).
 #include <catch2/catch.hpp>
 
 #include <acto/abp.hpp>
@@ -32,17 +33,20 @@ TEST_CASE("the paper scene at dt = 0.016 s with every stiffness ×4 stays finite
       Steric({.push_stiffness = 2000}));
   place_fibers(scene.objects(), 150, FiberParameters{.length = 0.5, .segmentation = 0.1, .rigidity = 0.3, .radius = 0.0125}, box, 2);
   scene.effect<ML>().place(scene.objects(), 150, box, 2);
-  ImplicitEuler integrate({.dt = 0.016});
+  const Solver solver = GENERATE(Solver::bicgstab, Solver::conjugate_gradient);
+  CAPTURE(static_cast<int>(solver));
+  ImplicitEuler integrate({.dt = 0.016, .solver = solver});
   int max_iterations = 0;
   for (int s = 0; s < 60; ++s) {
     const StepReport report = integrate.step(scene);
+    REQUIRE_FALSE(report.fell_back);
     max_iterations = std::max(max_iterations, report.iterations);
     // Not a confinement test: 1000 pN/µm links against a 400 pN/µm wall can hold points outside
     // by F/k ~ 0.1 µm, and a point inside at a step's start may overshoot by a Brownian step
     // (0.05 µm at τ = 16 ms). 0.5 µm only rules out a blow-up.
     check_state(scene, 0.5, 0.5);
   }
-  INFO("largest BiCGStab iteration count " << max_iterations);
+  INFO("largest iteration count " << max_iterations);
   CHECK(scene.effect<Motors>().counts().bridging > 0);  // the stiff links were exercised
   CHECK(max_iterations < 1000);
 }
@@ -70,9 +74,11 @@ TEST_CASE("all hands of multilinkers on one filament, and 1000 motors on one fil
     motors.attach(objects, c, 0, 0, s, 5.0);
     motors.attach(objects, c, 1, 0, std::min(0.5, s + 0.01), 5.0);
   }
-  ImplicitEuler integrate({.dt = 0.004});
+  const Solver solver = GENERATE(Solver::bicgstab, Solver::conjugate_gradient);
+  CAPTURE(static_cast<int>(solver));
+  ImplicitEuler integrate({.dt = 0.004, .solver = solver});
   for (int s = 0; s < 100; ++s) {
-    integrate.step(scene);
+    REQUIRE_FALSE(integrate.step(scene).fell_back);
     check_state(scene, 0.05, 1.0);
   }
   CHECK(ml.counts().by_filaments[1] + ml.counts().by_filaments[0] == 5);  // never more than one filament
@@ -87,8 +93,10 @@ TEST_CASE("filaments started outside the box and overlapping come in, finite", "
     scene.objects().add_fiber(FiberParameters{}, Vec3(0.9, -0.25, 0), Vec3::UnitY());
   for (int f = 0; f < 10; ++f)  // 10 crossing at one point, half outside a corner
     scene.objects().add_fiber(FiberParameters{}, Vec3(0.3, 0.3, 0.3) + 0.01 * f * Vec3::UnitZ(), Vec3(1, std::cos(f), std::sin(f)));
-  ImplicitEuler integrate({.dt = 0.004});
-  for (int s = 0; s < 250; ++s) integrate.step(scene);
+  const Solver solver = GENERATE(Solver::bicgstab, Solver::conjugate_gradient);
+  CAPTURE(static_cast<int>(solver));
+  ImplicitEuler integrate({.dt = 0.004, .solver = solver});
+  for (int s = 0; s < 250; ++s) REQUIRE_FALSE(integrate.step(scene).fell_back);
   check_state(scene, 0.05, 0.5);
 }
 

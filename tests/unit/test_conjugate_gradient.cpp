@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <random>
+#include <string_view>
 
 #include <acto/integrate/conjugate_gradient.hpp>
 #include <acto/mechanics.hpp>
@@ -123,4 +124,46 @@ TEST_CASE("the mobility preimage: μP(M⁺v) = v on fibers and on solids, in 3D 
   two.add_solid({Vec2(0.05, 0.03), Vec2(0.056, 0.03), Vec2(0.05, 0.036)}, {0.006, 0, 0});
   two.add_solid({Vec2(0.1, 0.1)}, {0.006});
   check(two);
+}
+
+namespace {
+// Stiffness without an energy behind it, to make CG give up: +k (unstable, indefinite M⁺ − cK),
+// or a swirl k (v_y, −v_x) per point (not symmetric).
+struct OddStiffness {
+  static constexpr std::string_view name = "odd stiffness";
+  double k = 0;
+  bool swirl = false;
+  template <int Dim>
+  void add_stiffness(const Objects<Dim>&, const Coordinates& v, Coordinates& out) const {
+    if (!swirl) {
+      out += k * v;
+      return;
+    }
+    for (Eigen::Index i = 0; i + 1 < v.size(); i += Dim) {
+      out[i] += k * v[i + 1];
+      out[i + 1] -= k * v[i];
+    }
+  }
+};
+}  // namespace
+
+TEST_CASE("a Jacobian CG cannot take makes the step fall back to BiCGStab, to the same solution", "[unit][solver]") {
+  auto one_step = [](Solver solver, OddStiffness odd) {
+    Scene<3, Bending, Brownian, OddStiffness> scene({.medium = {}, .seed = 6}, Bending{}, Brownian{}, odd);
+    place_fibers(scene.objects(), 8, FiberParameters{}, Box<3>(0.8), 6);
+    ImplicitEuler integrator({.dt = 0.004, .tolerance = 1e-6, .max_iterations = 300, .solver = solver});
+    const StepReport report = integrator.step(scene);
+    CHECK(report.residual <= report.threshold);
+    return std::pair{scene.objects().positions(), report};
+  };
+  for (const OddStiffness odd : {OddStiffness{.k = 100}, OddStiffness{.k = 20, .swirl = true}}) {
+    CAPTURE(odd.k, odd.swirl);
+    const auto [reference, plain] = one_step(Solver::bicgstab, odd);
+    const auto [x, report] = one_step(Solver::conjugate_gradient, odd);
+    CHECK_FALSE(plain.fell_back);
+    if (!odd.swirl) CHECK(report.fell_back);  // unstable: pᵀÃp < 0 shows at once
+    CHECK((reference - x).lpNorm<Eigen::Infinity>() < 20 * report.threshold);
+  }
+  // An energy's Hessian (the default effects): CG keeps the step.
+  CHECK_FALSE(one_step(Solver::conjugate_gradient, OddStiffness{}).second.fell_back);
 }

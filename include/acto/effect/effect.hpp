@@ -8,6 +8,9 @@
 //   void add_force(const Objects<Dim>&, Coordinates& f) const          f += f(x₀)
 //   void add_stiffness(const Objects<Dim>&, const Coordinates& v, Coordinates& out) const
 //                                                                      out += (∂f/∂x) v
+//                                          (Solver::conjugate_gradient wants ∂f/∂x symmetric,
+//                                          negative semi-definite, as the Hessian of an energy
+//                                          is; otherwise its steps fall back to BiCGStab)
 //   void add_preconditioner(const Objects<Dim>&, BlockStiffness<Dim>&) const
 //                                          the part of ∂f/∂x inside each body, for the
 //                                          block preconditioner (optional but recommended)

@@ -206,6 +206,7 @@ class ImplicitEuler {
       // takes the step over; a non-finite residual is reported below.
       solved = solve.converged || !std::isfinite(solve.residual);
     }
+    const bool fell_back = p_.solver == Solver::conjugate_gradient && !solved;
     if (!solved) {
       const int spent = solve.iterations;
       solve = p_.preconditioner == Preconditioner::none
@@ -239,7 +240,7 @@ class ImplicitEuler {
       if constexpr (has_after_step<std::decay_t<decltype(e)>, Dim>) e.after_step(objects, scene.context(dt, channel));
     });
     scene.set_clock(step + 1, scene.time() + dt);
-    return {step, scene.time(), solve.iterations, solve.residual, threshold};
+    return {step, scene.time(), solve.iterations, solve.residual, threshold, fell_back};
   }
 
  private:

@@ -10,6 +10,9 @@ struct StepReport {
   int iterations = 0;         ///< Krylov iterations of the linear solve
   double residual = 0;        ///< ‖r‖∞ of the solve at exit (µm)
   double threshold = 0;       ///< the ‖r‖∞ it had to reach (µm)
+  /// Conjugate gradients gave up (a Jacobian not symmetric negative semi-definite: breakdown or
+  /// stall) and BiCGStab took the step; `iterations` counts both.
+  bool fell_back = false;
 };
 
 }  // namespace acto
