@@ -9,8 +9,9 @@
 // samples the exact equilibrium variance at any τ, but stiff modes decay by alternating sign).
 //
 // solved matrix-free by BiCGStab (optionally preconditioned by per-body blocks) or by conjugate
-// gradients in the (μP)⁺ inner product (integrate/conjugate_gradient.hpp); then segment lengths and solid shapes are restored exactly and the effects'
-// kinetics run. The integrator knows effects only through the hooks of effect/effect.hpp.
+// gradients in the (μP)⁺ inner product (integrate/conjugate_gradient.hpp); then segment
+// lengths and solid shapes are restored exactly and the effects' kinetics run. The integrator
+// knows effects only through the hooks of effect/effect.hpp.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -114,11 +115,15 @@ class ImplicitEuler {
 
     if (p_.preconditioner != Preconditioner::none) factor_blocks(scene);
 
-    auto apply = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
-      work_.setZero(n);
+    // out = K v, K = ∂f/∂x at x₀.
+    auto stiffness = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
+      out.setZero(n);
       scene.for_each_effect([&](const auto& e, std::uint32_t) {
-        if constexpr (has_stiffness<std::decay_t<decltype(e)>, Dim>) e.add_stiffness(objects, v, work_);
+        if constexpr (has_stiffness<std::decay_t<decltype(e)>, Dim>) e.add_stiffness(objects, v, out);
       });
+    };
+    auto apply = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
+      stiffness(v, work_);
       out.resize(n);
       objects.apply_mobility_update(work_, v, -(p_.theta * dt), out);
     };
@@ -192,12 +197,6 @@ class ImplicitEuler {
     KrylovResult solve;
     bool solved = false;
     if (p_.solver == Solver::conjugate_gradient) {
-      auto stiffness = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
-        out.setZero(n);
-        scene.for_each_effect([&](const auto& e, std::uint32_t) {
-          if constexpr (has_stiffness<std::decay_t<decltype(e)>, Dim>) e.add_stiffness(objects, v, out);
-        });
-      };
       auto mobility = [&](const Eigen::VectorXd& f, Eigen::VectorXd& out) { objects.apply_mobility(f, out); };
       objects.apply_mobility_preimage(rhs_, preimage_);
       bool breakdown = false;
