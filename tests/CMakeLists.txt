@@ -15,7 +15,9 @@ function(acto_test name)
   if(ACTO_ASAN)
     target_compile_definitions(${name} PRIVATE ACTO_SANITIZED)
   endif()
-  catch_discover_tests(${name} TEST_PREFIX "${T_LABEL}/" PROPERTIES LABELS ${T_LABEL}
+  # --warn NoTests: a registered name that matches no case (a ';' splits a name into two) fails
+  # instead of passing with nothing run.
+  catch_discover_tests(${name} TEST_PREFIX "${T_LABEL}/" EXTRA_ARGS --warn NoTests PROPERTIES LABELS ${T_LABEL}
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 endfunction()
 

@@ -11,17 +11,28 @@
 #include <sys/wait.h>
 
 namespace {
-int run(const std::string& args) {
-  const std::string command = std::string(ACTO_PAPER_SCENE_EXE) + " " + args + " > " + ACTO_WORK_DIR + "/out.txt 2> " + ACTO_WORK_DIR + "/err.txt";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 std::string read(const std::filesystem::path& p) {
   std::ifstream in(p);
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
 }
+// Runs acto_paper_scene with its stdout and stderr in files of its own: ctest runs the test
+// cases of this file in parallel, so each names its files (`stem`).
+struct Program {
+  std::string stem;
+  std::filesystem::path output(const char* stream) const {
+    return std::filesystem::path(ACTO_WORK_DIR) / (stem + "." + stream + ".txt");
+  }
+  int operator()(const std::string& args) const {
+    const std::string command = std::string(ACTO_PAPER_SCENE_EXE) + " " + args + " > " + output("out").string() + " 2> " +
+                                output("err").string();
+    const int status = std::system(command.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  std::string out() const { return read(output("out")); }
+  std::string err() const { return read(output("err")); }
+};
 
 void check_run(int valency) {
 #ifdef ACTO_SANITIZED
@@ -33,9 +44,10 @@ void check_run(int valency) {
 #endif
   const auto dir = std::filesystem::path(ACTO_WORK_DIR) / ("run_v" + std::to_string(valency));
   std::filesystem::remove_all(dir);
+  const Program run{"run_v" + std::to_string(valency)};
   const int status = run("--filaments 250 --motors 250 --crosslinkers 250 --multilinkers 250 --valency " +
                          std::to_string(valency) + " --time " + time + " --frame-interval " + frame + " --seed 3 --out " + dir.string());
-  INFO(read(std::filesystem::path(ACTO_WORK_DIR) / "err.txt"));
+  INFO(run.err());
   REQUIRE(status == 0);
   // Frames 0, 1, 2, each complete: 250 filaments × 6 vertices, inside the 2 µm box within the
   // confinement tolerance (one Brownian step ≈ 0.02 µm plus √(kT/k) ≈ 6.5 nm).
@@ -84,8 +96,7 @@ void check_run(int valency) {
   CHECK(rows[{last, "motor"}] >= rows[{mid, "motor"}]);
   CHECK(rows[{last, "motor"}] <= 250);  // at most one pair per couple
   CHECK(rows[{last, "crosslinker"}] <= 250);
-  const std::string out = read(std::filesystem::path(ACTO_WORK_DIR) / "out.txt");
-  CHECK(out.find("simulated") != std::string::npos);
+  CHECK(run.out().find("simulated") != std::string::npos);
 }
 }  // namespace
 
@@ -93,7 +104,8 @@ TEST_CASE("paper scene, 250 filaments, V = 2", "[example]") { check_run(2); }
 TEST_CASE("paper scene, 250 filaments, V = 6", "[example]") { check_run(6); }
 
 TEST_CASE("paper scene: a bad flag or value exits with status 2 naming it", "[example]") {
-  const std::string err = std::string(ACTO_WORK_DIR) + "/err.txt";
+  const Program run{"bad_flags"};
+  const auto err = run.output("err");
   CHECK(run("--valency 9") == 2);
   CHECK(read(err).find("--valency") != std::string::npos);
   CHECK(run("--filaments ten") == 2);
@@ -110,9 +122,10 @@ TEST_CASE("paper scene: a bad flag or value exits with status 2 naming it", "[ex
   CHECK(run("--time") == 2);
 }
 
-TEST_CASE("paper scene: 2T equals T, --checkpoint, --restart, T, byte for byte; records written", "[example][checkpoint]") {
+TEST_CASE("paper scene: 2T equals T, --checkpoint, --restart, T, byte for byte, and records written", "[example][checkpoint]") {
   const std::string base = std::string(ACTO_WORK_DIR) + "/restart";
   std::filesystem::remove_all(base);
+  const Program run{"restart"};
   const std::string size = "--filaments 100 --motors 100 --crosslinkers 100 --multilinkers 100 --seed 5 --record-interval 0.2 --frame-interval 0.2 ";
   REQUIRE(run(size + "--time 0.8 --checkpoint " + base + "_a.ckpt --out " + base + "_a --vtk --graphml-at 0.4") == 0);
   REQUIRE(run(size + "--time 0.4 --checkpoint " + base + "_b1.ckpt --out " + base + "_b --vtk --graphml-at 0.4") == 0);
@@ -139,5 +152,5 @@ TEST_CASE("paper scene: 2T equals T, --checkpoint, --restart, T, byte for byte; 
     bad << a.substr(0, a.size() / 2);
   }
   CHECK(run(size + "--time 0.4 --restart " + base + "_bad.ckpt --out " + base + "_c") == 1);
-  CHECK(read(std::string(ACTO_WORK_DIR) + "/err.txt").find("checkpoint") != std::string::npos);
+  CHECK(run.err().find("checkpoint") != std::string::npos);
 }

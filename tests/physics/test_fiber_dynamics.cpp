@@ -96,7 +96,7 @@ TEST_CASE("a bent fiber relaxes at the rate of the first free–free mode, q₁L
   CHECK(2 * r80 - r40 == Approx(1).epsilon(0.01));
 }
 
-TEST_CASE("a fiber started outside the box comes inside; thermal penetration ~ √(kT/k)", "[physics][confinement]") {
+TEST_CASE("a fiber started outside the box comes inside, thermal penetration ~ √(kT/k)", "[physics][confinement]") {
   const double k = 100, side = 1.0;
   Scene<3, Bending, Confinement<Box<3>>, Brownian> scene({.medium = {}, .seed = 5}, Bending{},
                                                           Confinement<Box<3>>(Box<3>(side), k), Brownian{});
