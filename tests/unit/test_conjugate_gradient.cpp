@@ -36,10 +36,9 @@ TEST_CASE("conjugate gradients solve (I − cMK)x = b with a singular M, and fla
   auto apply_k = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) { out = stiffness * v; };
   auto apply_m = [&](const Eigen::VectorXd& f, Eigen::VectorXd& out) { out = mobility * f; };
   Eigen::VectorXd x;
-  bool breakdown = true;
   const double threshold = 1e-11 * b.lpNorm<Eigen::Infinity>();
-  const KrylovResult result = conjugate_gradient(apply_k, apply_m, c, b, preimage, x, threshold, 100, breakdown);
-  CHECK_FALSE(breakdown);
+  const KrylovResult result = conjugate_gradient(apply_k, apply_m, c, b, preimage, x, threshold, 100);
+  CHECK_FALSE(result.breakdown);
   REQUIRE(result.converged);
   CAPTURE(result.iterations);
   CHECK(result.iterations <= rank + 4);  // exact in ≤ rank steps, plus roundoff
@@ -48,13 +47,13 @@ TEST_CASE("conjugate gradients solve (I − cMK)x = b with a singular M, and fla
   // Any preimage does: one shifted by a null vector of M gives the same iterates.
   const Eigen::VectorXd null = basis.transpose().fullPivLu().kernel().col(0);
   Eigen::VectorXd shifted;
-  conjugate_gradient(apply_k, apply_m, c, b, Eigen::VectorXd(preimage + null), shifted, threshold, 100, breakdown);
+  conjugate_gradient(apply_k, apply_m, c, b, Eigen::VectorXd(preimage + null), shifted, threshold, 100);
   CHECK((shifted - x).lpNorm<Eigen::Infinity>() < 1e-10 * x.lpNorm<Eigen::Infinity>());
 
   // A Jacobian with positive curvature (an unstable force) makes M⁺ − cK indefinite.
   auto unstable = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) { out = -1000 * stiffness * v; };
-  const KrylovResult failed = conjugate_gradient(unstable, apply_m, c, b, preimage, x, threshold, 100, breakdown);
-  CHECK(breakdown);
+  const KrylovResult failed = conjugate_gradient(unstable, apply_m, c, b, preimage, x, threshold, 100);
+  CHECK(failed.breakdown);
   CHECK_FALSE(failed.converged);
 }
 

@@ -13,6 +13,7 @@ struct KrylovResult {
   int iterations = 0;
   double residual = 0;  ///< ‖b − A x‖∞ at exit
   bool converged = false;
+  bool breakdown = false;  ///< conjugate gradients: a direction with pᵀÃp ≤ 0 ended the solve
 };
 
 /// Marks an unpreconditioned solve: the iteration then skips the copies M⁻¹v = v.

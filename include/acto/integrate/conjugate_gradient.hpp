@@ -19,14 +19,13 @@ namespace acto {
 
 /// Solves (I − c M K) x = b from x = 0, given preimage with M·preimage = b (b must lie in the
 /// range of M). stiffness(v, out): out = K v; mobility(f, out): out = M f. Stops when
-/// ‖b − A x‖∞ ≤ threshold or after max_iterations. `breakdown` is set when a search direction
+/// ‖b − A x‖∞ ≤ threshold or after max_iterations. The result's `breakdown` is set when a direction
 /// has pᵀÃp ≤ 0 (K not negative semi-definite, or not symmetric): the caller solves otherwise.
 template <class Stiffness, class Mobility>
 KrylovResult conjugate_gradient(Stiffness&& stiffness, Mobility&& mobility, double c, const Eigen::VectorXd& b,
                                 const Eigen::VectorXd& preimage, Eigen::VectorXd& x, double threshold,
-                                int max_iterations, bool& breakdown) {
+                                int max_iterations) {
   const Eigen::Index n = b.size();
-  breakdown = false;
   x.setZero(n);
   KrylovResult result;
   result.residual = n ? b.lpNorm<Eigen::Infinity>() : 0.0;
@@ -44,8 +43,8 @@ KrylovResult conjugate_gradient(Stiffness&& stiffness, Mobility&& mobility, doub
     stiffness(p, k);
     const double curvature = p.dot(u) - c * p.dot(k);
     if (!(curvature > 0) || !std::isfinite(gamma)) {
-      breakdown = std::isfinite(curvature) && std::isfinite(gamma);
-      if (!breakdown) result.residual = curvature + gamma;  // non-finite: reported as such
+      result.breakdown = std::isfinite(curvature) && std::isfinite(gamma);
+      if (!result.breakdown) result.residual = curvature + gamma;  // non-finite: reported as such
       return result;
     }
     const double alpha = gamma / curvature;
