@@ -61,7 +61,8 @@ void paper(benchmark::State& state) {
 // The same scene after 20 s, when ~85% of the multilinker hands are bound (5% after 1 s): the
 // cost of most of a long trajectory. The 20 s state is computed once (plain BiCGStab) and kept
 // as a checkpoint, from which each solver runs: second argument the preconditioner (none 0,
-// schur 4), third the solver (BiCGStab 0, conjugate gradients 1).
+// schur 4), third the solver (BiCGStab 0, conjugate gradients over every body 1, conjugate
+// gradients with the solids eliminated 2).
 using PaperScene = Scene<3, Bending, Confinement<Box3>, Brownian, Crosslinkers, Motors, Multilinkers<6>, Steric>;
 PaperScene paper_scene(std::size_t n) {
   PaperScene scene({.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}, crosslinkers(n), motors(n), Multilinkers<6>{}, Steric{});
@@ -82,7 +83,11 @@ void paper_after_20s(benchmark::State& state) {
   PaperScene scene = paper_scene(n);
   load_checkpoint(scene, state_at_20s);
   bench::run_steps(state, scene,
-                   {.dt = 0.004, .preconditioner = static_cast<Preconditioner>(state.range(1)), .solver = static_cast<Solver>(state.range(2))}, 0);
+                   {.dt = 0.004,
+                    .preconditioner = static_cast<Preconditioner>(state.range(1)),
+                    .solver = state.range(2) > 0 ? Solver::conjugate_gradient : Solver::bicgstab,
+                    .eliminate_solids = state.range(2) == 2 ? Elimination::always : Elimination::never},
+                   0);
 }
 
 // The ladder, one effect more each rung.
@@ -110,7 +115,7 @@ BENCHMARK(paper<2, false>)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kMill
 BENCHMARK(paper<2, true>)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(paper<6, false>)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(paper<6, true>)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond);
-BENCHMARK(paper_after_20s)->Args({1000, 0, 0})->Args({1000, 4, 0})->Args({1000, 0, 1})->Iterations(250)->Unit(benchmark::kMillisecond);
+BENCHMARK(paper_after_20s)->Args({1000, 0, 0})->Args({1000, 4, 0})->Args({1000, 0, 1})->Args({1000, 0, 2})->Iterations(250)->Unit(benchmark::kMillisecond);
 BENCHMARK(ladder_1_fibers)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(ladder_2_confinement)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(ladder_3_crosslinkers)->Arg(1000)->Unit(benchmark::kMillisecond);

@@ -8,6 +8,7 @@
 //                    [--record-interval T] [--vtk] [--graphml-at t1,t2,...]
 //                    [--checkpoint FILE] [--restart FILE]
 //                    [--preconditioner none|block|isotropic|solids|schur] [--solver bicgstab|cg]
+//                    [--eliminate-solids auto|on|off]
 //
 // Defaults: the paper's high-motor composition 1000:1000:1000:1000, V = 6, a 2 µm cube (the
 // paper's configuration; SPEC §3 explains why not the 1 µm of its text: --box 1), dt = 4 ms.
@@ -54,6 +55,7 @@ struct Options {
   std::string checkpoint, restart;
   acto::Preconditioner preconditioner = acto::Preconditioner::none;
   acto::Solver solver = acto::Solver::bicgstab;
+  acto::Elimination eliminate_solids = acto::Elimination::automatic;  // with --solver cg
 };
 
 struct UsageError {
@@ -124,6 +126,12 @@ Options parse(int argc, char** argv) {
     } else if (flag == "--solver") {
       if (value != "bicgstab" && value != "cg") throw UsageError{"--solver = " + value + ": expected bicgstab or cg"};
       o.solver = value == "cg" ? acto::Solver::conjugate_gradient : acto::Solver::bicgstab;
+    } else if (flag == "--eliminate-solids") {
+      if (value != "auto" && value != "on" && value != "off")
+        throw UsageError{"--eliminate-solids = " + value + ": expected auto, on or off"};
+      o.eliminate_solids = value == "auto" ? acto::Elimination::automatic
+                           : value == "on" ? acto::Elimination::always
+                                           : acto::Elimination::never;
     } else if (flag == "--record-interval") o.record_interval = parse_positive(flag, value);
     else if (flag == "--graphml-at") {
       std::stringstream list(value);
@@ -185,7 +193,8 @@ int run(const Options& o) {
       Motors(o.motors, box, CouplesParameters{.stiffness = 250}, paper_motor(), paper_motor()), ML{}, Extra{}...);
   place_fibers(scene.objects(), o.filaments, FiberParameters{}, box, o.seed);
   scene.template effect<ML>().place(scene.objects(), o.multilinkers, box, o.seed);
-  ImplicitEuler integrate({.dt = o.dt, .tolerance = 0.05, .preconditioner = o.preconditioner, .solver = o.solver});
+  ImplicitEuler integrate({.dt = o.dt, .tolerance = 0.05, .preconditioner = o.preconditioner, .solver = o.solver,
+                          .eliminate_solids = o.eliminate_solids});
   if (!o.restart.empty()) load_checkpoint(scene, o.restart);
 
   const std::filesystem::path dir(o.out);
@@ -337,7 +346,7 @@ int main(int argc, char** argv) {
                  "       [--valency 2..7] [--box SIDE_um] [--time T_s] [--dt DT_s] [--seed S] [--steric on|off]\n"
                  "       [--frame-interval T_s] [--out DIR] [--record-interval T_s] [--vtk] [--graphml-at t1,t2,...]\n"
                  "       [--checkpoint FILE] [--restart FILE] [--preconditioner none|block|isotropic|solids|schur]\n"
-                 "       [--solver bicgstab|cg]\n");
+                 "       [--solver bicgstab|cg] [--eliminate-solids auto|on|off]\n");
     return e.message.empty() ? 0 : 2;
   }
   try {

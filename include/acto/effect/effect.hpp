@@ -22,10 +22,19 @@
 //   static constexpr bool stiffness_couples_solids = false   declares that its stiffness
 //                                          couples no solid point to another body (the schur
 //                                          preconditioner then skips it); absent: it may
+//   void add_solid_couplings(const Objects<Dim>&, SolidCouplings<Dim>&) const
+//                                          the terms of ∂f/∂x between points of two different
+//                                          solids: with them, conjugate gradients eliminate
+//                                          the solids exactly (integrate/solid_elimination.hpp).
+//                                          An effect whose stiffness may couple solids and that
+//                                          lacks it, or any stiffness without add_preconditioner
+//                                          (the solids' own blocks must be whole), keeps the
+//                                          solids in the iteration
 #include <string_view>
 
 #include "acto/core/vector.hpp"
 #include "acto/integrate/block_stiffness.hpp"
+#include "acto/integrate/solid_elimination.hpp"
 #include "acto/integrate/step_context.hpp"
 #include "acto/object/objects.hpp"
 
@@ -60,6 +69,10 @@ constexpr bool couples_solids() {
   if constexpr (requires { E::stiffness_couples_solids; }) return E::stiffness_couples_solids;
   else return true;
 }
+template <class E, int Dim>
+concept has_solid_couplings = requires(const E& e, const Objects<Dim>& o, SolidCouplings<Dim>& c) {
+  e.add_solid_couplings(o, c);
+};
 template <class E, int Dim>
 concept has_energy = requires(const E& e, const Objects<Dim>& o) { { e.energy(o) } -> std::convertible_to<double>; };
 

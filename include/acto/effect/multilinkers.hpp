@@ -36,6 +36,7 @@
 #include "acto/hand/binding.hpp"
 #include "acto/hand/hand.hpp"
 #include "acto/integrate/block_stiffness.hpp"
+#include "acto/integrate/solid_elimination.hpp"
 #include "acto/integrate/step_context.hpp"
 #include "acto/link/link_spring.hpp"
 #include "acto/link/single.hpp"
@@ -228,6 +229,9 @@ class Multilinkers {
   void add_preconditioner(const Objects<Dim>&, BlockStiffness<Dim>& blocks) const {
     for (const auto& l : links_) l.template add_preconditioner<Dim>(blocks);
   }
+  /// Its links join an anchor to a fiber, never two solids: no term.
+  template <int Dim>
+  void add_solid_couplings(const Objects<Dim>&, SolidCouplings<Dim>&) const {}
   template <int Dim>
   double energy(const Objects<Dim>& objects) const {
     double e = 0;

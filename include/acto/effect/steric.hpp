@@ -29,6 +29,7 @@
 #include "acto/core/error.hpp"
 #include "acto/core/vector.hpp"
 #include "acto/integrate/block_stiffness.hpp"
+#include "acto/integrate/solid_elimination.hpp"
 #include "acto/integrate/step_context.hpp"
 #include "acto/object/objects.hpp"
 #include "acto/space/neighbour_grid.hpp"
@@ -108,6 +109,14 @@ class Steric {
       for (std::size_t m = 0; m < 4; ++m)
         for (std::size_t n = 0; n < 4; ++n)
           if (k.c[m] != 0 && k.c[n] != 0) blocks.add(k.point[m], k.point[n], (k.c[m] * k.c[n]) * k.jacobian);
+  }
+  /// The contacts' terms between two different solids (SolidCouplings keeps only those).
+  template <int Dim>
+  void add_solid_couplings(const Objects<Dim>&, SolidCouplings<Dim>& couplings) const {
+    for (const auto& k : contacts<Dim>())
+      for (std::size_t m = 0; m < 4; ++m)
+        for (std::size_t n = 0; n < 4; ++n)
+          if (k.c[m] != 0 && k.c[n] != 0 && m != n) couplings.add(k.point[m], k.point[n], (k.c[m] * k.c[n]) * k.jacobian);
   }
   /// Energy at the current positions (contacts searched afresh).
   template <int Dim>

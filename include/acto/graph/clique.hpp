@@ -9,7 +9,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <deque>
-#include <cstdlib>
 #include <vector>
 
 #include "acto/graph/detail/bit_matrix.hpp"
@@ -274,10 +273,8 @@ inline std::vector<std::uint32_t> maximum_clique(const NetworkGraph& g, std::siz
       {
         std::vector<std::uint32_t> idx(P.size());
         for (std::size_t k = 0; k < P.size(); ++k) idx[k] = std::uint32_t(k);
-        const int mode = std::getenv("ACTO_ORD") ? std::atoi(std::getenv("ACTO_ORD")) : 0;
-        if (mode == 0) std::sort(idx.begin(), idx.end(), [&](auto a, auto b) { return pos[P[a]] > pos[P[b]]; });
-        if (mode == 1) std::stable_sort(idx.begin(), idx.end(), [&](auto a, auto b) { return ldeg[a] > ldeg[b]; });
-        if (mode == 2) std::stable_sort(idx.begin(), idx.end(), [&](auto a, auto b) { return ldeg[a] < ldeg[b]; });
+        // The candidates in reverse degeneracy order.
+        std::sort(idx.begin(), idx.end(), [&](auto a, auto b) { return pos[P[a]] > pos[P[b]]; });
         std::vector<std::uint32_t> Q(P.size());
         for (std::size_t k = 0; k < P.size(); ++k) Q[k] = P[idx[k]];
         P.swap(Q);

@@ -60,16 +60,18 @@ class BlockStiffness {
   /// K(i, j) += m; ignored across bodies.
   void add(std::size_t i, std::size_t j, const Eigen::Matrix<double, Dim, Dim>& k) {
     const std::size_t b = objects_->body_index_of(i);
-    if (objects_->body_index_of(j) != b) return;
+    if (forms_[b] == Form::none || objects_->body_index_of(j) != b) return;
     const std::size_t first = objects_->bodies()[b].first_point;
-    Block m = block(b);
+    double* values = values_.data() + offsets_[b];  // column-major, as block() maps it
     switch (forms_[b]) {
-      case Form::none: break;
-      case Form::dense: m.template block<Dim, Dim>(index(i - first), index(j - first)) += k; break;
-      case Form::per_axis: m(local(i - first), local(j - first)) += k.trace() / Dim; break;
+      case Form::none: break;  // returned above
+      case Form::dense: block(b).template block<Dim, Dim>(index(i - first), index(j - first)) += k; break;
+      case Form::per_axis: values[(j - first) * objects_->bodies()[b].num_points + (i - first)] += k.trace() / Dim; break;
       case Form::rigid: {
         const std::size_t solid = objects_->bodies()[b].index;
-        m.noalias() += objects_->solid_jacobian(solid, i - first).transpose() * k * objects_->solid_jacobian(solid, j - first);
+        constexpr int R = Objects<Dim>::rigid_dofs;
+        Eigen::Map<Eigen::Matrix<double, R, R>> fixed(values);  // fixed-size kernels: 6×6
+        fixed.noalias() += objects_->solid_jacobian(solid, i - first).transpose() * k * objects_->solid_jacobian(solid, j - first);
         break;
       }
     }
@@ -84,7 +86,6 @@ class BlockStiffness {
 
  private:
   static Eigen::Index index(std::size_t local_point) { return static_cast<Eigen::Index>(Dim * local_point); }
-  static Eigen::Index local(std::size_t local_point) { return static_cast<Eigen::Index>(local_point); }
   Eigen::Index side(std::size_t b) const {
     const auto n = static_cast<Eigen::Index>(objects_->bodies()[b].num_points);
     switch (forms_[b]) {

@@ -27,6 +27,7 @@
 #include "acto/integrate/block_stiffness.hpp"
 #include "acto/integrate/conjugate_gradient.hpp"
 #include "acto/integrate/small_inverse.hpp"
+#include "acto/integrate/solid_elimination.hpp"
 #include "acto/integrate/step_report.hpp"
 #include "acto/object/objects.hpp"
 
@@ -50,6 +51,9 @@ enum class Preconditioner { none, block, isotropic, solids, schur };
 /// 10.1 (38.5) against BiCGStab 10.3 (21.5); after 20 s, 15.8 (56.8) against 18.5 (35.1).
 enum class Solver { bicgstab, conjugate_gradient };
 
+/// Whether conjugate gradients eliminate the solids (IntegratorParameters::eliminate_solids).
+enum class Elimination { automatic, always, never };
+
 struct IntegratorParameters {
   double dt = 0.004;              ///< time step τ (s)
   double tolerance = 0.05;        ///< ‖r‖∞ ≤ tolerance × smallest Brownian step (SPEC §2)
@@ -61,6 +65,13 @@ struct IntegratorParameters {
   /// coupling, and it pays once the multilinkers are bound; plain BiCGStab stays the default.
   Preconditioner preconditioner = Preconditioner::none;
   Solver solver = Solver::bicgstab;
+  /// Conjugate gradients only: solve for the solids exactly by block elimination
+  /// (integrate/solid_elimination.hpp) and iterate on the fibers. automatic: each step where the
+  /// stiffest solid is stiffer than the stiffest fiber (so that it sets the top of the spectrum).
+  /// Paper scene, 1000 filaments, ms/step (iterations), eliminating against not: V = 6 after
+  /// 1 s 9.36 (28.6) / 11.25 (38.0), after 20 s 15.2 (33.0) / 17.9 (56.9); V = 2 after 20 s
+  /// 14.7 (61.0) / 11.9 (62.0), where the fibers are the stiffest and automatic does not.
+  Elimination eliminate_solids = Elimination::automatic;
   double theta = 1.0;             ///< implicitness: 1 backward Euler (Cytosim), ½ trapezoidal
   /// Without noise there is no Brownian scale: the threshold is tolerance × ‖rhs‖∞, floored here.
   double deterministic_floor = 1e-15;
@@ -199,7 +210,8 @@ class ImplicitEuler {
     if (p_.solver == Solver::conjugate_gradient) {
       auto mobility = [&](const Eigen::VectorXd& f, Eigen::VectorXd& out) { objects.apply_mobility(f, out); };
       objects.apply_mobility_preimage(rhs_, preimage_);
-      solve = conjugate_gradient(stiffness, mobility, p_.theta * dt, rhs_, preimage_, dx_, threshold, p_.max_iterations);
+      if (p_.eliminate_solids != Elimination::never && prepare_elimination(scene)) solve = eliminated_solve(scene, stiffness, threshold);
+      else solve = conjugate_gradient(stiffness, mobility, p_.theta * dt, rhs_, preimage_, dx_, threshold, p_.max_iterations);
       // A breakdown or a stall (a Jacobian that is not symmetric negative semi-definite): BiCGStab
       // takes the step over; a non-finite residual is reported below.
       solved = solve.converged || !std::isfinite(solve.residual);
@@ -242,6 +254,88 @@ class ImplicitEuler {
   }
 
  private:
+  // Every solid's block A_ss = Ξ − θτ JᵀKJ, by clusters of coupled solids; false when the solids
+  // cannot be eliminated (none, or an effect that does not say what its stiffness couples) or,
+  // automatic, when a fiber is stiffer than every solid.
+  template <class Scene>
+  bool prepare_elimination(Scene& scene) {
+    constexpr int Dim = Scene::dimension;
+    const auto& objects = scene.objects();
+    if (objects.num_solids() == 0) return false;
+    auto& couplings = std::get<SolidCouplings<Dim>>(couplings_);
+    couplings.reset(objects);
+    bool known = true;
+    scene.for_each_effect([&](const auto& e, std::uint32_t) {
+      using E = std::decay_t<decltype(e)>;
+      if constexpr (has_stiffness<E, Dim>) {
+        if constexpr (!has_preconditioner<E, Dim>) known = false;
+        else if constexpr (couples_solids<E>()) {
+          if constexpr (has_solid_couplings<E, Dim>) e.add_solid_couplings(objects, couplings);
+          else known = false;
+        }
+      }
+    });
+    if (!known) return false;
+    auto& blocks = std::get<BlockStiffness<Dim>>(blocks_);
+    const bool automatic = p_.eliminate_solids == Elimination::automatic;
+    blocks.reset(objects, [&](const BodyRef& body) {
+      return body.kind == BodyRef::Kind::solid ? BlockForm::rigid : automatic ? BlockForm::per_axis : BlockForm::none;
+    });
+    scene.for_each_effect([&](const auto& e, std::uint32_t) {
+      if constexpr (has_preconditioner<std::decay_t<decltype(e)>, Dim>) e.add_preconditioner(objects, blocks);
+    });
+    if (automatic && !SolidElimination<Dim>::solids_stiffest(objects, blocks, p_.theta * p_.dt)) return false;
+    std::get<SolidElimination<Dim>>(elimination_).prepare(objects, blocks, couplings, p_.theta * p_.dt);
+    return true;
+  }
+  // Conjugate gradients on the Schur complement of the solids (solid_elimination.hpp), over the
+  // fibers' coordinates packed: reduced right-hand side, iteration, then the solids' exact motion.
+  template <class Scene, class Stiffness>
+  KrylovResult eliminated_solve(Scene& scene, Stiffness& stiffness, double threshold) {
+    constexpr int Dim = Scene::dimension;
+    const auto& objects = scene.objects();
+    const auto& elimination = std::get<SolidElimination<Dim>>(elimination_);
+    const Eigen::Index n = rhs_.size();
+    const double c = p_.theta * p_.dt;
+    // out += K_c v, K_c the effects whose stiffness may couple a solid to another body.
+    auto add_coupling = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
+      scene.for_each_effect([&](const auto& e, std::uint32_t) {
+        using E = std::decay_t<decltype(e)>;
+        if constexpr (has_stiffness<E, Dim> && couples_solids<E>()) e.add_stiffness(objects, v, out);
+      });
+    };
+    // Vectors on the point layout that are zero on the solids (fibers_only_) or on the fibers
+    // (solids_only_): the fibers' part of an iterate, the solids' response to it.
+    fibers_only_.setZero(n);
+    solids_only_.setZero(n);
+    // g = (M⁺b)_y + c K_ys J A_ss⁻¹ h, and M_y g.
+    elimination.solve_solids(objects, &preimage_, nullptr, c, solids_only_);
+    work_.setZero(n);
+    add_coupling(solids_only_, work_);
+    work_ = preimage_ + c * work_;
+    elimination.gather(work_, reduced_preimage_);
+    elimination.apply_mobility(objects, reduced_preimage_, reduced_rhs_);
+    // S p = M_y⁺p − c K_eff p, K_eff p = K_yy p + K_ys J y with y = c A_ss⁻¹ Jᵀ K_sy p: one full
+    // product on the fibers' part (its solids' entries are K_sy p), one of the coupling effects
+    // on the solids' response.
+    auto schur = [&](const Eigen::VectorXd& p, Eigen::VectorXd& out) {
+      elimination.scatter(p, fibers_only_);
+      stiffness(fibers_only_, work_);
+      elimination.solve_solids(objects, nullptr, &work_, c, solids_only_);
+      add_coupling(solids_only_, work_);
+      elimination.gather(work_, out);
+    };
+    auto mobility = [&](const Eigen::VectorXd& f, Eigen::VectorXd& out) { elimination.apply_mobility(objects, f, out); };
+    KrylovResult solve =
+        conjugate_gradient(schur, mobility, c, reduced_rhs_, reduced_preimage_, reduced_x_, threshold, p_.max_iterations);
+    if (solve.converged) {
+      dx_.setZero(n);
+      elimination.scatter(reduced_x_, dx_);
+      stiffness(dx_, work_);
+      elimination.solve_solids(objects, &preimage_, &work_, c, dx_);
+    }
+    return solve;
+  }
   template <class Scene>
   void factor_blocks(Scene& scene) {
     constexpr int Dim = Scene::dimension;
@@ -369,6 +463,9 @@ class ImplicitEuler {
   Eigen::VectorXd force_, rhs_, dx_, work_, column_, coupling_, preimage_;
   Eigen::MatrixXd matrix_;
   std::tuple<BlockStiffness<2>, BlockStiffness<3>> blocks_;
+  std::tuple<SolidElimination<2>, SolidElimination<3>> elimination_;
+  std::tuple<SolidCouplings<2>, SolidCouplings<3>> couplings_;
+  Eigen::VectorXd fibers_only_, solids_only_, reduced_preimage_, reduced_rhs_, reduced_x_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   std::vector<int> pivots_;                  // scratch of invert_in_place
   std::vector<double> inverses_;             // B⁻¹ of every body, row-major, back to back

@@ -1,0 +1,148 @@
+// Conjugate gradients with the solids eliminated (integrate/solid_elimination.hpp): the same step
+// as BiCGStab's, steric clusters of spheres included, in fewer iterations than CG over every
+// body; an effect that does not say what its stiffness couples keeps the solids in the
+// iteration, and the answer stays right.
+#include <catch2/catch.hpp>
+
+#include <string_view>
+#include <tuple>
+
+#include <acto/mechanics.hpp>
+
+using namespace acto;
+
+namespace {
+using ML = Multilinkers<4>;
+using StericScene = Scene<3, Bending, Confinement<Box<3>>, Brownian, ML, Steric>;
+
+// Twenty fibers; multilinkers bound to two or three of them, and spheres overlapping in a pair
+// and in a chain of three (contact at 12 nm, 500 pN/µm: cτk/ξ ≈ 35), some of them bound too.
+void populate(StericScene& scene) {
+  auto& o = scene.objects();
+  place_fibers(o, 20, FiberParameters{}, Box<3>(0.8), 9);
+  auto& ml = scene.effect<ML>();
+  for (std::size_t m = 0; m < 6; ++m) {
+    ml.add(o, o.fiber(m).position(0.2) + Vec3(0, 0.004, 0));
+    ml.attach(o, m, 0, m, 0.2, 1.0);
+    ml.attach(o, m, 1, m, 0.21, 1.0);
+    if (m % 2 == 0) ml.attach(o, m, 2, m + 1, 0.25, 1.0);
+  }
+  const Vec3 pair = o.fiber(10).position(0.1) + Vec3(0, 0.005, 0);
+  ml.add(o, pair);
+  ml.add(o, pair + Vec3(0.009, 0, 0));
+  ml.attach(o, 6, 0, 10, 0.1, 1.0);
+  const Vec3 chain(-0.2, 0.3, 0.1);
+  for (int i = 0; i < 3; ++i) ml.add(o, chain + Vec3(0.01 * i, 0.002 * i, 0));
+}
+
+struct Outcome {
+  Coordinates x;
+  StepReport report;
+};
+Outcome one_step(Solver solver, Elimination eliminate) {
+  StericScene scene({.medium = {}, .seed = 9}, Bending{}, Confinement<Box<3>>(Box<3>(0.8), 500.0), Brownian{},
+                    ML({}, {.binding_rate = 0, .binding_range = 0.006, .unbinding = {.rate = 0}}), Steric{});
+  populate(scene);
+  ImplicitEuler integrator({.dt = 0.004, .tolerance = 1e-6, .solver = solver, .eliminate_solids = eliminate});
+  const StepReport report = integrator.step(scene);
+  CHECK(report.residual <= report.threshold);
+  CHECK_FALSE(report.fell_back);
+  CHECK(scene.objects().max_shape_error() < 1e-9);
+  return {scene.objects().positions(), report};
+}
+
+// A spring between the centres of solids 0 and 1 that, like a user's effect, does not report
+// its terms between solids (no add_solid_couplings).
+struct CentreSpring {
+  static constexpr std::string_view name = "CentreSpring";
+  double k = 300;
+  std::size_t a = 0, b = 0;  // points
+  void add_force(const Objects<3>& o, Coordinates& f) const {
+    const Vec3 d = Vec3(o.point(b)) - Vec3(o.point(a));
+    f.segment<3>(3 * static_cast<Eigen::Index>(a)) += k * d;
+    f.segment<3>(3 * static_cast<Eigen::Index>(b)) -= k * d;
+  }
+  void add_stiffness(const Objects<3>&, const Coordinates& v, Coordinates& out) const {
+    const Vec3 d = v.segment<3>(3 * static_cast<Eigen::Index>(b)) - v.segment<3>(3 * static_cast<Eigen::Index>(a));
+    out.segment<3>(3 * static_cast<Eigen::Index>(a)) += k * d;
+    out.segment<3>(3 * static_cast<Eigen::Index>(b)) -= k * d;
+  }
+  void add_preconditioner(const Objects<3>&, BlockStiffness<3>& blocks) const {
+    blocks.add_isotropic(a, a, -k);
+    blocks.add_isotropic(b, b, -k);
+  }
+};
+}  // namespace
+
+TEST_CASE("eliminating the solids solves the same step, steric clusters of spheres included", "[unit][solver]") {
+  {
+    // The scene has contacts between spheres: the clusters are not a formality.
+    StericScene scene({.medium = {}, .seed = 9}, Bending{}, Confinement<Box<3>>(Box<3>(0.8), 500.0), Brownian{},
+                      ML({}, {.binding_rate = 0, .binding_range = 0.006, .unbinding = {.rate = 0}}), Steric{});
+    populate(scene);
+    scene.objects().prepare();
+    scene.effect<Steric>().prepare(scene.objects(), scene.context(0.004, 0));
+    REQUIRE(scene.effect<Steric>().contacts<3>().size() == 3);
+  }
+  const auto reference = one_step(Solver::bicgstab, Elimination::never);
+  const auto whole = one_step(Solver::conjugate_gradient, Elimination::never);
+  const auto eliminated = one_step(Solver::conjugate_gradient, Elimination::always);
+  const double threshold = reference.report.threshold;
+  INFO("iterations: BiCGStab " << reference.report.iterations << " (two products each), CG " << whole.report.iterations
+                               << ", CG with the solids eliminated " << eliminated.report.iterations);
+  // Within the residual bound of the exact step (a well-conditioned system); a Schur complement
+  // without the spheres' contacts would miss it by ~10⁻³ µm.
+  CHECK((reference.x - eliminated.x).lpNorm<Eigen::Infinity>() < 20 * threshold);
+  CHECK((whole.x - eliminated.x).lpNorm<Eigen::Infinity>() < 20 * threshold);
+  CHECK((whole.x - eliminated.x).lpNorm<Eigen::Infinity>() > 0);  // another path: not trivial
+  // The stiff spheres are out of the iteration.
+  CHECK(eliminated.report.iterations < whole.report.iterations);
+}
+
+TEST_CASE("a stiffness between solids that is not reported keeps them in the iteration, and right", "[unit][solver]") {
+  auto step = [](Solver solver) {
+    Scene<3, Bending, Brownian, CentreSpring> scene({.medium = {}, .seed = 5}, Bending{}, Brownian{}, CentreSpring{});
+    auto& o = scene.objects();
+    place_fibers(o, 6, FiberParameters{}, Box<3>(0.8), 5);
+    o.add_solid({Vec3(0, 0, 0), Vec3(0.006, 0, 0), Vec3(0, 0.006, 0)}, {0.006, 0, 0});
+    o.add_solid({Vec3(0.03, 0, 0), Vec3(0.036, 0, 0), Vec3(0.03, 0, 0.006)}, {0.006, 0, 0});
+    scene.effect<CentreSpring>().a = o.solid(0).first_point();
+    scene.effect<CentreSpring>().b = o.solid(1).first_point();
+    ImplicitEuler integrator({.dt = 0.004, .tolerance = 1e-6, .solver = solver});
+    const StepReport report = integrator.step(scene);
+    CHECK(report.residual <= report.threshold);
+    return std::pair{o.positions(), report.threshold};
+  };
+  const auto [reference, threshold] = step(Solver::bicgstab);
+  const auto cg = step(Solver::conjugate_gradient).first;
+  // Eliminated with their blocks alone, the two solids would not feel the spring (cτk/ξ ≈ 21).
+  CHECK((reference - cg).lpNorm<Eigen::Infinity>() < 20 * threshold);
+}
+
+TEST_CASE("automatic elimination: only where a solid is stiffer than every fiber", "[unit][solver]") {
+  // Four multilinkers; with `bound`, each holds two fibers by its four hands at 2000 pN/µm
+  // (cτk/ξ ≈ 570, the fibers' bending ≈ 40); otherwise they are free (0).
+  auto step = [](bool bound, Elimination mode) {
+    Scene<3, Bending, Brownian, ML> scene({.medium = {}, .seed = 7}, Bending{}, Brownian{},
+                                          ML({.stiffness = 2000}, {.binding_rate = 0, .binding_range = 0.006, .unbinding = {.rate = 0}}));
+    auto& o = scene.objects();
+    place_fibers(o, 12, FiberParameters{}, Box<3>(0.8), 7);
+    auto& ml = scene.effect<ML>();
+    for (std::size_t m = 0; m < 4; ++m) {
+      ml.add(o, o.fiber(2 * m).position(0.25) + Vec3(0, 0.004, 0));
+      if (!bound) continue;
+      for (int a = 0; a < 4; ++a) ml.attach(o, m, a, 2 * m + static_cast<std::size_t>(a % 2), 0.2 + 0.02 * a, 1.0);
+    }
+    ImplicitEuler integrator({.dt = 0.004, .tolerance = 1e-6, .solver = Solver::conjugate_gradient, .eliminate_solids = mode});
+    const StepReport report = integrator.step(scene);
+    CHECK(report.residual <= report.threshold);
+    return o.positions();
+  };
+  for (const bool bound : {true, false}) {
+    CAPTURE(bound);
+    const Coordinates always = step(bound, Elimination::always), never = step(bound, Elimination::never);
+    CHECK((always - never).lpNorm<Eigen::Infinity>() > 0);  // two paths
+    // The same path, bit for bit, as the mode the stiffness calls for.
+    CHECK(step(bound, Elimination::automatic) == (bound ? always : never));
+  }
+}
