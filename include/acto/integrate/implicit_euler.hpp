@@ -9,9 +9,10 @@
 // samples the exact equilibrium variance at any τ, but stiff modes decay by alternating sign).
 //
 // solved matrix-free by BiCGStab (optionally preconditioned by per-body blocks) or by conjugate
-// gradients in the (μP)⁺ inner product (integrate/conjugate_gradient.hpp); then segment
-// lengths and solid shapes are restored exactly and the effects' kinetics run. The integrator
-// knows effects only through the hooks of effect/effect.hpp.
+// gradients in the (μP)⁺ inner product (integrate/conjugate_gradient.hpp), which eliminate
+// the solids exactly where they are the stiffest bodies (integrate/solid_elimination.hpp);
+// then segment lengths and solid shapes are restored exactly and the effects' kinetics run.
+// The integrator knows effects only through the hooks of effect/effect.hpp.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -48,7 +49,8 @@ enum class Preconditioner { none, block, isotropic, solids, schur };
 /// negative semi-definite one (every effect of acto), one product per iteration instead of
 /// two; a step whose Jacobian turns out otherwise (breakdown or stall) is redone by BiCGStab.
 /// Paper scene, 1000 filaments, V = 6, steric, same run, ms/step (iterations): after 1 s, CG
-/// 10.1 (38.5) against BiCGStab 10.3 (21.5); after 20 s, 15.8 (56.8) against 18.5 (35.1).
+/// 9.23 (28.6, the solids eliminated) against BiCGStab 10.6 (20.6); after 20 s, 15.2 (33.0)
+/// against 19.1 (35.1).
 enum class Solver { bicgstab, conjugate_gradient };
 
 /// Whether conjugate gradients eliminate the solids (IntegratorParameters::eliminate_solids).
@@ -68,9 +70,10 @@ struct IntegratorParameters {
   /// Conjugate gradients only: solve for the solids exactly by block elimination
   /// (integrate/solid_elimination.hpp) and iterate on the fibers. automatic: each step where the
   /// stiffest solid is stiffer than the stiffest fiber (so that it sets the top of the spectrum).
-  /// Paper scene, 1000 filaments, ms/step (iterations), eliminating against not: V = 6 after
-  /// 1 s 9.36 (28.6) / 11.25 (38.0), after 20 s 15.2 (33.0) / 17.9 (56.9); V = 2 after 20 s
-  /// 14.7 (61.0) / 11.9 (62.0), where the fibers are the stiffest and automatic does not.
+  /// Paper scene, 1000 filaments, ms/step (iterations), eliminating against not, same run: V = 6
+  /// after 1 s 9.23 (28.6) / 10.1 (38.0), after 20 s 15.2 (33.0) / 16.7 (56.9); V = 2 after
+  /// 20 s 13.7 (61.0) / 12.2 (62.0): there the fibers are the stiffest, and automatic (12.5)
+  /// does not eliminate.
   Elimination eliminate_solids = Elimination::automatic;
   double theta = 1.0;             ///< implicitness: 1 backward Euler (Cytosim), ½ trapezoidal
   /// Without noise there is no Brownian scale: the threshold is tolerance × ‖rhs‖∞, floored here.
