@@ -146,3 +146,23 @@ TEST_CASE("automatic elimination: only where a solid is stiffer than every fiber
     CHECK(step(bound, Elimination::automatic) == (bound ? always : never));
   }
 }
+
+TEST_CASE("solids without fibers: the eliminated system is empty and the solids' step exact", "[unit][solver]") {
+  // Two spheres overlapping against a wall: steric and confinement, nothing left to iterate on.
+  auto step = [](Elimination mode) {
+    Scene<3, Confinement<Box<3>>, Brownian, Steric> scene({.medium = {}, .seed = 3}, Confinement<Box<3>>(Box<3>(0.2), 500.0),
+                                                          Brownian{}, Steric{});
+    auto& o = scene.objects();
+    o.add_solid({Vec3(0.098, 0, 0), Vec3(0.104, 0, 0)}, {0.006, 0});
+    o.add_solid({Vec3(0.098, 0.01, 0), Vec3(0.098, 0.016, 0)}, {0.006, 0});
+    ImplicitEuler integrator({.dt = 0.004, .tolerance = 1e-6, .solver = Solver::conjugate_gradient, .eliminate_solids = mode});
+    const StepReport report = integrator.step(scene);
+    CHECK(report.residual <= report.threshold);
+    return std::pair{o.positions(), report};
+  };
+  const auto [never, plain] = step(Elimination::never);
+  const auto [always, eliminated] = step(Elimination::always);
+  CHECK(plain.iterations > 0);
+  CHECK(eliminated.iterations == 0);  // no fiber: the solve is the clusters' factorisation
+  CHECK((never - always).lpNorm<Eigen::Infinity>() < 20 * plain.threshold);
+}
