@@ -49,8 +49,8 @@ enum class Preconditioner { none, block, isotropic, solids, schur };
 /// negative semi-definite one (every effect of acto), one product per iteration instead of
 /// two; a step whose Jacobian turns out otherwise (breakdown or stall) is redone by BiCGStab.
 /// Paper scene, 1000 filaments, V = 6, steric, same run, ms/step (iterations): after 1 s, CG
-/// 9.23 (28.6, the solids eliminated) against BiCGStab 10.6 (20.6); after 20 s, 15.2 (33.0)
-/// against 19.1 (35.1).
+/// 9.23 (28.6, the solids eliminated) against BiCGStab 10.6 (20.6); after 20 s, 15.3 (33.0)
+/// against 19.2 (35.1).
 enum class Solver { bicgstab, conjugate_gradient };
 
 /// Whether conjugate gradients eliminate the solids (IntegratorParameters::eliminate_solids).
@@ -71,7 +71,7 @@ struct IntegratorParameters {
   /// (integrate/solid_elimination.hpp) and iterate on the fibers. automatic: each step where the
   /// stiffest solid is stiffer than the stiffest fiber (so that it sets the top of the spectrum).
   /// Paper scene, 1000 filaments, ms/step (iterations), eliminating against not, same run: V = 6
-  /// after 1 s 9.23 (28.6) / 10.1 (38.0), after 20 s 15.2 (33.0) / 16.7 (56.9); V = 2 after
+  /// after 1 s 9.23 (28.6) / 10.1 (38.0), after 20 s 15.3 (33.0) / 16.7 (56.9); V = 2 after
   /// 20 s 13.7 (61.0) / 12.2 (62.0): there the fibers are the stiffest, and automatic (12.5)
   /// does not eliminate.
   Elimination eliminate_solids = Elimination::automatic;
