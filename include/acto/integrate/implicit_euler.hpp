@@ -257,6 +257,13 @@ class ImplicitEuler {
   }
 
  private:
+  // Every effect's part of K inside each body, in the forms `blocks` was reset with.
+  template <class Scene>
+  static void accumulate_blocks(Scene& scene, BlockStiffness<Scene::dimension>& blocks) {
+    scene.for_each_effect([&](const auto& e, std::uint32_t) {
+      if constexpr (has_preconditioner<std::decay_t<decltype(e)>, Scene::dimension>) e.add_preconditioner(scene.objects(), blocks);
+    });
+  }
   // Every solid's block A_ss = Ξ − θτ JᵀKJ, by clusters of coupled solids; false when the solids
   // cannot be eliminated (none, or an effect that does not say what its stiffness couples) or,
   // automatic, when a fiber is stiffer than every solid.
@@ -284,9 +291,7 @@ class ImplicitEuler {
     blocks.reset(objects, [&](const BodyRef& body) {
       return body.kind == BodyRef::Kind::solid ? BlockForm::rigid : automatic ? BlockForm::per_axis : BlockForm::none;
     });
-    scene.for_each_effect([&](const auto& e, std::uint32_t) {
-      if constexpr (has_preconditioner<std::decay_t<decltype(e)>, Dim>) e.add_preconditioner(objects, blocks);
-    });
+    accumulate_blocks(scene, blocks);
     if (automatic && !SolidElimination<Dim>::solids_stiffest(objects, blocks, p_.theta * p_.dt)) return false;
     std::get<SolidElimination<Dim>>(elimination_).prepare(objects, blocks, couplings, p_.theta * p_.dt);
     return true;
@@ -334,7 +339,8 @@ class ImplicitEuler {
     if (solve.converged) {
       dx_.setZero(n);
       elimination.scatter(reduced_x_, dx_);
-      stiffness(dx_, work_);
+      work_.setZero(n);
+      add_coupling(dx_, work_);  // K_sy x: only the solids' entries are read
       elimination.solve_solids(objects, &preimage_, &work_, c, dx_);
     }
     return solve;
@@ -353,9 +359,7 @@ class ImplicitEuler {
         default: return Form::per_axis;
       }
     });
-    scene.for_each_effect([&](const auto& e, std::uint32_t) {
-      if constexpr (has_preconditioner<std::decay_t<decltype(e)>, Dim>) e.add_preconditioner(objects, blocks);
-    });
+    accumulate_blocks(scene, blocks);
     constexpr auto rigid = static_cast<std::size_t>(Objects<Dim>::rigid_dofs);
     inverse_offset_.resize(blocks.size());
     block_form_.resize(blocks.size());

@@ -187,11 +187,6 @@ class SolidElimination {
     return solids > fibers;
   }
 
-  /// Sets the solids' entries of v to zero.
-  void clear_solids(const Objects<Dim>& objects, Eigen::VectorXd& v) const {
-    for (const auto& b : objects.bodies())
-      if (b.kind == BodyRef::Kind::solid) std::fill_n(v.data() + Dim * b.first_point, Dim * b.num_points, 0.0);
-  }
   /// out = M f on the fibers, both packed.
   void apply_mobility(const Objects<Dim>& objects, const Eigen::VectorXd& f, Eigen::VectorXd& out) const {
     out.resize(reduced_size());
@@ -203,33 +198,29 @@ class SolidElimination {
   /// their part of M⁺b in rigid coordinates, load a force vector (either null: 0).
   void solve_solids(const Objects<Dim>& objects, const Eigen::VectorXd* preimage, const Eigen::VectorXd* load, double c,
                     Eigen::VectorXd& out) const {
+    // A solid's rigid right-hand side, and where its coordinates start.
+    auto offset = [&](std::size_t s) { return Dim * objects.bodies()[solid_body_[s]].first_point; };
+    auto rigid = [&](std::size_t s) {
+      RigidVector q = RigidVector::Zero();
+      if (load) q = c * objects.solid_load(s, load->data() + offset(s));
+      if (preimage) q += objects.solid_load(s, preimage->data() + offset(s));
+      return q;
+    };
     for (std::size_t k = 0; k + 1 < cluster_start_.size(); ++k) {
       const std::size_t first = cluster_start_[k], size = cluster_start_[k + 1] - first;
       const double* inverse = inverses_.data() + inverse_start_[k];
       if (size == 1) {
         const std::size_t s = members_[first];
-        double* v = out.data() + Dim * objects.bodies()[solid_body_[s]].first_point;
-        RigidVector q = RigidVector::Zero();
-        if (load) q = c * objects.solid_load(s, load->data() + (v - out.data()));
-        if (preimage) q += objects.solid_load(s, preimage->data() + (v - out.data()));
-        objects.solid_motion(s, Eigen::Map<const Square>(inverse) * q, v);
+        objects.solid_motion(s, Eigen::Map<const Square>(inverse) * rigid(s), out.data() + offset(s));
         continue;
       }
       const auto side = static_cast<Eigen::Index>(R * size);
       h_.resize(side);
-      for (std::size_t m = 0; m < size; ++m) {
-        const std::size_t s = members_[first + m];
-        const std::size_t offset = Dim * objects.bodies()[solid_body_[s]].first_point;
-        RigidVector q = RigidVector::Zero();
-        if (load) q = c * objects.solid_load(s, load->data() + offset);
-        if (preimage) q += objects.solid_load(s, preimage->data() + offset);
-        h_.template segment<R>(static_cast<Eigen::Index>(R * m)) = q;
-      }
+      for (std::size_t m = 0; m < size; ++m) h_.template segment<R>(static_cast<Eigen::Index>(R * m)) = rigid(members_[first + m]);
       y_.noalias() = Eigen::Map<const RowMajor>(inverse, side, side) * h_;
       for (std::size_t m = 0; m < size; ++m) {
         const std::size_t s = members_[first + m];
-        objects.solid_motion(s, y_.template segment<R>(static_cast<Eigen::Index>(R * m)),
-                             out.data() + Dim * objects.bodies()[solid_body_[s]].first_point);
+        objects.solid_motion(s, y_.template segment<R>(static_cast<Eigen::Index>(R * m)), out.data() + offset(s));
       }
     }
   }
