@@ -421,10 +421,7 @@ class ImplicitEuler {
   void factor_rigid(const Objects<Dim>& objects, const BodyRef& body, const Eigen::Map<Eigen::MatrixXd>& reduced, double* out) {
     constexpr int R = Objects<Dim>::rigid_dofs;
     using Square = Eigen::Matrix<double, R, R>;
-    const auto solid = objects.solid(body.index);
-    Eigen::Matrix<double, R, 1> mobility;
-    mobility.template head<Dim>().setConstant(1 / solid.drag_translation());
-    mobility.template tail<R - Dim>().setConstant(1 / solid.drag_rotation());
+    const Eigen::Matrix<double, R, 1> mobility = objects.solid_drag(body.index).cwiseInverse();
     const Square block = Square::Identity() - (p_.theta * p_.dt) * mobility.asDiagonal() * reduced;
     Eigen::Map<Eigen::Matrix<double, R, R, Eigen::RowMajor>> c(out), coupling(out + R * R);
     // JᵀJ with a collinear solid's motionless rotation made to count: on loads Jᵀr, which have

@@ -109,10 +109,8 @@ class SolidElimination {
     for (std::size_t k = 0; k < count.size(); ++k)
       if (count[k] > 1) matrices[k].setZero(R * count[k], R * count[k]);
     for (std::size_t s = 0; s < solids; ++s) {
-      const auto solid = objects.solid(s);
       Square a = -c * blocks.block(body_of[s]);
-      a.diagonal().template head<Dim>().array() += solid.drag_translation();
-      a.diagonal().template tail<R - Dim>().array() += solid.drag_rotation();
+      a.diagonal() += objects.solid_drag(s);
       const std::size_t k = cluster_of[s];
       if (count[k] == 1) {
         Eigen::Map<Square> lone(inverses_.data() + inverse_start_[k]);
@@ -176,10 +174,7 @@ class SolidElimination {
         const double mu = static_cast<double>(fiber.num_points()) / fiber.drag();
         fibers = std::max(fibers, c * mu * k.cwiseAbs().rowwise().sum().maxCoeff());
       } else {
-        const auto solid = objects.solid(body.index);
-        RigidVector root;  // Ξ^−½
-        root.template head<Dim>().setConstant(1 / std::sqrt(solid.drag_translation()));
-        root.template tail<R - Dim>().setConstant(1 / std::sqrt(solid.drag_rotation()));
+        const RigidVector root = objects.solid_drag(body.index).cwiseSqrt().cwiseInverse();  // Ξ^−½
         const Square scaled = root.asDiagonal() * Square(k) * root.asDiagonal();
         solids = std::max(solids, c * scaled.cwiseAbs().rowwise().sum().maxCoeff());
       }

@@ -283,14 +283,20 @@ class Objects {
         const auto& s = solids_[b.index];
         const GramSolver gram(*this, b.index);
         RigidVector w = gram.solve(load(s, v.data() + first));
-        w.template head<Dim>() *= s.drag_translation;
-        w.template tail<rotations>() *= s.drag_rotation;
+        w.array() *= solid_drag(b.index).array();
         rigid_motion(s, gram.solve(w), f.data() + first);
       }
     }
   }
   /// Jᵀ f over a solid's points (f points at its first coordinate): force and torque about c.
   RigidVector solid_load(std::size_t solid, const double* f) const { return load(solids_[solid], f); }
+  /// Ξ's diagonal in a solid's rigid coordinates: its translational drag, then its rotational.
+  RigidVector solid_drag(std::size_t solid) const {
+    RigidVector drag;
+    drag.template head<Dim>().setConstant(solids_[solid].drag_translation);
+    drag.template tail<rotations>().setConstant(solids_[solid].drag_rotation);
+    return drag;
+  }
   /// v = J w over a solid's points (v points at its first coordinate).
   void solid_motion(std::size_t solid, const RigidVector& w, double* v) const { rigid_motion(solids_[solid], w, v); }
   /// Smallest per-step Brownian displacement √(2 kT μ dt) over all bodies (SPEC §2: the scale
