@@ -264,9 +264,9 @@ class ImplicitEuler {
       if constexpr (has_preconditioner<std::decay_t<decltype(e)>, Scene::dimension>) e.add_preconditioner(scene.objects(), blocks);
     });
   }
-  // Every solid's block A_ss = Ξ − θτ JᵀKJ, by clusters of coupled solids; false when the solids
-  // cannot be eliminated (none, or an effect that does not say what its stiffness couples) or,
-  // automatic, when a fiber is stiffer than every solid.
+  // Every solid's block A_ss = Ξ − θτ JᵀKJ, factored; false when the solids cannot be eliminated
+  // (none, an effect that does not say what its stiffness couples, A_ss not positive definite)
+  // or, automatic, when a fiber is stiffer than every solid.
   template <class Scene>
   bool prepare_elimination(Scene& scene) {
     constexpr int Dim = Scene::dimension;
@@ -293,8 +293,7 @@ class ImplicitEuler {
     });
     accumulate_blocks(scene, blocks);
     if (automatic && !SolidElimination<Dim>::solids_stiffest(objects, blocks, p_.theta * p_.dt)) return false;
-    std::get<SolidElimination<Dim>>(elimination_).prepare(objects, blocks, couplings, p_.theta * p_.dt);
-    return true;
+    return std::get<SolidElimination<Dim>>(elimination_).prepare(objects, blocks, couplings, p_.theta * p_.dt);
   }
   // Conjugate gradients on the Schur complement of the solids (solid_elimination.hpp), over the
   // fibers' coordinates packed: reduced right-hand side, iteration, then the solids' exact motion.

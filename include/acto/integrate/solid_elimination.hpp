@@ -3,8 +3,9 @@
 // system (M⁺ − cK) x = M⁺b (integrate/conjugate_gradient.hpp), c = θτ. In rigid coordinates w
 // (a solid's points move by J w) the solids' block is
 //     A_ss = Ξ − c JᵀK_ss J,   symmetric positive definite,
-// block-diagonal over clusters of solids that some stiffness joins (the paper's steric
-// contacts: clusters of at most about 20 spheres), and coupled to the other unknowns y (fibers)
+// 6×6 block-diagonal for solids that no stiffness joins, block-sparse over those in contact
+// (the paper's steric contacts: clusters of 2–20 spheres at 20 s, up to 90 at 40 s, when the
+// multilinkers condense), and coupled to the other unknowns y (fibers)
 // by A_sy = −c JᵀK_sy. Block elimination (the Schur complement; Saad, Iterative Methods, 2nd
 // ed., §14.2) leaves
 //     S = A_yy − A_ys A_ss⁻¹ A_sy = M_y⁺ − c (K_yy + c K_ys J A_ss⁻¹ JᵀK_sy),
@@ -17,10 +18,10 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <numeric>
 #include <vector>
 
 #include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
 
 #include "acto/integrate/block_stiffness.hpp"
 #include "acto/object/objects.hpp"
@@ -58,78 +59,53 @@ class SolidElimination {
  public:
   static constexpr int R = Objects<Dim>::rigid_dofs;
   using RigidVector = typename Objects<Dim>::RigidVector;
-  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   using Square = Eigen::Matrix<double, R, R>;  // symmetric: its storage order does not matter
 
   /// Eliminates every solid. `blocks` holds each solid's JᵀK J (BlockForm::rigid: every term of
-  /// K inside it), `couplings` the terms between solids; c = θτ.
-  void prepare(const Objects<Dim>& objects, BlockStiffness<Dim>& blocks, const SolidCouplings<Dim>& couplings, double c) {
+  /// K inside it), `couplings` the terms between solids; c = θτ. False when A_ss is not positive
+  /// definite (a stiffness that is not negative semi-definite): then nothing is eliminated.
+  bool prepare(const Objects<Dim>& objects, BlockStiffness<Dim>& blocks, const SolidCouplings<Dim>& couplings, double c) {
     const std::size_t solids = objects.num_solids();
-    // Clusters: the connected components of the coupling terms (union–find).
-    std::vector<std::size_t> root(solids);
-    std::iota(root.begin(), root.end(), std::size_t{0});
-    auto find = [&](std::size_t s) {
-      while (root[s] != s) s = root[s] = root[root[s]];
-      return s;
-    };
-    for (const auto& t : couplings.terms()) root[find(t.solid_i)] = find(t.solid_j);
-    std::vector<std::size_t> cluster_of(solids, solids);
-    cluster_start_.assign(1, 0);
-    members_.clear();
-    std::vector<std::size_t> count;
-    for (std::size_t s = 0; s < solids; ++s) {
-      const std::size_t r = find(s);
-      if (cluster_of[r] == solids) {
-        cluster_of[r] = count.size();
-        count.push_back(0);
-      }
-      cluster_of[s] = cluster_of[r];
-      ++count[cluster_of[s]];
-    }
-    for (std::size_t k = 0; k < count.size(); ++k) cluster_start_.push_back(cluster_start_.back() + count[k]);
-    members_.resize(solids);
-    slot_.resize(solids);
-    std::vector<std::size_t> fill(cluster_start_.begin(), cluster_start_.end() - 1);
-    for (std::size_t s = 0; s < solids; ++s) {
-      slot_[s] = fill[cluster_of[s]] - cluster_start_[cluster_of[s]];
-      members_[fill[cluster_of[s]]++] = s;
-    }
-    // A = Ξ − c JᵀKJ per cluster, inverted (dense; clusters are small).
     std::vector<std::size_t> body_of(solids);
     for (std::size_t b = 0; b < objects.bodies().size(); ++b)
       if (objects.bodies()[b].kind == BodyRef::Kind::solid) body_of[objects.bodies()[b].index] = b;
-    inverse_start_.assign(1, 0);
-    for (std::size_t k = 0; k + 1 < cluster_start_.size(); ++k) {
-      const std::size_t side = R * (cluster_start_[k + 1] - cluster_start_[k]);
-      inverse_start_.push_back(inverse_start_.back() + side * side);
-    }
-    inverses_.resize(inverse_start_.back());
-    // Lone solids (most of them) by fixed-size kernels: dynamic ones cost several times more.
-    std::vector<RowMajor> matrices(count.size());
-    for (std::size_t k = 0; k < count.size(); ++k)
-      if (count[k] > 1) matrices[k].setZero(R * count[k], R * count[k]);
+    // Solids in contact get consecutive places in one sparse system; the others (most of them)
+    // are inverted alone by fixed-size kernels, several times cheaper than dynamic ones.
+    constexpr std::size_t lone = static_cast<std::size_t>(-1);
+    joint_slot_.assign(solids, lone);
+    joint_.clear();
+    for (const auto& t : couplings.terms())
+      for (const std::size_t s : {t.solid_i, t.solid_j})
+        if (joint_slot_[s] == lone) {
+          joint_slot_[s] = joint_.size();
+          joint_.push_back(s);
+        }
+    lone_.clear();
+    lone_inverses_.clear();
+    triplets_.clear();
     for (std::size_t s = 0; s < solids; ++s) {
       Square a = -c * blocks.block(body_of[s]);
       a.diagonal() += objects.solid_drag(s);
-      const std::size_t k = cluster_of[s];
-      if (count[k] == 1) {
-        Eigen::Map<Square> lone(inverses_.data() + inverse_start_[k]);
-        lone = a.ldlt().solve(Square::Identity());
+      if (joint_slot_[s] == lone) {
+        const Eigen::LDLT<Square> ldlt(a);
+        if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 0)) return false;
+        lone_.push_back(s);
+        lone_inverses_.push_back(ldlt.solve(Square::Identity()));
       } else {
-        const auto at = static_cast<Eigen::Index>(R * slot_[s]);
-        matrices[k].template block<R, R>(at, at) = a;
+        add_block(joint_slot_[s], joint_slot_[s], a);
       }
     }
-    for (const auto& t : couplings.terms()) {
-      const auto i = static_cast<Eigen::Index>(R * slot_[t.solid_i]), j = static_cast<Eigen::Index>(R * slot_[t.solid_j]);
-      matrices[cluster_of[t.solid_i]].template block<R, R>(i, j) -=
-          c * objects.solid_jacobian(t.solid_i, t.point_i).transpose() * t.k * objects.solid_jacobian(t.solid_j, t.point_j);
-    }
-    for (std::size_t k = 0; k < count.size(); ++k) {
-      if (count[k] == 1) continue;
-      const auto side = static_cast<Eigen::Index>(R * count[k]);
-      Eigen::Map<RowMajor> cluster(inverses_.data() + inverse_start_[k], side, side);
-      cluster = matrices[k].ldlt().solve(RowMajor::Identity(side, side));
+    for (const auto& t : couplings.terms())
+      add_block(joint_slot_[t.solid_i], joint_slot_[t.solid_j],
+                -c * objects.solid_jacobian(t.solid_i, t.point_i).transpose() * t.k * objects.solid_jacobian(t.solid_j, t.point_j));
+    if (!joint_.empty()) {
+      // Sparse LDLᵀ with a fill-reducing ordering (AMD): a dense factor of a 90-sphere cluster
+      // cost 40 ms per step at 40 s of the paper scene.
+      const auto side = static_cast<Eigen::Index>(R * joint_.size());
+      joint_matrix_.resize(side, side);
+      joint_matrix_.setFromTriplets(triplets_.begin(), triplets_.end());  // duplicates are summed
+      joint_factor_.compute(joint_matrix_);
+      if (joint_factor_.info() != Eigen::Success || !(joint_factor_.vectorD().minCoeff() > 0)) return false;
     }
     solid_body_ = std::move(body_of);
     // The fibers' coordinates, packed: the reduced system's vectors.
@@ -145,6 +121,7 @@ class SolidElimination {
       else runs_.push_back({first, reduced_size_, length});
       reduced_size_ += length;
     }
+    return true;
   }
   /// The reduced system's size: the fibers' coordinates.
   Eigen::Index reduced_size() const { return static_cast<Eigen::Index>(reduced_size_); }
@@ -157,8 +134,6 @@ class SolidElimination {
   void scatter(const Eigen::VectorXd& compact, Eigen::VectorXd& full) const {
     for (const auto& r : runs_) std::copy_n(compact.data() + r.compact, r.length, full.data() + r.full);
   }
-  bool empty() const { return members_.empty(); }
-
   /// Whether a solid is the stiffest body: the largest Gershgorin bound of the eigenvalues of
   /// c M^½ (−K) M^½ over each body's own block (fibers' per-axis blocks, mobility μ; solids' rigid
   /// blocks, mobility Ξ⁻¹) is a solid's. Eliminating the solids then lowers the top of the
@@ -201,29 +176,36 @@ class SolidElimination {
       if (preimage) q += objects.solid_load(s, preimage->data() + offset(s));
       return q;
     };
-    for (std::size_t k = 0; k + 1 < cluster_start_.size(); ++k) {
-      const std::size_t first = cluster_start_[k], size = cluster_start_[k + 1] - first;
-      const double* inverse = inverses_.data() + inverse_start_[k];
-      if (size == 1) {
-        const std::size_t s = members_[first];
-        objects.solid_motion(s, Eigen::Map<const Square>(inverse) * rigid(s), out.data() + offset(s));
-        continue;
-      }
-      const auto side = static_cast<Eigen::Index>(R * size);
-      h_.resize(side);
-      for (std::size_t m = 0; m < size; ++m) h_.template segment<R>(static_cast<Eigen::Index>(R * m)) = rigid(members_[first + m]);
-      y_.noalias() = Eigen::Map<const RowMajor>(inverse, side, side) * h_;
-      for (std::size_t m = 0; m < size; ++m) {
-        const std::size_t s = members_[first + m];
-        objects.solid_motion(s, y_.template segment<R>(static_cast<Eigen::Index>(R * m)), out.data() + offset(s));
-      }
+    for (std::size_t i = 0; i < lone_.size(); ++i) {
+      const std::size_t s = lone_[i];
+      objects.solid_motion(s, lone_inverses_[i] * rigid(s), out.data() + offset(s));
     }
+    if (joint_.empty()) return;
+    h_.resize(static_cast<Eigen::Index>(R * joint_.size()));
+    for (std::size_t m = 0; m < joint_.size(); ++m) h_.template segment<R>(static_cast<Eigen::Index>(R * m)) = rigid(joint_[m]);
+    y_ = joint_factor_.solve(h_);
+    for (std::size_t m = 0; m < joint_.size(); ++m)
+      objects.solid_motion(joint_[m], y_.template segment<R>(static_cast<Eigen::Index>(R * m)), out.data() + offset(joint_[m]));
   }
 
  private:
-  std::vector<std::size_t> cluster_start_;  // members_ of cluster k: [start k, start k+1)
-  std::vector<std::size_t> members_;        // solids, cluster by cluster
-  std::vector<std::size_t> slot_;           // per solid: its place in its cluster
+  // Adds the R×R block (i, j) of the solids in contact: its lower-triangle entries, all that the
+  // factorisation reads (the couplings hold both (i, j) and (j, i)).
+  void add_block(std::size_t i, std::size_t j, const Square& block) {
+    for (int r = 0; r < R; ++r)
+      for (int q = 0; q < R; ++q) {
+        const auto row = static_cast<Eigen::Index>(R * i + r), column = static_cast<Eigen::Index>(R * j + q);
+        if (row >= column) triplets_.emplace_back(row, column, block(r, q));
+      }
+  }
+
+  std::vector<std::size_t> lone_;           // solids in no contact
+  std::vector<Square> lone_inverses_;       // their A⁻¹
+  std::vector<std::size_t> joint_;          // solids in contact, by their place in the sparse system
+  std::vector<std::size_t> joint_slot_;     // per solid: that place, or −1 if lone
+  std::vector<Eigen::Triplet<double>> triplets_;
+  Eigen::SparseMatrix<double> joint_matrix_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> joint_factor_;
   std::vector<std::size_t> solid_body_;     // per solid: its body
   struct Run {
     std::size_t full, compact, length;
@@ -231,8 +213,6 @@ class SolidElimination {
   std::vector<Run> runs_;                   // contiguous fiber coordinates
   std::vector<std::size_t> compact_;        // per fiber body: its first packed coordinate
   std::size_t reduced_size_ = 0;
-  std::vector<std::size_t> inverse_start_;
-  std::vector<double> inverses_;            // A⁻¹ of each cluster, row-major
   mutable Eigen::VectorXd h_, y_;
 };
 
