@@ -21,8 +21,8 @@
 #include <vector>
 
 #include <Eigen/Dense>
-#include <Eigen/SparseCholesky>
 
+#include "acto/integrate/block_sparse_ldlt.hpp"
 #include "acto/integrate/block_stiffness.hpp"
 #include "acto/object/objects.hpp"
 
@@ -69,44 +69,18 @@ class SolidElimination {
     std::vector<std::size_t> body_of(solids);
     for (std::size_t b = 0; b < objects.bodies().size(); ++b)
       if (objects.bodies()[b].kind == BodyRef::Kind::solid) body_of[objects.bodies()[b].index] = b;
-    // Solids in contact get consecutive places in one sparse system; the others (most of them)
-    // are inverted alone by fixed-size kernels, several times cheaper than dynamic ones.
-    constexpr std::size_t lone = static_cast<std::size_t>(-1);
-    joint_slot_.assign(solids, lone);
-    joint_.clear();
-    for (const auto& t : couplings.terms())
-      for (const std::size_t s : {t.solid_i, t.solid_j})
-        if (joint_slot_[s] == lone) {
-          joint_slot_[s] = joint_.size();
-          joint_.push_back(s);
-        }
-    lone_.clear();
-    lone_inverses_.clear();
-    triplets_.clear();
+    factor_.reset(solids);
     for (std::size_t s = 0; s < solids; ++s) {
       Square a = -c * blocks.block(body_of[s]);
       a.diagonal() += objects.solid_drag(s);
-      if (joint_slot_[s] == lone) {
-        const Eigen::LDLT<Square> ldlt(a);
-        if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 0)) return false;
-        lone_.push_back(s);
-        lone_inverses_.push_back(ldlt.solve(Square::Identity()));
-      } else {
-        add_block(joint_slot_[s], joint_slot_[s], a);
-      }
+      factor_.add(s, s, a);
     }
     for (const auto& t : couplings.terms())
-      add_block(joint_slot_[t.solid_i], joint_slot_[t.solid_j],
-                -c * objects.solid_jacobian(t.solid_i, t.point_i).transpose() * t.k * objects.solid_jacobian(t.solid_j, t.point_j));
-    if (!joint_.empty()) {
-      // Sparse LDLᵀ with a fill-reducing ordering (AMD): a dense factor of a 90-sphere cluster
-      // cost 40 ms per step at 40 s of the paper scene.
-      const auto side = static_cast<Eigen::Index>(R * joint_.size());
-      joint_matrix_.resize(side, side);
-      joint_matrix_.setFromTriplets(triplets_.begin(), triplets_.end());  // duplicates are summed
-      joint_factor_.compute(joint_matrix_);
-      if (joint_factor_.info() != Eigen::Success || !(joint_factor_.vectorD().minCoeff() > 0)) return false;
-    }
+      factor_.add(t.solid_i, t.solid_j,
+                  -c * objects.solid_jacobian(t.solid_i, t.point_i).transpose() * t.k * objects.solid_jacobian(t.solid_j, t.point_j));
+    // Block-sparse, minimum-degree order: a dense factor per cluster cost 56 ms per step at 40 s
+    // of the paper scene (clusters of 74–86 spheres), Eigen's scalar sparse LDLᵀ 17.5.
+    if (!factor_.factor()) return false;
     solid_body_ = std::move(body_of);
     // The fibers' coordinates, packed: the reduced system's vectors.
     runs_.clear();
@@ -176,36 +150,15 @@ class SolidElimination {
       if (preimage) q += objects.solid_load(s, preimage->data() + offset(s));
       return q;
     };
-    for (std::size_t i = 0; i < lone_.size(); ++i) {
-      const std::size_t s = lone_[i];
-      objects.solid_motion(s, lone_inverses_[i] * rigid(s), out.data() + offset(s));
-    }
-    if (joint_.empty()) return;
-    h_.resize(static_cast<Eigen::Index>(R * joint_.size()));
-    for (std::size_t m = 0; m < joint_.size(); ++m) h_.template segment<R>(static_cast<Eigen::Index>(R * m)) = rigid(joint_[m]);
-    y_ = joint_factor_.solve(h_);
-    for (std::size_t m = 0; m < joint_.size(); ++m)
-      objects.solid_motion(joint_[m], y_.template segment<R>(static_cast<Eigen::Index>(R * m)), out.data() + offset(joint_[m]));
+    h_.resize(static_cast<Eigen::Index>(R * solid_body_.size()));
+    for (std::size_t s = 0; s < solid_body_.size(); ++s) h_.template segment<R>(static_cast<Eigen::Index>(R * s)) = rigid(s);
+    factor_.solve(h_, y_);
+    for (std::size_t s = 0; s < solid_body_.size(); ++s)
+      objects.solid_motion(s, y_.template segment<R>(static_cast<Eigen::Index>(R * s)), out.data() + offset(s));
   }
 
  private:
-  // Adds the R×R block (i, j) of the solids in contact: its lower-triangle entries, all that the
-  // factorisation reads (the couplings hold both (i, j) and (j, i)).
-  void add_block(std::size_t i, std::size_t j, const Square& block) {
-    for (int r = 0; r < R; ++r)
-      for (int q = 0; q < R; ++q) {
-        const auto row = static_cast<Eigen::Index>(R * i + r), column = static_cast<Eigen::Index>(R * j + q);
-        if (row >= column) triplets_.emplace_back(row, column, block(r, q));
-      }
-  }
-
-  std::vector<std::size_t> lone_;           // solids in no contact
-  std::vector<Square> lone_inverses_;       // their A⁻¹
-  std::vector<std::size_t> joint_;          // solids in contact, by their place in the sparse system
-  std::vector<std::size_t> joint_slot_;     // per solid: that place, or −1 if lone
-  std::vector<Eigen::Triplet<double>> triplets_;
-  Eigen::SparseMatrix<double> joint_matrix_;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> joint_factor_;
+  BlockSparseLDLT<R> factor_;              // of A_ss, by solid
   std::vector<std::size_t> solid_body_;     // per solid: its body
   struct Run {
     std::size_t full, compact, length;

@@ -1,0 +1,86 @@
+// BlockSparseLDLT (integrate/block_sparse_ldlt.hpp): against a dense LDLᵀ of the same matrix,
+// on a pattern with lone nodes, a chain, a cycle and a clique (fill), with duplicate terms; a
+// matrix that is not positive definite is refused.
+#include <catch2/catch.hpp>
+
+#include <cstddef>
+#include <random>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include <acto/integrate/block_sparse_ldlt.hpp>
+
+using namespace acto;
+
+namespace {
+constexpr int B = 6;
+using Block = BlockSparseLDLT<B>::Block;
+
+// A symmetric positive definite matrix on `edges`: each edge a (negative semi-definite) spring
+// term −(e eᵀ) between two nodes, the diagonal made dominant, given to both the sparse factor
+// (both orientations, each edge in two halves so that duplicates are summed) and a dense copy.
+Eigen::MatrixXd build(std::size_t nodes, const std::vector<std::pair<std::size_t, std::size_t>>& edges,
+                      BlockSparseLDLT<B>& factor, std::mt19937& random) {
+  std::normal_distribution<double> gauss;
+  const auto side = static_cast<Eigen::Index>(B * nodes);
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(side, side);
+  factor.reset(nodes);
+  auto add = [&](std::size_t i, std::size_t j, const Block& a) {
+    factor.add(i, j, a);
+    dense.block<B, B>(static_cast<Eigen::Index>(B * i), static_cast<Eigen::Index>(B * j)) += a;
+  };
+  for (const auto& [i, j] : edges) {
+    Block coupling;
+    for (int r = 0; r < B; ++r)
+      for (int c = 0; c < B; ++c) coupling(r, c) = gauss(random);
+    for (int half = 0; half < 2; ++half) {
+      add(i, j, 0.5 * coupling);
+      add(j, i, 0.5 * coupling.transpose());
+    }
+  }
+  for (std::size_t i = 0; i < nodes; ++i) {
+    const double row = dense.middleRows(static_cast<Eigen::Index>(B * i), B).cwiseAbs().rowwise().sum().maxCoeff();
+    add(i, i, (row + 1.0) * Block::Identity());
+  }
+  return dense;
+}
+}  // namespace
+
+TEST_CASE("block-sparse LDLT solves as a dense LDLT does, fill included", "[unit][solver]") {
+  std::mt19937 random(7);
+  // 0–2 lone; 3–8 a chain; 9–13 a cycle; 14–19 a clique; 20 joins the chain to the clique.
+  std::vector<std::pair<std::size_t, std::size_t>> edges;
+  for (std::size_t i = 3; i < 8; ++i) edges.emplace_back(i + 1, i);
+  for (std::size_t i = 9; i < 14; ++i) edges.emplace_back(i, i == 13 ? 9 : i + 1);
+  for (std::size_t i = 14; i < 20; ++i)
+    for (std::size_t j = 14; j < i; ++j) edges.emplace_back(i, j);
+  edges.emplace_back(20, 5);
+  edges.emplace_back(17, 20);
+  const std::size_t nodes = 21;
+  BlockSparseLDLT<B> factor;
+  const Eigen::MatrixXd dense = build(nodes, edges, factor, random);
+  REQUIRE(factor.factor());
+  // Eliminating a 5-cycle fills in at least 2 blocks; the clique and the tree parts need none.
+  CHECK(factor.lower_blocks() >= edges.size() + 2);
+  CHECK(factor.lower_blocks() <= edges.size() + 4);
+  Eigen::VectorXd h(dense.rows()), x;
+  std::normal_distribution<double> gauss;
+  for (Eigen::Index i = 0; i < h.size(); ++i) h[i] = gauss(random);
+  factor.solve(h, x);
+  const Eigen::VectorXd reference = dense.ldlt().solve(h);
+  CHECK((x - reference).lpNorm<Eigen::Infinity>() <= 1e-12 * reference.lpNorm<Eigen::Infinity>());
+  CHECK((dense * x - h).lpNorm<Eigen::Infinity>() <= 1e-12 * h.lpNorm<Eigen::Infinity>() * static_cast<double>(nodes));
+}
+
+TEST_CASE("block-sparse LDLT refuses a matrix that is not positive definite", "[unit][solver]") {
+  std::mt19937 random(3);
+  BlockSparseLDLT<B> factor;
+  const std::vector<std::pair<std::size_t, std::size_t>> edges{{1, 0}, {2, 1}};
+  Eigen::MatrixXd dense = build(3, edges, factor, random);
+  REQUIRE(factor.factor());
+  // An indefinite diagonal block on the middle node: its pivot, or a later one, is not positive.
+  factor.add(1, 1, -10 * dense.block<B, B>(B, B));
+  CHECK_FALSE(factor.factor());
+}
