@@ -50,7 +50,7 @@ enum class Preconditioner { none, block, isotropic, solids, schur };
 /// two; a step whose Jacobian turns out otherwise (breakdown or stall) is redone by BiCGStab.
 /// Paper scene, 1000 filaments, V = 6, steric, same run, ms/step (iterations): after 1 s, CG
 /// 9.23 (28.6, the solids eliminated) against BiCGStab 10.6 (20.6); after 20 s, 15.3 (33.0)
-/// against 19.2 (35.1).
+/// against 19.2 (35.1); after 100 s, 19.6 (34.0) against 24.6 (38.3).
 enum class Solver { bicgstab, conjugate_gradient };
 
 /// Whether conjugate gradients eliminate the solids (IntegratorParameters::eliminate_solids).
@@ -73,7 +73,8 @@ struct IntegratorParameters {
   /// Paper scene, 1000 filaments, ms/step (iterations), eliminating against not, same run: V = 6
   /// after 1 s 9.23 (28.6) / 10.1 (38.0), after 20 s 15.3 (33.0) / 16.7 (56.9); V = 2 after
   /// 20 s 13.7 (61.0) / 12.2 (62.0): there the fibers are the stiffest, and automatic (12.5)
-  /// does not eliminate.
+  /// does not eliminate. Once the multilinkers condense (V = 6, after 100 s) an eliminated
+  /// iteration costs twice a plain one: 19.6 (34.0) / 19.8 (62.2).
   Elimination eliminate_solids = Elimination::automatic;
   double theta = 1.0;             ///< implicitness: 1 backward Euler (Cytosim), ½ trapezoidal
   /// Without noise there is no Brownian scale: the threshold is tolerance × ‖rhs‖∞, floored here.
