@@ -1,6 +1,6 @@
 // Conjugate gradients with the solids eliminated (integrate/solid_elimination.hpp): the same step
-// as BiCGStab's, steric clusters of spheres included, in fewer iterations than CG over every
-// body; an effect that does not say what its stiffness couples keeps the solids in the
+// as BiCGStab's, steric clusters of spheres included (a pair, a chain, a packed lattice whose
+// cycles make the factor fill in), in fewer iterations than CG over every body; an effect that does not say what its stiffness couples keeps the solids in the
 // iteration, and the answer stays right.
 #include <catch2/catch.hpp>
 
@@ -97,6 +97,41 @@ TEST_CASE("eliminating the solids solves the same step, steric clusters of spher
   CHECK((whole.x - eliminated.x).lpNorm<Eigen::Infinity>() > 0);  // another path: not trivial
   // The stiff spheres are out of the iteration.
   CHECK(eliminated.report.iterations < whole.report.iterations);
+}
+
+TEST_CASE("a packed cluster of 27 spheres, whose contacts close cycles, is eliminated exactly", "[unit][solver]") {
+  // A 3×3×3 lattice at 10 nm (contact at 12 nm; the diagonals, 14 nm, are not in contact): 54
+  // contacts whose cycles make the factor fill in, as in the condensed multilinkers of the paper
+  // scene; two corners bound to fibers, so that the cluster is coupled to the iteration.
+  auto step = [](Solver solver, Elimination mode) {
+    StericScene scene({.medium = {}, .seed = 4}, Bending{}, Confinement<Box<3>>(Box<3>(0.8), 500.0), Brownian{},
+                      ML({}, {.binding_rate = 0, .binding_range = 0.006, .unbinding = {.rate = 0}}), Steric{});
+    auto& o = scene.objects();
+    place_fibers(o, 12, FiberParameters{}, Box<3>(0.8), 4);
+    auto& ml = scene.effect<ML>();
+    const Vec3 corner = o.fiber(0).position(0.1) + Vec3(0, 0.004, 0);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k) ml.add(o, corner + 0.010 * Vec3(i, j, k));
+    ml.attach(o, 0, 0, 0, 0.1, 1.0);
+    ml.attach(o, 26, 0, 1, 0.3, 1.0);
+    o.prepare();
+    scene.effect<Steric>().prepare(o, scene.context(0.004, 0));
+    REQUIRE(scene.effect<Steric>().contacts<3>().size() == 54);
+    ImplicitEuler integrator({.dt = 0.004, .tolerance = 1e-6, .solver = solver, .eliminate_solids = mode});
+    const StepReport report = integrator.step(scene);
+    CHECK(report.residual <= report.threshold);
+    CHECK_FALSE(report.fell_back);
+    CHECK(o.max_shape_error() < 1e-9);
+    return std::pair{Coordinates(o.positions()), report};
+  };
+  const auto [reference, report] = step(Solver::bicgstab, Elimination::never);
+  const auto [whole, whole_report] = step(Solver::conjugate_gradient, Elimination::never);
+  const auto [eliminated, eliminated_report] = step(Solver::conjugate_gradient, Elimination::always);
+  INFO("iterations: CG " << whole_report.iterations << ", eliminated " << eliminated_report.iterations);
+  CHECK((reference - eliminated).lpNorm<Eigen::Infinity>() < 20 * report.threshold);
+  CHECK((whole - eliminated).lpNorm<Eigen::Infinity>() < 20 * report.threshold);
+  CHECK(eliminated_report.iterations < whole_report.iterations);
 }
 
 TEST_CASE("a stiffness between solids that is not reported keeps them in the iteration, and right", "[unit][solver]") {
