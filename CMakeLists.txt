@@ -14,6 +14,16 @@ option(ACTO_BUILD_TOOLS "Build acto's command-line tools" ${ACTO_TOP_LEVEL})
 option(ACTO_BUILD_BENCHMARKS "Build acto's benchmarks (needs Google Benchmark)" ${ACTO_TOP_LEVEL})
 option(ACTO_WERROR "Treat warnings as errors" OFF)
 option(ACTO_ASAN "Sanitizer build: tests shrink their statistical runs" OFF)
+# For acto's own programs only (examples, tools, tests, benchmarks); the library target never
+# carries it: a user's flags are the user's. Paper scene after 100 s: 15% off a step.
+option(ACTO_NATIVE "Build acto's programs for this machine's processor (-march=native)" OFF)
+if(ACTO_NATIVE)
+  add_compile_options(-march=native)
+  # g++ 12 flags Eigen 3.4's AVX-512 packet transpose (_mm256_undefined_pd): a false positive.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
+endif()
 
 include(GNUInstallDirs)  # before the target: its install interface names CMAKE_INSTALL_INCLUDEDIR
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -31,7 +31,8 @@ TEST_CASE("stats/correlation: matrix equals numpy corrcoef") {
   for (Eigen::Index j = 0; j < data.cols(); ++j)
     columns.emplace_back(data.col(j).data(), data.col(j).data() + data.rows());
   CHECK(acto::correlation_matrix(columns) == r);
-  CHECK(acto::pearson_correlation(columns[0], columns[3]) == r(0, 3));
+  // to rounding: a two-column product may take other vector kernels (-march=native: 1 ulp)
+  CHECK(acto::pearson_correlation(columns[0], columns[3]) == Approx(r(0, 3)).epsilon(1e-14));
 }
 
 TEST_CASE("stats/correlation: a constant column gives NaN as numpy") {

@@ -78,8 +78,9 @@ class SolidElimination {
     for (const auto& t : couplings.terms())
       factor_.add(t.solid_i, t.solid_j,
                   -c * objects.solid_jacobian(t.solid_i, t.point_i).transpose() * t.k * objects.solid_jacobian(t.solid_j, t.point_j));
-    // Block-sparse, minimum-degree order: a dense factor per cluster cost 56 ms per step at 40 s
-    // of the paper scene (clusters of 74–86 spheres), Eigen's scalar sparse LDLᵀ 17.5.
+    // Block-sparse, minimum-degree order. Paper scene, ms per step at 40 s (clusters of 74–86
+    // spheres), same run: 18.3; a dense factor per cluster 56.5 (426 at 100 s); Eigen's scalar
+    // SimplicialLDLT 20.4.
     if (!factor_.factor()) return false;
     solid_body_ = std::move(body_of);
     // The fibers' coordinates, packed: the reduced system's vectors.
