@@ -52,16 +52,16 @@ class BlockSparseLDLT {
       if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 0) || !ldlt.vectorD().allFinite()) return false;
       pivots_[k] = ldlt.solve(Block::Identity());
       auto& column = columns_[k];
-      // Schur update of the trailing blocks: A_ij −= A_ik D_k⁻¹ A_jkᵀ for i ≥ j below k.
-      for (std::size_t a = 0; a < column.size(); ++a) {
-        const Block l = column[a].block * pivots_[k];
+      factors_.resize(column.size());
+      for (std::size_t a = 0; a < column.size(); ++a) factors_[a] = column[a].block * pivots_[k];  // L_ik
+      // Schur update of the trailing blocks: A_ij −= L_ik A_jkᵀ for i ≥ j below k.
+      for (std::size_t a = 0; a < column.size(); ++a)
         for (std::size_t b = 0; b < column.size(); ++b) {
           const std::size_t i = column[a].row, j = column[b].row;
-          if (i == j) schur_[order_[i]] -= l * column[b].block.transpose();
-          else if (i > j) add_to(columns_[j], i, -l * column[b].block.transpose());
+          if (i == j) schur_[order_[i]] -= factors_[a] * column[b].block.transpose();
+          else if (i > j) add_to(columns_[j], i, -factors_[a] * column[b].block.transpose());
         }
-      }
-      for (auto& e : column) e.block = e.block * pivots_[k];  // now L_ik
+      for (std::size_t a = 0; a < column.size(); ++a) column[a].block = factors_[a];
     }
     return true;
   }
@@ -136,6 +136,7 @@ class BlockSparseLDLT {
   std::vector<std::size_t> order_, rank_;    // elimination order and its inverse
   std::vector<std::vector<Entry>> columns_;  // by position: A_ik (i > k), then L_ik
   std::vector<Block> pivots_;                // by position: D_k⁻¹
+  std::vector<Block> factors_;               // scratch: one column's L_ik
   mutable Eigen::VectorXd work_;
 };
 
