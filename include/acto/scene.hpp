@@ -9,6 +9,7 @@
 
 #include "acto/core/vector.hpp"
 #include "acto/effect/effect.hpp"
+#include "acto/integrate/solver_state.hpp"
 #include "acto/integrate/step_context.hpp"
 #include "acto/object/objects.hpp"
 
@@ -69,6 +70,10 @@ class Scene {
     time_ = time;
   }
 
+  /// What the integrator carries from step to step (its adaptive choices); checkpointed.
+  SolverState& solver_state() { return solver_state_; }
+  const SolverState& solver_state() const { return solver_state_; }
+
   /// The context an effect sees during a step.
   StepContext<Dim> context(double dt, std::uint32_t channel) {
     return StepContext<Dim>(dt, step_, time_, parameters_.seed, channel, &objects_, &grid_);
@@ -98,6 +103,7 @@ class Scene {
   detail::GridCache<Dim> grid_;
   std::uint64_t step_ = 0;
   double time_ = 0;
+  SolverState solver_state_{};
 };
 
 }  // namespace acto

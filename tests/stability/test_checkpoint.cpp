@@ -26,8 +26,8 @@ PaperLike make_scene(std::size_t filaments = 60) {
   scene.effect<Multilinkers<3>>().place(scene.objects(), 60, box, 17);
   return scene;
 }
-void advance(PaperLike& scene, int steps) {
-  ImplicitEuler integrate({.dt = 0.004});
+void advance(PaperLike& scene, int steps, IntegratorParameters parameters = {.dt = 0.004}) {
+  ImplicitEuler integrate(parameters);
   for (int i = 0; i < steps; ++i) integrate.step(scene);
 }
 std::filesystem::path temp(const char* name) { return std::filesystem::temp_directory_path() / name; }
@@ -58,6 +58,37 @@ TEST_CASE("2T in one run equals T, checkpoint, restart, T, byte for byte", "[sta
   std::filesystem::remove(path);
 }
 
+TEST_CASE("CG's automatic elimination: restarts inside a trial and after the verdict continue byte for byte",
+          "[stability][checkpoint]") {
+  // Periods of 16 steps open with 3 eliminated and 3 plain trial steps: a split at step 2 falls
+  // inside the trials, one at step 25 after the verdict (its iteration counts are in the file).
+  const IntegratorParameters cg{.dt = 0.004, .solver = Solver::conjugate_gradient, .elimination_period = 16,
+                                .elimination_trial_steps = 3};
+  for (const int split : {2, 25}) {
+    CAPTURE(split);
+    const int steps = 40;
+    PaperLike straight = make_scene();
+    advance(straight, steps, cg);
+    PaperLike first = make_scene();
+    advance(first, split, cg);
+    PaperLike second = make_scene();
+    restore_checkpoint(second, checkpoint_bytes(first));
+    CHECK(second.solver_state() == first.solver_state());
+    advance(second, steps - split, cg);
+    CHECK(checkpoint_bytes(straight) == checkpoint_bytes(second));
+    if (split < 6) continue;
+    // The verdict matters: a restart that took the other path would not match.
+    PaperLike other = make_scene();
+    restore_checkpoint(other, checkpoint_bytes(first));
+    other.solver_state().elimination.eliminate = !first.solver_state().elimination.eliminate;
+    advance(other, 32 - split, cg);  // to the next period's trials
+    PaperLike same = make_scene();
+    restore_checkpoint(same, checkpoint_bytes(first));
+    advance(same, 32 - split, cg);
+    CHECK(same.objects().positions() != other.objects().positions());
+  }
+}
+
 TEST_CASE("a truncated, altered or mismatched checkpoint gives acto::error and changes nothing", "[stability][checkpoint]") {
   PaperLike scene = make_scene();
   advance(scene, 20);
@@ -77,4 +108,27 @@ TEST_CASE("a truncated, altered or mismatched checkpoint gives acto::error and c
 
   restore_checkpoint(target, bytes);
   CHECK(checkpoint_bytes(target) == bytes);
+}
+
+TEST_CASE("a version-1 checkpoint (no solver state) loads, with a new scene's solver state", "[stability][checkpoint]") {
+  PaperLike scene = make_scene();
+  advance(scene, 5);
+  scene.solver_state().elimination.eliminate = false;
+  std::string bytes = checkpoint_bytes(scene);
+  // Version 1 had no solver state: 1 + 2 × (4 + 8) bytes after the header and the clock.
+  const std::size_t header = 8 + 4 + 4 + 8 + 8 + 8, state = 1 + 2 * (4 + 8);
+  REQUIRE(bytes[8] == 2);
+  auto as_version = [&](char version) {
+    std::string old = bytes.substr(0, header) + bytes.substr(header + state, bytes.size() - header - state - 8);
+    old[8] = version;
+    const std::uint64_t sum = detail::fnv1a(old);
+    old.append(reinterpret_cast<const char*>(&sum), 8);
+    return old;
+  };
+  PaperLike target = make_scene();
+  restore_checkpoint(target, as_version(1));
+  CHECK(target.step_count() == 5);
+  CHECK(target.objects().positions() == scene.objects().positions());
+  CHECK(target.solver_state() == SolverState{});
+  CHECK_THROWS_WITH(restore_checkpoint(target, as_version(3)), Contains("version"));
 }

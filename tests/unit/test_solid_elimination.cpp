@@ -6,6 +6,7 @@
 
 #include <string_view>
 #include <tuple>
+#include <vector>
 
 #include <acto/mechanics.hpp>
 
@@ -154,32 +155,48 @@ TEST_CASE("a stiffness between solids that is not reported keeps them in the ite
   CHECK((reference - cg).lpNorm<Eigen::Infinity>() < 20 * threshold);
 }
 
-TEST_CASE("automatic elimination: only where a solid is stiffer than every fiber", "[unit][solver]") {
-  // Four multilinkers; with `bound`, each holds two fibers by its four hands at 2000 pN/µm
-  // (cτk/ξ ≈ 570, the fibers' bending ≈ 40); otherwise they are free (0).
-  auto step = [](bool bound, Elimination mode) {
-    Scene<3, Bending, Brownian, ML> scene({.medium = {}, .seed = 7}, Bending{}, Brownian{},
-                                          ML({.stiffness = 2000}, {.binding_rate = 0, .binding_range = 0.006, .unbinding = {.rate = 0}}));
-    auto& o = scene.objects();
-    place_fibers(o, 12, FiberParameters{}, Box<3>(0.8), 7);
-    auto& ml = scene.effect<ML>();
-    for (std::size_t m = 0; m < 4; ++m) {
-      ml.add(o, o.fiber(2 * m).position(0.25) + Vec3(0, 0.004, 0));
-      if (!bound) continue;
-      for (int a = 0; a < 4; ++a) ml.attach(o, m, a, 2 * m + static_cast<std::size_t>(a % 2), 0.2 + 0.02 * a, 1.0);
+TEST_CASE("automatic elimination: trials of both paths open each period, their iterations decide the rest", "[unit][solver]") {
+  // Periods of 8 steps: 2 eliminated, 2 over every body, then the verdict for 4 steps.
+  auto run = [](double cost_ratio, Elimination mode = Elimination::automatic) {
+    StericScene scene({.medium = {}, .seed = 9}, Bending{}, Confinement<Box<3>>(Box<3>(0.8), 500.0), Brownian{},
+                      ML({}, {.binding_rate = 0, .binding_range = 0.006, .unbinding = {.rate = 0}}), Steric{});
+    populate(scene);
+    ImplicitEuler integrator({.dt = 0.004, .tolerance = 1e-6, .solver = Solver::conjugate_gradient, .eliminate_solids = mode,
+                              .elimination_period = 8, .elimination_trial_steps = 2, .elimination_cost_ratio = cost_ratio});
+    std::vector<StepReport> reports;
+    std::vector<Coordinates> states;
+    for (int i = 0; i < 12; ++i) {
+      reports.push_back(integrator.step(scene));
+      states.push_back(scene.objects().positions());
     }
-    ImplicitEuler integrator({.dt = 0.004, .tolerance = 1e-6, .solver = Solver::conjugate_gradient, .eliminate_solids = mode});
-    const StepReport report = integrator.step(scene);
-    CHECK(report.residual <= report.threshold);
-    return o.positions();
+    return std::pair{reports, states};
   };
-  for (const bool bound : {true, false}) {
-    CAPTURE(bound);
-    const Coordinates always = step(bound, Elimination::always), never = step(bound, Elimination::never);
-    CHECK((always - never).lpNorm<Eigen::Infinity>() > 0);  // two paths
-    // The same path, bit for bit, as the mode the stiffness calls for.
-    CHECK(step(bound, Elimination::automatic) == (bound ? always : never));
+  const auto [eliminated, eliminated_states] = run(1.6, Elimination::always);
+  for (const auto& r : eliminated) CHECK(r.eliminated);
+  // Here the solids are the stiffest bodies (bound multilinkers, steric): eliminating saves a
+  // third of the iterations, so a cost ratio of 1 prefers it and one of 10 does not.
+  for (const double ratio : {1.0, 10.0}) {
+    CAPTURE(ratio);
+    const auto [reports, states] = run(ratio);
+    for (int i = 0; i < 12; ++i) {
+      const int phase = i % 8;
+      CAPTURE(i);
+      if (phase < 4) CHECK(reports[i].eliminated == (phase < 2));
+    }
+    const double mean_eliminated = 0.5 * (reports[0].iterations + reports[1].iterations);
+    const double mean_plain = 0.5 * (reports[2].iterations + reports[3].iterations);
+    CHECK(mean_eliminated < mean_plain);
+    CHECK(10 * mean_eliminated > mean_plain);
+    const bool verdict = ratio * mean_eliminated < mean_plain;
+    CHECK(verdict == (ratio == 1.0));
+    for (int i = 4; i < 8; ++i) CHECK(reports[i].eliminated == verdict);
+    // The first two steps are the eliminated path's, bit for bit.
+    CHECK(states[0] == eliminated_states[0]);
+    CHECK(states[1] == eliminated_states[1]);
   }
+  CHECK_THROWS_WITH(ImplicitEuler({.elimination_period = 3, .elimination_trial_steps = 2}),
+                    Catch::Matchers::Contains("elimination_period") && Catch::Matchers::Contains("3"));
+  CHECK_THROWS_WITH(ImplicitEuler({.elimination_cost_ratio = 0}), Catch::Matchers::Contains("elimination_cost_ratio"));
 }
 
 TEST_CASE("solids without fibers: the eliminated system is empty and the solids' step exact", "[unit][solver]") {

@@ -10,7 +10,7 @@
 //
 // solved matrix-free by BiCGStab (optionally preconditioned by per-body blocks) or by conjugate
 // gradients in the (μP)⁺ inner product (integrate/conjugate_gradient.hpp), which eliminate
-// the solids exactly where they are the stiffest bodies (integrate/solid_elimination.hpp);
+// the solids exactly where trials show it saves time (integrate/solid_elimination.hpp);
 // then segment lengths and solid shapes are restored exactly and the effects' kinetics run.
 // The integrator knows effects only through the hooks of effect/effect.hpp.
 #include <algorithm>
@@ -29,6 +29,7 @@
 #include "acto/integrate/conjugate_gradient.hpp"
 #include "acto/integrate/small_inverse.hpp"
 #include "acto/integrate/solid_elimination.hpp"
+#include "acto/integrate/solver_state.hpp"
 #include "acto/integrate/step_report.hpp"
 #include "acto/object/objects.hpp"
 
@@ -68,14 +69,21 @@ struct IntegratorParameters {
   Preconditioner preconditioner = Preconditioner::none;
   Solver solver = Solver::bicgstab;
   /// Conjugate gradients only: solve for the solids exactly by block elimination
-  /// (integrate/solid_elimination.hpp) and iterate on the fibers. automatic: each step where the
-  /// stiffest solid is stiffer than the stiffest fiber (so that it sets the top of the spectrum).
-  /// Paper scene, 1000 filaments, ms/step (iterations), eliminating against not, same run: V = 6
-  /// after 1 s 9.23 (28.6) / 10.1 (38.0), after 20 s 15.3 (33.0) / 16.7 (56.9); V = 2 after
-  /// 20 s 13.7 (61.0) / 12.2 (62.0): there the fibers are the stiffest, and automatic (12.5)
-  /// does not eliminate. Once the multilinkers condense (V = 6, after 100 s) an eliminated
-  /// iteration costs twice a plain one: 19.6 (34.0) / 19.8 (62.2).
+  /// (integrate/solid_elimination.hpp) and iterate on the fibers. Which pays depends on the state:
+  /// paper scene, 1000 filaments, ms/step (iterations), eliminating against not: V = 6 after 20 s
+  /// 15.1 (33.0) / 18.5 (57.1), after 100 s 19.6 (34.0) / 19.8 (62.2), after 200 s 26.5 (46.1) /
+  /// 19.7 (63.6); V = 2 after 20 s 13.7 (61.0) / 12.2 (62.0). automatic therefore tries both:
+  /// every elimination_period steps open with elimination_trial_steps steps eliminated, then as
+  /// many over every body, and the rest of the period takes the path whose mean iterations,
+  /// those eliminated weighed by elimination_cost_ratio, are fewer. The choice depends on
+  /// iteration counts only, never on timing, so a seed still gives one trajectory; Scene's
+  /// solver_state() carries it through checkpoints.
   Elimination eliminate_solids = Elimination::automatic;
+  std::uint32_t elimination_period = 250;     ///< steps between automatic trials (1 s at 4 ms)
+  std::uint32_t elimination_trial_steps = 4;  ///< trial steps of each path per period
+  /// The cost of an eliminated iteration in plain ones (the solids' factor solve and a second
+  /// product of the effects that couple them): measured 1.5 after 20 s, about 2 after 100 s.
+  double elimination_cost_ratio = 1.6;
   double theta = 1.0;             ///< implicitness: 1 backward Euler (Cytosim), ½ trapezoidal
   /// Without noise there is no Brownian scale: the threshold is tolerance × ‖rhs‖∞, floored here.
   double deterministic_floor = 1e-15;
@@ -85,6 +93,10 @@ struct IntegratorParameters {
     require_positive("tolerance", tolerance);
     if (max_iterations < 1) throw_parameter("max_iterations", max_iterations, ">= 1");
     if (!(theta >= 0.5 && theta <= 1)) throw_parameter("theta", theta, "[0.5, 1] (unconditionally stable range)");
+    if (elimination_trial_steps < 1) throw_parameter("elimination_trial_steps", elimination_trial_steps, ">= 1");
+    if (elimination_period < 2 * static_cast<std::uint64_t>(elimination_trial_steps))
+      throw_parameter("elimination_period", elimination_period, ">= 2 × elimination_trial_steps");
+    require_positive("elimination_cost_ratio", elimination_cost_ratio);
     if (solver == Solver::conjugate_gradient && preconditioner != Preconditioner::none)
       throw_parameter("preconditioner with the conjugate-gradient solver", static_cast<int>(preconditioner), "none (0)");
   }
@@ -210,12 +222,15 @@ class ImplicitEuler {
       }
     };
     KrylovResult solve;
-    bool solved = false;
+    bool solved = false, eliminated = false;
     if (p_.solver == Solver::conjugate_gradient) {
       auto mobility = [&](const Eigen::VectorXd& f, Eigen::VectorXd& out) { objects.apply_mobility(f, out); };
       objects.apply_mobility_preimage(rhs_, preimage_);
-      if (p_.eliminate_solids != Elimination::never && prepare_elimination(scene)) solve = eliminated_solve(scene, stiffness, threshold);
+      EliminationTrials& trials = scene.solver_state().elimination;
+      eliminated = elimination_wanted(trials, step) && prepare_elimination(scene);
+      if (eliminated) solve = eliminated_solve(scene, stiffness, threshold);
       else solve = conjugate_gradient(stiffness, mobility, p_.theta * dt, rhs_, preimage_, dx_, threshold, p_.max_iterations);
+      record_trial(trials, step, eliminated, solve);
       // A breakdown or a stall (a Jacobian that is not symmetric negative semi-definite): BiCGStab
       // takes the step over; a non-finite residual is reported below.
       solved = solve.converged || !std::isfinite(solve.residual);
@@ -254,7 +269,7 @@ class ImplicitEuler {
       if constexpr (has_after_step<std::decay_t<decltype(e)>, Dim>) e.after_step(objects, scene.context(dt, channel));
     });
     scene.set_clock(step + 1, scene.time() + dt);
-    return {step, scene.time(), solve.iterations, solve.residual, threshold, fell_back};
+    return {step, scene.time(), solve.iterations, solve.residual, threshold, fell_back, eliminated && !fell_back};
   }
 
  private:
@@ -265,9 +280,34 @@ class ImplicitEuler {
       if constexpr (has_preconditioner<std::decay_t<decltype(e)>, Scene::dimension>) e.add_preconditioner(scene.objects(), blocks);
     });
   }
+  // Whether CG eliminates the solids at `step` (automatic: the trials, then their verdict).
+  bool elimination_wanted(EliminationTrials& trials, std::uint64_t step) const {
+    if (p_.eliminate_solids != Elimination::automatic) return p_.eliminate_solids == Elimination::always;
+    const std::uint64_t phase = step % p_.elimination_period, trial = p_.elimination_trial_steps;
+    if (phase == 0) trials.clear();
+    if (phase < 2 * trial) return phase < trial;
+    return trials.eliminate;
+  }
+  // Counts a trial step; after the last, eliminates when ratio × (mean iterations eliminated) <
+  // (mean iterations over every body). A path whose trials all failed (a fallback, or solids that
+  // could not be eliminated) is not chosen.
+  void record_trial(EliminationTrials& trials, std::uint64_t step, bool eliminated, const KrylovResult& solve) const {
+    if (p_.eliminate_solids != Elimination::automatic) return;
+    const std::uint64_t phase = step % p_.elimination_period, trial = p_.elimination_trial_steps;
+    if (phase >= 2 * trial) return;
+    const auto path = eliminated ? EliminationTrials::eliminated : EliminationTrials::every_body;
+    if (solve.converged && (phase < trial) == eliminated) {
+      ++trials.steps[path];
+      trials.iterations[path] += static_cast<std::uint64_t>(solve.iterations);
+    }
+    if (phase + 1 < 2 * trial) return;
+    const auto& n = trials.steps;
+    const auto& it = trials.iterations;
+    trials.eliminate = n[0] > 0 && (n[1] == 0 || p_.elimination_cost_ratio * static_cast<double>(it[0]) * n[1] <
+                                                     static_cast<double>(it[1]) * n[0]);
+  }
   // Every solid's block A_ss = Ξ − θτ JᵀKJ, factored; false when the solids cannot be eliminated
-  // (none, an effect that does not say what its stiffness couples, A_ss not positive definite)
-  // or, automatic, when a fiber is stiffer than every solid.
+  // (none, an effect that does not say what its stiffness couples, A_ss not positive definite).
   template <class Scene>
   bool prepare_elimination(Scene& scene) {
     constexpr int Dim = Scene::dimension;
@@ -288,12 +328,8 @@ class ImplicitEuler {
     });
     if (!known) return false;
     auto& blocks = std::get<BlockStiffness<Dim>>(blocks_);
-    const bool automatic = p_.eliminate_solids == Elimination::automatic;
-    blocks.reset(objects, [&](const BodyRef& body) {
-      return body.kind == BodyRef::Kind::solid ? BlockForm::rigid : automatic ? BlockForm::per_axis : BlockForm::none;
-    });
+    blocks.reset(objects, [&](const BodyRef& body) { return body.kind == BodyRef::Kind::solid ? BlockForm::rigid : BlockForm::none; });
     accumulate_blocks(scene, blocks);
-    if (automatic && !SolidElimination<Dim>::solids_stiffest(objects, blocks, p_.theta * p_.dt)) return false;
     return std::get<SolidElimination<Dim>>(elimination_).prepare(objects, blocks, couplings, p_.theta * p_.dt);
   }
   // Conjugate gradients on the Schur complement of the solids (solid_elimination.hpp), over the

@@ -109,29 +109,6 @@ class SolidElimination {
   void scatter(const Eigen::VectorXd& compact, Eigen::VectorXd& full) const {
     for (const auto& r : runs_) std::copy_n(compact.data() + r.compact, r.length, full.data() + r.full);
   }
-  /// Whether a solid is the stiffest body: the largest Gershgorin bound of the eigenvalues of
-  /// c M^½ (−K) M^½ over each body's own block (fibers' per-axis blocks, mobility μ; solids' rigid
-  /// blocks, mobility Ξ⁻¹) is a solid's. Eliminating the solids then lowers the top of the
-  /// spectrum that CG's iterations depend on (Saad, Iterative Methods, §6.11.3).
-  static bool solids_stiffest(const Objects<Dim>& objects, BlockStiffness<Dim>& blocks, double c) {
-    double fibers = 0, solids = 0;
-    for (std::size_t b = 0; b < objects.bodies().size(); ++b) {
-      const BodyRef& body = objects.bodies()[b];
-      const auto k = blocks.block(b);
-      if (body.kind == BodyRef::Kind::fiber) {
-        if (blocks.form(b) != BlockForm::per_axis) continue;
-        const auto fiber = objects.fiber(body.index);
-        const double mu = static_cast<double>(fiber.num_points()) / fiber.drag();
-        fibers = std::max(fibers, c * mu * k.cwiseAbs().rowwise().sum().maxCoeff());
-      } else {
-        const RigidVector root = objects.solid_drag(body.index).cwiseSqrt().cwiseInverse();  // Ξ^−½
-        const Square scaled = root.asDiagonal() * Square(k) * root.asDiagonal();
-        solids = std::max(solids, c * scaled.cwiseAbs().rowwise().sum().maxCoeff());
-      }
-    }
-    return solids > fibers;
-  }
-
   /// out = M f on the fibers, both packed.
   void apply_mobility(const Objects<Dim>& objects, const Eigen::VectorXd& f, Eigen::VectorXd& out) const {
     out.resize(reduced_size());

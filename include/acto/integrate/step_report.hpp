@@ -13,6 +13,8 @@ struct StepReport {
   /// Conjugate gradients gave up (a Jacobian not symmetric negative semi-definite: breakdown or
   /// stall) and BiCGStab took the step; `iterations` counts both.
   bool fell_back = false;
+  /// Conjugate gradients solved for the solids by block elimination (eliminate_solids).
+  bool eliminated = false;
 };
 
 }  // namespace acto

@@ -4,7 +4,8 @@
 // file written atomically. A restart rebuilds the scene the same way, then loads the file: the
 // run continues bit for bit as if it had never stopped.
 //
-// Format: "ACTOCKPT", version, dimension, seed, step, time, the positions, then each effect's
+// Format: "ACTOCKPT", version, dimension, seed, step, time, the solver's state (version 2 on;
+// version 1 files load with the state a new scene has), the positions, then each effect's
 // section (its name, its byte count, its bytes), then an FNV-1a checksum of all that precedes.
 // An effect takes part by declaring save(CheckpointWriter&) const and load(CheckpointReader&).
 #include <cstdint>
@@ -18,6 +19,7 @@
 
 #include "acto/core/error.hpp"
 #include "acto/io/atomic_file.hpp"
+#include "acto/integrate/solver_state.hpp"
 
 namespace acto {
 
@@ -116,7 +118,7 @@ inline std::uint64_t fnv1a(std::string_view bytes) {
   return h;
 }
 inline constexpr std::string_view checkpoint_magic = "ACTOCKPT";
-inline constexpr std::uint32_t checkpoint_version = 1;
+inline constexpr std::uint32_t checkpoint_version = 2;
 }  // namespace detail
 
 /// The checkpoint of `scene` as bytes.
@@ -129,6 +131,12 @@ std::string checkpoint_bytes(const Scene& scene) {
   w.write(static_cast<std::uint64_t>(scene.seed()));
   w.write(static_cast<std::uint64_t>(scene.step_count()));
   w.write(scene.time());
+  const EliminationTrials& trials = scene.solver_state().elimination;
+  w.write(static_cast<std::uint8_t>(trials.eliminate));
+  for (int path = 0; path < 2; ++path) {
+    w.write(trials.steps[path]);
+    w.write(trials.iterations[path]);
+  }
   const auto& x = scene.objects().positions();
   w.write(static_cast<std::uint64_t>(scene.objects().num_fibers()));
   w.write(static_cast<std::uint64_t>(scene.objects().num_solids()));
@@ -166,11 +174,23 @@ void restore_checkpoint(Scene& target, std::string_view bytes, const std::string
   std::memcpy(&stored, bytes.data() + body.size(), 8);
   if (stored != detail::fnv1a(body)) check.fail("corrupt (checksum mismatch): truncated or altered");
   CheckpointReader r(body.substr(detail::checkpoint_magic.size()), source);
-  r.expect(r.read<std::uint32_t>("version"), detail::checkpoint_version, "format version");
+  const auto version = r.read<std::uint32_t>("version");
+  if (version != 1) r.expect(version, detail::checkpoint_version, "format version");
   r.expect(r.read<std::uint32_t>("dimension"), static_cast<std::uint32_t>(Scene::dimension), "dimension");
   const auto seed = r.read<std::uint64_t>("seed");
   const auto step = r.read<std::uint64_t>("step");
   const auto time = r.read<double>("time");
+  SolverState solver{};
+  if (version >= 2) {
+    EliminationTrials& trials = solver.elimination;
+    const auto eliminate = r.read<std::uint8_t>("solver state");
+    if (eliminate > 1) r.fail("solver state: elimination choice " + std::to_string(eliminate) + " (expected 0 or 1)");
+    trials.eliminate = eliminate == 1;
+    for (int path = 0; path < 2; ++path) {
+      trials.steps[path] = r.read<std::uint32_t>("solver state");
+      trials.iterations[path] = r.read<std::uint64_t>("solver state");
+    }
+  }
   r.expect(r.read<std::uint64_t>("fiber count"), static_cast<std::uint64_t>(scene.objects().num_fibers()), "fiber count");
   r.expect(r.read<std::uint64_t>("solid count"), static_cast<std::uint64_t>(scene.objects().num_solids()), "solid count");
   r.expect(seed, static_cast<std::uint64_t>(scene.seed()), "seed");
@@ -191,6 +211,7 @@ void restore_checkpoint(Scene& target, std::string_view bytes, const std::string
   if (!r.at_end()) r.fail("unread bytes after the last effect");
   scene.objects().positions() = x;
   scene.set_clock(step, time);
+  scene.solver_state() = solver;
   target = std::move(scene);
 }
 
