@@ -100,6 +100,37 @@ TEST_CASE("eliminating the solids solves the same step, steric clusters of spher
   CHECK(eliminated.report.iterations < whole.report.iterations);
 }
 
+TEST_CASE("block-preconditioned CG solves the same step as BiCGStab, in fewer iterations than the mobility alone", "[unit][solver]") {
+  // At a tolerance of 10⁻⁴ (the paper's is 0.05); at 10⁻⁶ the blocks' recurrence drifts near
+  // rounding, which the true residual's check sends to BiCGStab (below).
+  auto step = [](Solver solver, Preconditioner preconditioner, double tolerance = 1e-4, Elimination eliminate = Elimination::always) {
+    StericScene scene({.medium = {}, .seed = 9}, Bending{}, Confinement<Box<3>>(Box<3>(0.8), 500.0), Brownian{},
+                      ML({}, {.binding_rate = 0, .binding_range = 0.006, .unbinding = {.rate = 0}}), Steric{});
+    populate(scene);
+    ImplicitEuler integrator({.dt = 0.004, .tolerance = tolerance, .preconditioner = preconditioner, .solver = solver,
+                              .eliminate_solids = eliminate});
+    const StepReport report = integrator.step(scene);
+    CHECK(report.residual <= report.threshold);
+    CHECK(scene.objects().max_shape_error() < 1e-9);
+    return std::pair{scene.objects().positions(), report};
+  };
+  const auto [reference, bicgstab] = step(Solver::bicgstab, Preconditioner::none);
+  const auto [eliminated, eliminated_report] = step(Solver::conjugate_gradient, Preconditioner::none);
+  const auto [blocks, block_report] = step(Solver::conjugate_gradient, Preconditioner::block);
+  const auto [plain, plain_report] = step(Solver::conjugate_gradient, Preconditioner::none, 1e-4, Elimination::never);
+  CHECK(eliminated_report.eliminated);
+  CHECK_FALSE(block_report.eliminated);  // the blocks take the solids' stiffness instead
+  CHECK((blocks - reference).lpNorm<Eigen::Infinity>() < 20 * bicgstab.threshold);
+  // Here (strong hands, few fibers) eliminating the solids does better still: 27 against 38.
+  CAPTURE(block_report.iterations, eliminated_report.iterations, plain_report.iterations);
+  CHECK(block_report.iterations < plain_report.iterations);
+  CHECK_FALSE(block_report.fell_back);
+  // Asked for 10⁻⁶, the step is still right: BiCGStab takes it over if the blocks cannot.
+  const auto [strict_reference, strict_bicgstab] = step(Solver::bicgstab, Preconditioner::none, 1e-6);
+  const auto [strict, strict_report] = step(Solver::conjugate_gradient, Preconditioner::block, 1e-6);
+  CHECK((strict - strict_reference).lpNorm<Eigen::Infinity>() < 20 * strict_bicgstab.threshold);
+}
+
 TEST_CASE("a packed cluster of 27 spheres, whose contacts close cycles, is eliminated exactly", "[unit][solver]") {
   // A 3×3×3 lattice at 10 nm (contact at 12 nm; the diagonals, 14 nm, are not in contact): 54
   // contacts whose cycles make the factor fill in, as in the condensed multilinkers of the paper

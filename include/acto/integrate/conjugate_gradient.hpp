@@ -10,6 +10,7 @@
 // The preconditioned residual z = M r̃ is the residual b − A x of the original system, so the
 // solve stops on the same ‖b − A x‖∞ ≤ threshold as BiCGStab (SPEC §2).
 #include <cmath>
+#include <type_traits>
 
 #include <Eigen/Core>
 
@@ -17,14 +18,21 @@
 
 namespace acto {
 
+/// The preconditioner of conjugate_gradient when none is given: the mobility M itself.
+struct MobilityPreconditioner {};
+
 /// Solves (I − c M K) x = b from x = 0, given preimage with M·preimage = b (b must lie in the
-/// range of M). stiffness(v, out): out = K v; mobility(f, out): out = M f. Stops when
-/// ‖b − A x‖∞ ≤ threshold or after max_iterations. The result's `breakdown` is set when a direction
-/// has pᵀÃp ≤ 0 (K not negative semi-definite, or not symmetric): the caller solves otherwise.
-template <class Stiffness, class Mobility>
+/// range of M). stiffness(v, out): out = K v; mobility(f, out): out = M f; precondition(r, z, u):
+/// z = B r with B symmetric positive definite on the range of M and mapping into it, and
+/// u = M⁺z (integrate/body_block_preconditioner.hpp), or MobilityPreconditioner{} for B = M (then
+/// z is the residual itself and u = r: one pass fewer). Stops when ‖b − A x‖∞ ≤ threshold or after
+/// max_iterations. The result's `breakdown` is set when a direction has pᵀÃp ≤ 0 (K not negative
+/// semi-definite, or not symmetric): the caller solves otherwise.
+template <class Stiffness, class Mobility, class Precondition = MobilityPreconditioner>
 KrylovResult conjugate_gradient(Stiffness&& stiffness, Mobility&& mobility, double c, const Eigen::VectorXd& b,
-                                const Eigen::VectorXd& preimage, Eigen::VectorXd& x, double threshold,
-                                int max_iterations) {
+                                const Eigen::VectorXd& preimage, Eigen::VectorXd& x, double threshold, int max_iterations,
+                                Precondition&& precondition = {}) {
+  constexpr bool plain = std::is_same_v<std::decay_t<Precondition>, MobilityPreconditioner>;
   const Eigen::Index n = b.size();
   x.setZero(n);
   KrylovResult result;
@@ -33,10 +41,18 @@ KrylovResult conjugate_gradient(Stiffness&& stiffness, Mobility&& mobility, doub
     result.converged = std::isfinite(result.residual);
     return result;
   }
-  // r: residual of the symmetric system; z = M r, the residual b − A x; u = M⁺p, carried
-  // along (M⁺z = r up to components outside the range of M, and only u's products with
-  // vectors in that range are used, so those components do no harm).
-  Eigen::VectorXd r = preimage, z = b, p = b, u = preimage, k(n);
+  // r: residual of the symmetric system; z = B r; u = M⁺p, carried along (M⁺z = r up to
+  // components outside the range of M when B = M, and only u's products with vectors in that
+  // range are used, so those components do no harm); m = M r, the residual b − A x.
+  Eigen::VectorXd r = preimage, z, p, u, k(n), m, v;
+  if constexpr (plain) {
+    z = b;
+    u = preimage;
+  } else {
+    precondition(r, z, u);
+    m.resize(n);
+  }
+  p = z;
   double gamma = r.dot(z);
   while (result.iterations < max_iterations) {
     ++result.iterations;
@@ -50,17 +66,20 @@ KrylovResult conjugate_gradient(Stiffness&& stiffness, Mobility&& mobility, doub
     const double alpha = gamma / curvature;
     x += alpha * p;
     r -= alpha * (u - c * k);
-    mobility(r, z);
-    result.residual = z.lpNorm<Eigen::Infinity>();
+    Eigen::VectorXd& residual = plain ? z : m;
+    mobility(r, residual);
+    result.residual = residual.template lpNorm<Eigen::Infinity>();
     if (!std::isfinite(result.residual)) return result;
     if (result.residual <= threshold) {
       result.converged = true;
       return result;
     }
+    if constexpr (!plain) precondition(r, z, v);
     const double next = r.dot(z);
     const double beta = next / gamma;
     gamma = next;
-    u = r + beta * u;
+    if constexpr (plain) u = r + beta * u;
+    else u = v + beta * u;
     p = z + beta * p;
   }
   return result;

@@ -26,6 +26,7 @@
 #include "acto/effect/effect.hpp"
 #include "acto/integrate/bicgstab.hpp"
 #include "acto/integrate/block_stiffness.hpp"
+#include "acto/integrate/body_block_preconditioner.hpp"
 #include "acto/integrate/conjugate_gradient.hpp"
 #include "acto/integrate/small_inverse.hpp"
 #include "acto/integrate/solid_elimination.hpp"
@@ -44,6 +45,9 @@ namespace acto {
 /// schur: isotropic, but solids after fibers (block Gauss–Seidel): the solids then see the
 /// fibers' correction through their links, and the preconditioned operator is the Schur
 /// complement on the fibers (the solids eliminated), at one more stiffness product.
+/// Conjugate gradients take none (the mobility alone) or block: each body's exact block of their
+/// symmetric system, the fibers' per axis and on their constraints, the solids' rigid
+/// (integrate/body_block_preconditioner.hpp); the solids are then not eliminated.
 enum class Preconditioner { none, block, isotropic, solids, schur };
 
 /// bicgstab: Cytosim's solver, for any force Jacobian. conjugate_gradient: for a symmetric,
@@ -97,8 +101,8 @@ struct IntegratorParameters {
     if (elimination_period < 2 * static_cast<std::uint64_t>(elimination_trial_steps))
       throw_parameter("elimination_period", elimination_period, ">= 2 × elimination_trial_steps");
     require_positive("elimination_cost_ratio", elimination_cost_ratio);
-    if (solver == Solver::conjugate_gradient && preconditioner != Preconditioner::none)
-      throw_parameter("preconditioner with the conjugate-gradient solver", static_cast<int>(preconditioner), "none (0)");
+    if (solver == Solver::conjugate_gradient && preconditioner != Preconditioner::none && preconditioner != Preconditioner::block)
+      throw_parameter("preconditioner with the conjugate-gradient solver", static_cast<int>(preconditioner), "none (0) or block (1)");
   }
 };
 
@@ -140,7 +144,7 @@ class ImplicitEuler {
     if constexpr (Scene::stochastic) threshold = p_.tolerance * objects.min_brownian_displacement(dt);
     else threshold = std::max(p_.tolerance * (n ? rhs_.template lpNorm<Eigen::Infinity>() : 0.0), p_.deterministic_floor);
 
-    if (p_.preconditioner != Preconditioner::none) factor_blocks(scene);
+    if (p_.preconditioner != Preconditioner::none && p_.solver == Solver::bicgstab) factor_blocks(scene);
 
     // out = K v, K = ∂f/∂x at x₀.
     auto stiffness = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
@@ -226,11 +230,26 @@ class ImplicitEuler {
     if (p_.solver == Solver::conjugate_gradient) {
       auto mobility = [&](const Eigen::VectorXd& f, Eigen::VectorXd& out) { objects.apply_mobility(f, out); };
       objects.apply_mobility_preimage(rhs_, preimage_);
-      EliminationTrials& trials = scene.solver_state().elimination;
-      eliminated = elimination_wanted(trials, step) && prepare_elimination(scene);
-      if (eliminated) solve = eliminated_solve(scene, stiffness, threshold);
-      else solve = conjugate_gradient(stiffness, mobility, p_.theta * dt, rhs_, preimage_, dx_, threshold, p_.max_iterations);
-      record_trial(trials, step, eliminated, solve);
+      if (p_.preconditioner == Preconditioner::block && factor_body_blocks(scene)) {
+        const auto& blocks = std::get<BodyBlockPreconditioner<Dim>>(body_blocks_);
+        solve = conjugate_gradient(stiffness, mobility, p_.theta * dt, rhs_, preimage_, dx_, threshold, p_.max_iterations,
+                                   [&](const Eigen::VectorXd& r, Eigen::VectorXd& z, Eigen::VectorXd& u) { blocks.apply(objects, r, z, u); });
+        // The blocks weigh the residual otherwise than the stopping test's M r: near rounding
+        // (a tolerance of 10⁻⁶ on a steric cluster) the recurrence can drift from the true
+        // residual, so it is checked once; a step that fails it goes to BiCGStab.
+        if (solve.converged) {
+          apply(dx_, work_);
+          const double residual = (rhs_ - work_).template lpNorm<Eigen::Infinity>();
+          if (!(residual <= threshold)) solve.converged = false;
+          solve.residual = residual;
+        }
+      } else {
+        EliminationTrials& trials = scene.solver_state().elimination;
+        eliminated = p_.preconditioner == Preconditioner::none && elimination_wanted(trials, step) && prepare_elimination(scene);
+        if (eliminated) solve = eliminated_solve(scene, stiffness, threshold);
+        else solve = conjugate_gradient(stiffness, mobility, p_.theta * dt, rhs_, preimage_, dx_, threshold, p_.max_iterations);
+        if (p_.preconditioner == Preconditioner::none) record_trial(trials, step, eliminated, solve);
+      }
       // A breakdown or a stall (a Jacobian that is not symmetric negative semi-definite): BiCGStab
       // takes the step over; a non-finite residual is reported below.
       solved = solve.converged || !std::isfinite(solve.residual);
@@ -238,7 +257,7 @@ class ImplicitEuler {
     const bool fell_back = p_.solver == Solver::conjugate_gradient && !solved;
     if (!solved) {
       const int spent = solve.iterations;
-      solve = p_.preconditioner == Preconditioner::none
+      solve = p_.preconditioner == Preconditioner::none || p_.solver == Solver::conjugate_gradient
                   ? bicgstab(apply, IdentityPreconditioner{}, rhs_, dx_, threshold, p_.max_iterations)
                   : bicgstab(apply, precondition, rhs_, dx_, threshold, p_.max_iterations);
       solve.iterations += spent;
@@ -305,6 +324,18 @@ class ImplicitEuler {
     const auto& it = trials.iterations;
     trials.eliminate = n[0] > 0 && (n[1] == 0 || p_.elimination_cost_ratio * static_cast<double>(it[0]) * n[1] <
                                                      static_cast<double>(it[1]) * n[0]);
+  }
+  // Each body's block for conjugate gradients (fibers per axis, solids rigid), factored; false when
+  // one is not positive definite (the step then goes without).
+  template <class Scene>
+  bool factor_body_blocks(Scene& scene) {
+    constexpr int Dim = Scene::dimension;
+    auto& blocks = std::get<BlockStiffness<Dim>>(blocks_);
+    blocks.reset(scene.objects(), [&](const BodyRef& body) {
+      return body.kind == BodyRef::Kind::solid ? BlockForm::rigid : BlockForm::per_axis;
+    });
+    accumulate_blocks(scene, blocks);
+    return std::get<BodyBlockPreconditioner<Dim>>(body_blocks_).factor(scene.objects(), blocks, p_.theta * p_.dt);
   }
   // Every solid's block A_ss = Ξ − θτ JᵀKJ, factored; false when the solids cannot be eliminated
   // (none, an effect that does not say what its stiffness couples, A_ss not positive definite).
@@ -504,6 +535,7 @@ class ImplicitEuler {
   Eigen::MatrixXd matrix_;
   std::tuple<BlockStiffness<2>, BlockStiffness<3>> blocks_;
   std::tuple<SolidElimination<2>, SolidElimination<3>> elimination_;
+  std::tuple<BodyBlockPreconditioner<2>, BodyBlockPreconditioner<3>> body_blocks_;
   std::tuple<SolidCouplings<2>, SolidCouplings<3>> couplings_;
   Eigen::VectorXd fibers_only_, solids_only_, reduced_preimage_, reduced_rhs_, reduced_x_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;

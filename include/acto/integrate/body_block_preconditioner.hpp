@@ -1,0 +1,191 @@
+#pragma once
+// BodyBlockPreconditioner<Dim>: block Jacobi for the conjugate-gradient step (Saad, Iterative
+// Methods, 2nd ed., §10.1): on each body the exact inverse of its own block of the symmetric
+// system (M⁺ − cK) x = M⁺b (integrate/conjugate_gradient.hpp), c = θτ, over the motions the body
+// can take, every term that joins it to another body left out.
+//   fiber: motions along its segment constraints J z = 0 (J the unit segment directions at x₀,
+//     as in the mobility's projection P), K ≈ K̄ ⊗ I (BlockForm::per_axis). The block's inverse on
+//     those motions is the constrained (KKT) solve
+//         z = A⁻¹r − A⁻¹Jᵀ (J A⁻¹ Jᵀ)⁻¹ J A⁻¹ r,   A = μ⁻¹ − cK̄ (n × n, per axis),
+//     (Nocedal & Wright, Numerical Optimization, 2nd ed., §16.1), O(n²) per fiber and axis.
+//   solid: its rigid motions z = J w, w = (Ξ − c JᵀK J)⁻¹ Jᵀ r (BlockForm::rigid).
+// It also gives u = M⁺z, which CG carries to form pᵀ(M⁺ − cK)p without applying M⁺: z/μ on a
+// fiber (z satisfies its constraints), J (JᵀJ)⁻¹ Ξ w on a solid (Objects::apply_mobility_preimage).
+// Without the projection in the fiber blocks (A⁻¹ alone, projected) CG needed 46 iterations on the
+// paper scene after 200 s, with it 25, against 63 for the mobility alone.
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "acto/integrate/block_stiffness.hpp"
+#include "acto/object/objects.hpp"
+
+namespace acto {
+
+template <int Dim>
+class BodyBlockPreconditioner {
+ public:
+  static constexpr int R = Objects<Dim>::rigid_dofs;
+
+  /// Factors every body's block from `blocks` (per_axis for fibers, rigid for solids, as the
+  /// effects' add_preconditioner filled them); false when one is not positive definite (a
+  /// stiffness that is not negative semi-definite): then the caller does without.
+  bool factor(const Objects<Dim>& objects, BlockStiffness<Dim>& blocks, double c) {
+    const auto& bodies = objects.bodies();
+    entries_.resize(bodies.size());
+    values_.clear();
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      const BodyRef& body = bodies[b];
+      Entry& e = entries_[b];
+      e.first = Dim * body.first_point;
+      e.points = body.num_points;
+      e.offset = values_.size();
+      const auto k = blocks.block(b);
+      if (body.kind == BodyRef::Kind::fiber) {
+        if (blocks.form(b) != BlockForm::per_axis || !factor_fiber(objects, body, k, c, e)) return false;
+      } else {
+        if (blocks.form(b) != BlockForm::rigid || !factor_solid(objects, body.index, k, c)) return false;
+      }
+    }
+    return true;
+  }
+
+  /// z = B r and u = M⁺z, B the blocks' inverses (r, z, u on the point layout).
+  void apply(const Objects<Dim>& objects, const Eigen::VectorXd& r, Eigen::VectorXd& z, Eigen::VectorXd& u) const {
+    z.resize(r.size());
+    u.resize(r.size());
+    const auto& bodies = objects.bodies();
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      const Entry& e = entries_[b];
+      const double* in = r.data() + e.first;
+      if (bodies[b].kind == BodyRef::Kind::fiber) {
+        apply_fiber(e, in, z.data() + e.first, u.data() + e.first);
+        continue;
+      }
+      using Square = Eigen::Map<const Eigen::Matrix<double, R, R, Eigen::RowMajor>>;
+      const auto q = objects.solid_load(bodies[b].index, in);
+      objects.solid_motion(bodies[b].index, Square(values_.data() + e.offset) * q, z.data() + e.first);
+      objects.solid_motion(bodies[b].index, Square(values_.data() + e.offset + R * R) * q, u.data() + e.first);
+    }
+  }
+
+ private:
+  struct Entry {
+    std::size_t first = 0, points = 0, offset = 0;  // first coordinate, point count, in values_
+    double mobility = 0;                             // a fiber's μ per point
+  };
+  // values_ per fiber: A⁻¹ (n², row-major), (J A⁻¹ Jᵀ)⁻¹ ((n−1)²), the unit segment directions
+  // (Dim (n−1)); per solid: C = (Ξ − cJᵀKJ)⁻¹ and (JᵀJ)⁻¹ Ξ C (R² each, row-major).
+  bool factor_fiber(const Objects<Dim>& objects, const BodyRef& body, const Eigen::Map<Eigen::MatrixXd>& kbar, double c,
+                    Entry& e) {
+    const auto fiber = objects.fiber(body.index);
+    const auto n = static_cast<Eigen::Index>(body.num_points), s = n - 1;
+    e.mobility = static_cast<double>(body.num_points) / fiber.drag();
+    Eigen::MatrixXd a = -c * kbar;
+    a.diagonal().array() += 1 / e.mobility;
+    const Eigen::LLT<Eigen::MatrixXd> llt(a);
+    if (llt.info() != Eigen::Success) return false;
+    const Eigen::MatrixXd inverse = llt.solve(Eigen::MatrixXd::Identity(n, n));
+    std::vector<Vec<Dim>> d(static_cast<std::size_t>(s));
+    for (Eigen::Index i = 0; i < s; ++i) {
+      const Vec<Dim> step = objects.point(body.first_point + i + 1) - objects.point(body.first_point + i);
+      d[i] = step / step.norm();
+    }
+    // (J A⁻¹ Jᵀ)_ji = (d_j·d_i)(A⁻¹_{j+1,i+1} − A⁻¹_{j+1,i} − A⁻¹_{j,i+1} + A⁻¹_{j,i}).
+    Eigen::MatrixXd schur(s, s);
+    for (Eigen::Index j = 0; j < s; ++j)
+      for (Eigen::Index i = 0; i < s; ++i)
+        schur(j, i) = d[j].dot(d[i]) * (inverse(j + 1, i + 1) - inverse(j + 1, i) - inverse(j, i + 1) + inverse(j, i));
+    const Eigen::LLT<Eigen::MatrixXd> constraints(schur);
+    if (constraints.info() != Eigen::Success) return false;
+    const Eigen::MatrixXd schur_inverse = constraints.solve(Eigen::MatrixXd::Identity(s, s));
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index j = 0; j < n; ++j) values_.push_back(inverse(i, j));
+    for (Eigen::Index i = 0; i < s; ++i)
+      for (Eigen::Index j = 0; j < s; ++j) values_.push_back(schur_inverse(i, j));
+    for (const auto& v : d)
+      for (int k = 0; k < Dim; ++k) values_.push_back(v[k]);
+    return true;
+  }
+  bool factor_solid(const Objects<Dim>& objects, std::size_t solid, const Eigen::Map<Eigen::MatrixXd>& jkj, double c) {
+    using Square = Eigen::Matrix<double, R, R>;
+    const auto drag = objects.solid_drag(solid);
+    Square a = -c * jkj;
+    a.diagonal() += drag;
+    const Eigen::LLT<Square> llt(a);
+    if (llt.info() != Eigen::Success) return false;
+    const Square inverse = llt.solve(Square::Identity());
+    // A collinear solid's JᵀJ with its motionless rotation made to count, as the preimage has it.
+    const Square gram = typename Objects<Dim>::GramSolver(objects, solid).matrix();
+    const Square preimage = gram.partialPivLu().solve(drag.asDiagonal() * inverse);
+    for (const Square* m : {&inverse, &preimage})
+      for (int i = 0; i < R; ++i)
+        for (int j = 0; j < R; ++j) values_.push_back((*m)(i, j));
+    return true;
+  }
+  // y = (A⁻¹ ⊗ I) r; λ = (J A⁻¹ Jᵀ)⁻¹ J y; z = y − (A⁻¹ ⊗ I) Jᵀλ; u = z/μ. Fixed sizes for
+  // the common fibers (the paper's have 6 points): the loops unroll, 2× faster than dynamic ones.
+  void apply_fiber(const Entry& e, const double* r, double* z, double* u) const {
+    switch (e.points) {
+      case 2: return apply_fiber<2>(e, r, z, u);
+      case 3: return apply_fiber<3>(e, r, z, u);
+      case 4: return apply_fiber<4>(e, r, z, u);
+      case 5: return apply_fiber<5>(e, r, z, u);
+      case 6: return apply_fiber<6>(e, r, z, u);
+      case 7: return apply_fiber<7>(e, r, z, u);
+      case 8: return apply_fiber<8>(e, r, z, u);
+      default: return apply_fiber<0>(e, r, z, u);
+    }
+  }
+  template <std::size_t Fixed>
+  void apply_fiber(const Entry& e, const double* r, double* z, double* u) const {
+    const std::size_t n = Fixed ? Fixed : e.points, s = n - 1;
+    const double* inverse = values_.data() + e.offset;
+    const double* schur_inverse = inverse + n * n;
+    const double* d = schur_inverse + s * s;
+    constexpr std::size_t stack = Fixed ? Fixed : 1;
+    double y_fixed[Dim * stack], t_fixed[stack], lambda_fixed[stack];
+    if constexpr (!Fixed) scratch_.resize(Dim * n + 2 * s);
+    double* y = Fixed ? y_fixed : scratch_.data();
+    double* t = Fixed ? t_fixed : y + Dim * n;
+    double* lambda = Fixed ? lambda_fixed : t + s;
+    // out = ±(A⁻¹ ⊗ I) in (+ out when accumulating).
+    auto per_axis = [&](const double* in, double* out, bool subtract) {
+      for (std::size_t i = 0; i < n; ++i) {
+        double sum[Dim] = {};
+        for (std::size_t j = 0; j < n; ++j)
+          for (int k = 0; k < Dim; ++k) sum[k] += inverse[i * n + j] * in[Dim * j + k];
+        for (int k = 0; k < Dim; ++k) out[Dim * i + k] = subtract ? out[Dim * i + k] - sum[k] : sum[k];
+      }
+    };
+    per_axis(r, y, false);
+    for (std::size_t j = 0; j < s; ++j) {
+      double sum = 0;
+      for (int k = 0; k < Dim; ++k) sum += d[Dim * j + k] * (y[Dim * (j + 1) + k] - y[Dim * j + k]);
+      t[j] = sum;
+    }
+    for (std::size_t i = 0; i < s; ++i) {
+      double sum = 0;
+      for (std::size_t j = 0; j < s; ++j) sum += schur_inverse[i * s + j] * t[j];
+      lambda[i] = sum;
+    }
+    // Jᵀλ into u as scratch, then z = y − A⁻¹Jᵀλ.
+    for (std::size_t i = 0; i < Dim * n; ++i) u[i] = 0;
+    for (std::size_t j = 0; j < s; ++j)
+      for (int k = 0; k < Dim; ++k) {
+        u[Dim * j + k] -= lambda[j] * d[Dim * j + k];
+        u[Dim * (j + 1) + k] += lambda[j] * d[Dim * j + k];
+      }
+    for (std::size_t i = 0; i < Dim * n; ++i) z[i] = y[i];
+    per_axis(u, z, true);
+    const double drag = 1 / e.mobility;
+    for (std::size_t i = 0; i < Dim * n; ++i) u[i] = z[i] * drag;
+  }
+
+  std::vector<Entry> entries_;
+  std::vector<double> values_;
+  mutable std::vector<double> scratch_;
+};
+
+}  // namespace acto
