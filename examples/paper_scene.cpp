@@ -293,12 +293,13 @@ int run(const Options& o) {
   // multilinkers bind (2.3× between 1 s and 20 s on the paper scene), so the ETA uses it.
   auto interval_start = start;
   long iterations = 0, interval_iterations = 0;
-  std::uint64_t interval_steps = 0, fallbacks = 0, eliminated = 0;
+  std::uint64_t interval_steps = 0, fallbacks = 0, eliminated = 0, blocked = 0;
   for (std::uint64_t s = 1; s <= steps; ++s) {
     const acto::StepReport report = integrate.step(scene);
     const int solve_iterations = report.iterations;
     fallbacks += report.fell_back;
     eliminated += report.eliminated;
+    blocked += report.body_blocks;
     iterations += solve_iterations;
     interval_iterations += solve_iterations;
     ++interval_steps;
@@ -324,8 +325,9 @@ int run(const Options& o) {
     std::fprintf(stderr, "conjugate gradients gave %llu of %llu steps to BiCGStab\n", static_cast<unsigned long long>(fallbacks),
                  static_cast<unsigned long long>(steps));
   if (o.solver == acto::Solver::conjugate_gradient)
-    std::fprintf(stderr, "conjugate gradients eliminated the solids in %llu of %llu steps\n",
-                 static_cast<unsigned long long>(eliminated), static_cast<unsigned long long>(steps));
+    std::fprintf(stderr, "conjugate gradients: solids eliminated in %llu, body blocks in %llu of %llu steps\n",
+                 static_cast<unsigned long long>(eliminated), static_cast<unsigned long long>(blocked),
+                 static_cast<unsigned long long>(steps));
   std::printf("simulated %.2f s in %.1f s (%.2f ms/step, %.1f solver iterations/step); output in %s\n%s\n",
               scene.time(), elapsed, 1e3 * elapsed / double(steps), double(iterations) / double(steps), dir.string().c_str(),
               fractions().c_str());

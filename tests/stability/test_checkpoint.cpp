@@ -60,10 +60,10 @@ TEST_CASE("2T in one run equals T, checkpoint, restart, T, byte for byte", "[sta
 
 TEST_CASE("CG's automatic elimination: restarts inside a trial and after the verdict continue byte for byte",
           "[stability][checkpoint]") {
-  // Periods of 16 steps open with 3 eliminated and 3 plain trial steps: a split at step 2 falls
-  // inside the trials, one at step 25 after the verdict (its iteration counts are in the file).
-  const IntegratorParameters cg{.dt = 0.004, .solver = Solver::conjugate_gradient, .elimination_period = 16,
-                                .elimination_trial_steps = 3};
+  // Periods of 16 steps open with 3 trial steps of each of CG's three paths: a split at step 2
+  // falls inside the trials, one at step 25 after the verdict (its iteration counts are in the file).
+  const IntegratorParameters cg{.dt = 0.004, .solver = Solver::conjugate_gradient, .trial_period = 16,
+                                .trial_steps = 3};
   for (const int split : {2, 25}) {
     CAPTURE(split);
     const int steps = 40;
@@ -76,11 +76,12 @@ TEST_CASE("CG's automatic elimination: restarts inside a trial and after the ver
     CHECK(second.solver_state() == first.solver_state());
     advance(second, steps - split, cg);
     CHECK(checkpoint_bytes(straight) == checkpoint_bytes(second));
-    if (split < 6) continue;
+    if (split < 9) continue;
     // The verdict matters: a restart that took the other path would not match.
     PaperLike other = make_scene();
     restore_checkpoint(other, checkpoint_bytes(first));
-    other.solver_state().elimination.eliminate = !first.solver_state().elimination.eliminate;
+    const auto chosen = first.solver_state().paths.choice;
+    other.solver_state().paths.choice = chosen == PathTrials::every_body ? PathTrials::eliminated : PathTrials::every_body;
     advance(other, 32 - split, cg);  // to the next period's trials
     PaperLike same = make_scene();
     restore_checkpoint(same, checkpoint_bytes(first));
@@ -113,10 +114,10 @@ TEST_CASE("a truncated, altered or mismatched checkpoint gives acto::error and c
 TEST_CASE("a version-1 checkpoint (no solver state) loads, with a new scene's solver state", "[stability][checkpoint]") {
   PaperLike scene = make_scene();
   advance(scene, 5);
-  scene.solver_state().elimination.eliminate = false;
+  scene.solver_state().paths.choice = PathTrials::body_blocks;
   std::string bytes = checkpoint_bytes(scene);
-  // Version 1 had no solver state: 1 + 2 × (4 + 8) bytes after the header and the clock.
-  const std::size_t header = 8 + 4 + 4 + 8 + 8 + 8, state = 1 + 2 * (4 + 8);
+  // Version 1 had no solver state: 1 + 3 × (4 + 8) bytes after the header and the clock.
+  const std::size_t header = 8 + 4 + 4 + 8 + 8 + 8, state = 1 + 3 * (4 + 8);
   REQUIRE(bytes[8] == 2);
   auto as_version = [&](char version) {
     std::string old = bytes.substr(0, header) + bytes.substr(header + state, bytes.size() - header - state - 8);

@@ -4,6 +4,7 @@
 // iteration, and the answer stays right.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <string_view>
 #include <tuple>
 #include <vector>
@@ -186,48 +187,54 @@ TEST_CASE("a stiffness between solids that is not reported keeps them in the ite
   CHECK((reference - cg).lpNorm<Eigen::Infinity>() < 20 * threshold);
 }
 
-TEST_CASE("automatic elimination: trials of both paths open each period, their iterations decide the rest", "[unit][solver]") {
-  // Periods of 8 steps: 2 eliminated, 2 over every body, then the verdict for 4 steps.
-  auto run = [](double cost_ratio, Elimination mode = Elimination::automatic) {
+TEST_CASE("automatic paths: trials of the three open each period, their weighed iterations decide the rest", "[unit][solver]") {
+  // Periods of 10 steps: 2 eliminated, 2 over every body, 2 with the body blocks, then the
+  // verdict for 4 steps; 14 steps reach the next period's trials.
+  using Path = PathTrials::Path;
+  auto path_of = [](const StepReport& r) { return r.eliminated ? PathTrials::eliminated : r.body_blocks ? PathTrials::body_blocks : PathTrials::every_body; };
+  auto run = [](double elimination_ratio, double block_ratio, Elimination mode = Elimination::automatic) {
     StericScene scene({.medium = {}, .seed = 9}, Bending{}, Confinement<Box<3>>(Box<3>(0.8), 500.0), Brownian{},
                       ML({}, {.binding_rate = 0, .binding_range = 0.006, .unbinding = {.rate = 0}}), Steric{});
     populate(scene);
-    ImplicitEuler integrator({.dt = 0.004, .tolerance = 1e-6, .solver = Solver::conjugate_gradient, .eliminate_solids = mode,
-                              .elimination_period = 8, .elimination_trial_steps = 2, .elimination_cost_ratio = cost_ratio});
+    ImplicitEuler integrator({.dt = 0.004, .tolerance = 1e-4, .solver = Solver::conjugate_gradient, .eliminate_solids = mode,
+                              .trial_period = 10, .trial_steps = 2, .elimination_cost_ratio = elimination_ratio,
+                              .block_cost_ratio = block_ratio});
     std::vector<StepReport> reports;
     std::vector<Coordinates> states;
-    for (int i = 0; i < 12; ++i) {
+    for (int i = 0; i < 14; ++i) {
       reports.push_back(integrator.step(scene));
+      CHECK_FALSE(reports.back().fell_back);
       states.push_back(scene.objects().positions());
     }
     return std::pair{reports, states};
   };
-  const auto [eliminated, eliminated_states] = run(1.6, Elimination::always);
+  const auto [eliminated, eliminated_states] = run(1.6, 2.0, Elimination::always);
   for (const auto& r : eliminated) CHECK(r.eliminated);
-  // Here the solids are the stiffest bodies (bound multilinkers, steric): eliminating saves a
-  // third of the iterations, so a cost ratio of 1 prefers it and one of 10 does not.
-  for (const double ratio : {1.0, 10.0}) {
-    CAPTURE(ratio);
-    const auto [reports, states] = run(ratio);
-    for (int i = 0; i < 12; ++i) {
-      const int phase = i % 8;
+  // Iterations here: eliminated 27, blocks 38, every body 45; each weighting picks another path.
+  std::vector<Path> verdicts;
+  for (const auto& [elimination_ratio, block_ratio] : {std::pair{1.0, 10.0}, std::pair{10.0, 10.0}, std::pair{10.0, 1.0}}) {
+    CAPTURE(elimination_ratio, block_ratio);
+    const auto [reports, states] = run(elimination_ratio, block_ratio);
+    for (int i = 0; i < 14; ++i) {
       CAPTURE(i);
-      if (phase < 4) CHECK(reports[i].eliminated == (phase < 2));
+      const int phase = i % 10;
+      if (phase < 6) CHECK(path_of(reports[i]) == static_cast<Path>(phase / 2));
     }
-    const double mean_eliminated = 0.5 * (reports[0].iterations + reports[1].iterations);
-    const double mean_plain = 0.5 * (reports[2].iterations + reports[3].iterations);
-    CHECK(mean_eliminated < mean_plain);
-    CHECK(10 * mean_eliminated > mean_plain);
-    const bool verdict = ratio * mean_eliminated < mean_plain;
-    CHECK(verdict == (ratio == 1.0));
-    for (int i = 4; i < 8; ++i) CHECK(reports[i].eliminated == verdict);
+    const double ratio[3] = {elimination_ratio, 1.0, block_ratio};
+    double cost[3];
+    for (int path = 0; path < 3; ++path) cost[path] = ratio[path] * 0.5 * (reports[2 * path].iterations + reports[2 * path + 1].iterations);
+    const auto verdict = static_cast<Path>(std::min_element(cost, cost + 3) - cost);
+    for (int i = 6; i < 10; ++i) CHECK(path_of(reports[i]) == verdict);
+    verdicts.push_back(verdict);
     // The first two steps are the eliminated path's, bit for bit.
     CHECK(states[0] == eliminated_states[0]);
     CHECK(states[1] == eliminated_states[1]);
   }
-  CHECK_THROWS_WITH(ImplicitEuler({.elimination_period = 3, .elimination_trial_steps = 2}),
-                    Catch::Matchers::Contains("elimination_period") && Catch::Matchers::Contains("3"));
+  CHECK(verdicts == std::vector<Path>{PathTrials::eliminated, PathTrials::every_body, PathTrials::body_blocks});
+  CHECK_THROWS_WITH(ImplicitEuler({.trial_period = 5, .trial_steps = 2}),
+                    Catch::Matchers::Contains("trial_period") && Catch::Matchers::Contains("5"));
   CHECK_THROWS_WITH(ImplicitEuler({.elimination_cost_ratio = 0}), Catch::Matchers::Contains("elimination_cost_ratio"));
+  CHECK_THROWS_WITH(ImplicitEuler({.block_cost_ratio = -1}), Catch::Matchers::Contains("block_cost_ratio"));
 }
 
 TEST_CASE("solids without fibers: the eliminated system is empty and the solids' step exact", "[unit][solver]") {

@@ -58,7 +58,8 @@ enum class Preconditioner { none, block, isotropic, solids, schur };
 /// against 19.2 (35.1); after 100 s, 19.6 (34.0) against 24.6 (38.3).
 enum class Solver { bicgstab, conjugate_gradient };
 
-/// Whether conjugate gradients eliminate the solids (IntegratorParameters::eliminate_solids).
+/// Whether conjugate gradients eliminate the solids (IntegratorParameters::eliminate_solids);
+/// automatic chooses among eliminating them, the mobility alone and the body blocks by trials.
 enum class Elimination { automatic, always, never };
 
 struct IntegratorParameters {
@@ -72,22 +73,26 @@ struct IntegratorParameters {
   /// coupling, and it pays once the multilinkers are bound; plain BiCGStab stays the default.
   Preconditioner preconditioner = Preconditioner::none;
   Solver solver = Solver::bicgstab;
-  /// Conjugate gradients only: solve for the solids exactly by block elimination
-  /// (integrate/solid_elimination.hpp) and iterate on the fibers. Which pays depends on the state:
-  /// paper scene, 1000 filaments, ms/step (iterations), eliminating against not: V = 6 after 20 s
-  /// 15.1 (33.0) / 18.5 (57.1), after 100 s 19.6 (34.0) / 19.8 (62.2), after 200 s 26.5 (46.1) /
-  /// 19.7 (63.6); V = 2 after 20 s 13.7 (61.0) / 12.2 (62.0). automatic therefore tries both:
-  /// every elimination_period steps open with elimination_trial_steps steps eliminated, then as
-  /// many over every body, and the rest of the period takes the path whose mean iterations,
-  /// those eliminated weighed by elimination_cost_ratio, are fewer. The choice depends on
-  /// iteration counts only, never on timing, so a seed still gives one trajectory; Scene's
-  /// solver_state() carries it through checkpoints.
+  /// Conjugate gradients only (preconditioner none): solve for the solids exactly by block
+  /// elimination (integrate/solid_elimination.hpp) and iterate on the fibers. Which path pays
+  /// depends on the state: paper scene, 1000 filaments, ms/step (iterations), eliminating / over
+  /// every body / with the body blocks: after 1 s 9.99 (28.8) / 10.4 (38.5) / 14.3 (21.6); after
+  /// 20 s 15.1 (33.0) / 18.5 (57.1) / 17.8 (26.8); after 200 s 26.5 (46.1) / 19.7 (63.6) / 17.3
+  /// (23.1). automatic therefore tries all three: every trial_period steps open with trial_steps
+  /// steps of each (eliminated, every body, body blocks), and the rest of the period takes the
+  /// path whose mean iterations, weighed by elimination_cost_ratio and block_cost_ratio, are
+  /// fewest. The choice depends on iteration counts only, never on timing, so a seed still gives
+  /// one trajectory; Scene::solver_state() carries it through checkpoints.
   Elimination eliminate_solids = Elimination::automatic;
-  std::uint32_t elimination_period = 250;     ///< steps between automatic trials (1 s at 4 ms)
-  std::uint32_t elimination_trial_steps = 4;  ///< trial steps of each path per period
+  std::uint32_t trial_period = 250;  ///< steps between automatic trials (1 s at 4 ms)
+  std::uint32_t trial_steps = 4;     ///< trial steps of each path per period
   /// The cost of an eliminated iteration in plain ones (the solids' factor solve and a second
   /// product of the effects that couple them): measured 1.5 after 20 s, about 2 after 100 s.
   double elimination_cost_ratio = 1.6;
+  /// The cost of an iteration with the body blocks in plain ones, their building included:
+  /// 2.4 after 20 s and 2.1 after 200 s on the paper scene (at 2.0, after 20 s, the trials chose
+  /// the blocks, 16.7 ms, over the elimination, 14.5).
+  double block_cost_ratio = 2.3;
   double theta = 1.0;             ///< implicitness: 1 backward Euler (Cytosim), ½ trapezoidal
   /// Without noise there is no Brownian scale: the threshold is tolerance × ‖rhs‖∞, floored here.
   double deterministic_floor = 1e-15;
@@ -97,10 +102,11 @@ struct IntegratorParameters {
     require_positive("tolerance", tolerance);
     if (max_iterations < 1) throw_parameter("max_iterations", max_iterations, ">= 1");
     if (!(theta >= 0.5 && theta <= 1)) throw_parameter("theta", theta, "[0.5, 1] (unconditionally stable range)");
-    if (elimination_trial_steps < 1) throw_parameter("elimination_trial_steps", elimination_trial_steps, ">= 1");
-    if (elimination_period < 2 * static_cast<std::uint64_t>(elimination_trial_steps))
-      throw_parameter("elimination_period", elimination_period, ">= 2 × elimination_trial_steps");
+    if (trial_steps < 1) throw_parameter("trial_steps", trial_steps, ">= 1");
+    if (trial_period < PathTrials::count * static_cast<std::uint64_t>(trial_steps))
+      throw_parameter("trial_period", trial_period, ">= 3 × trial_steps");
     require_positive("elimination_cost_ratio", elimination_cost_ratio);
+    require_positive("block_cost_ratio", block_cost_ratio);
     if (solver == Solver::conjugate_gradient && preconditioner != Preconditioner::none && preconditioner != Preconditioner::block)
       throw_parameter("preconditioner with the conjugate-gradient solver", static_cast<int>(preconditioner), "none (0) or block (1)");
   }
@@ -226,11 +232,14 @@ class ImplicitEuler {
       }
     };
     KrylovResult solve;
-    bool solved = false, eliminated = false;
+    bool solved = false, eliminated = false, blocked = false;
     if (p_.solver == Solver::conjugate_gradient) {
       auto mobility = [&](const Eigen::VectorXd& f, Eigen::VectorXd& out) { objects.apply_mobility(f, out); };
       objects.apply_mobility_preimage(rhs_, preimage_);
-      if (p_.preconditioner == Preconditioner::block && factor_body_blocks(scene)) {
+      PathTrials& trials = scene.solver_state().paths;
+      const PathTrials::Path path = cg_path(trials, step);
+      blocked = path == PathTrials::body_blocks && factor_body_blocks(scene);
+      if (blocked) {
         const auto& blocks = std::get<BodyBlockPreconditioner<Dim>>(body_blocks_);
         solve = conjugate_gradient(stiffness, mobility, p_.theta * dt, rhs_, preimage_, dx_, threshold, p_.max_iterations,
                                    [&](const Eigen::VectorXd& r, Eigen::VectorXd& z, Eigen::VectorXd& u) { blocks.apply(objects, r, z, u); });
@@ -244,12 +253,12 @@ class ImplicitEuler {
           solve.residual = residual;
         }
       } else {
-        EliminationTrials& trials = scene.solver_state().elimination;
-        eliminated = p_.preconditioner == Preconditioner::none && elimination_wanted(trials, step) && prepare_elimination(scene);
+        eliminated = path == PathTrials::eliminated && prepare_elimination(scene);
         if (eliminated) solve = eliminated_solve(scene, stiffness, threshold);
         else solve = conjugate_gradient(stiffness, mobility, p_.theta * dt, rhs_, preimage_, dx_, threshold, p_.max_iterations);
-        if (p_.preconditioner == Preconditioner::none) record_trial(trials, step, eliminated, solve);
       }
+      record_trial(trials, step, blocked ? PathTrials::body_blocks : eliminated ? PathTrials::eliminated : PathTrials::every_body,
+                   solve);
       // A breakdown or a stall (a Jacobian that is not symmetric negative semi-definite): BiCGStab
       // takes the step over; a non-finite residual is reported below.
       solved = solve.converged || !std::isfinite(solve.residual);
@@ -288,7 +297,8 @@ class ImplicitEuler {
       if constexpr (has_after_step<std::decay_t<decltype(e)>, Dim>) e.after_step(objects, scene.context(dt, channel));
     });
     scene.set_clock(step + 1, scene.time() + dt);
-    return {step, scene.time(), solve.iterations, solve.residual, threshold, fell_back, eliminated && !fell_back};
+    return {step, scene.time(), solve.iterations, solve.residual, threshold, fell_back, eliminated && !fell_back,
+            blocked && !fell_back};
   }
 
  private:
@@ -299,31 +309,43 @@ class ImplicitEuler {
       if constexpr (has_preconditioner<std::decay_t<decltype(e)>, Scene::dimension>) e.add_preconditioner(scene.objects(), blocks);
     });
   }
-  // Whether CG eliminates the solids at `step` (automatic: the trials, then their verdict).
-  bool elimination_wanted(EliminationTrials& trials, std::uint64_t step) const {
-    if (p_.eliminate_solids != Elimination::automatic) return p_.eliminate_solids == Elimination::always;
-    const std::uint64_t phase = step % p_.elimination_period, trial = p_.elimination_trial_steps;
-    if (phase == 0) trials.clear();
-    if (phase < 2 * trial) return phase < trial;
-    return trials.eliminate;
+  bool automatic_paths() const {
+    return p_.eliminate_solids == Elimination::automatic && p_.preconditioner == Preconditioner::none;
   }
-  // Counts a trial step; after the last, eliminates when ratio × (mean iterations eliminated) <
-  // (mean iterations over every body). A path whose trials all failed (a fallback, or solids that
-  // could not be eliminated) is not chosen.
-  void record_trial(EliminationTrials& trials, std::uint64_t step, bool eliminated, const KrylovResult& solve) const {
-    if (p_.eliminate_solids != Elimination::automatic) return;
-    const std::uint64_t phase = step % p_.elimination_period, trial = p_.elimination_trial_steps;
-    if (phase >= 2 * trial) return;
-    const auto path = eliminated ? EliminationTrials::eliminated : EliminationTrials::every_body;
-    if (solve.converged && (phase < trial) == eliminated) {
-      ++trials.steps[path];
-      trials.iterations[path] += static_cast<std::uint64_t>(solve.iterations);
+  // The path CG takes at `step` (automatic: the trials, then their verdict).
+  PathTrials::Path cg_path(PathTrials& trials, std::uint64_t step) const {
+    if (p_.preconditioner == Preconditioner::block) return PathTrials::body_blocks;
+    if (!automatic_paths()) return p_.eliminate_solids == Elimination::always ? PathTrials::eliminated : PathTrials::every_body;
+    const std::uint64_t phase = step % p_.trial_period, trial = p_.trial_steps;
+    if (phase == 0) trials.clear();
+    if (phase < PathTrials::count * trial) return static_cast<PathTrials::Path>(phase / trial);
+    return trials.choice;
+  }
+  // Counts a trial step taken on its path; after the last, chooses the path of fewest mean
+  // iterations × cost ratio. A path whose trials all failed (a fallback, solids that could not
+  // be eliminated, blocks not positive definite) is not chosen; every body if none succeeded.
+  void record_trial(PathTrials& trials, std::uint64_t step, PathTrials::Path taken, const KrylovResult& solve) const {
+    if (!automatic_paths()) return;
+    const std::uint64_t phase = step % p_.trial_period, trial = p_.trial_steps;
+    if (phase >= PathTrials::count * trial) return;
+    if (solve.converged && taken == static_cast<PathTrials::Path>(phase / trial)) {
+      ++trials.steps[taken];
+      trials.iterations[taken] += static_cast<std::uint64_t>(solve.iterations);
     }
-    if (phase + 1 < 2 * trial) return;
-    const auto& n = trials.steps;
-    const auto& it = trials.iterations;
-    trials.eliminate = n[0] > 0 && (n[1] == 0 || p_.elimination_cost_ratio * static_cast<double>(it[0]) * n[1] <
-                                                     static_cast<double>(it[1]) * n[0]);
+    if (phase + 1 < PathTrials::count * trial) return;
+    const double ratio[PathTrials::count] = {p_.elimination_cost_ratio, 1.0, p_.block_cost_ratio};
+    trials.choice = PathTrials::every_body;
+    double best = 0;
+    bool found = false;
+    for (int path = 0; path < PathTrials::count; ++path) {
+      if (trials.steps[path] == 0) continue;
+      const double cost = ratio[path] * static_cast<double>(trials.iterations[path]) / trials.steps[path];
+      if (!found || cost < best) {
+        found = true;
+        best = cost;
+        trials.choice = static_cast<PathTrials::Path>(path);
+      }
+    }
   }
   // Each body's block for conjugate gradients (fibers per axis, solids rigid), factored; false when
   // one is not positive definite (the step then goes without).

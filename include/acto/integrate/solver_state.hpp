@@ -6,24 +6,27 @@
 
 namespace acto {
 
-/// The automatic choice of conjugate gradients between eliminating the solids and iterating
-/// over every body (IntegratorParameters::eliminate_solids): each period opens with trial steps
-/// of both paths; their mean iterations, weighed by the cost of one iteration, decide the rest.
-struct EliminationTrials {
-  enum Path : std::uint8_t { eliminated = 0, every_body = 1 };
-  bool eliminate = true;                    ///< the choice for the period's remaining steps
-  std::array<std::uint32_t, 2> steps{};     ///< trial steps solved, by Path
-  std::array<std::uint64_t, 2> iterations{};///< their Krylov iterations, by Path
+/// The automatic choice of conjugate gradients among its paths (IntegratorParameters::
+/// eliminate_solids = automatic): each period opens with trial steps of every path; their mean
+/// iterations, weighed by the cost of one iteration, decide the rest of the period.
+struct PathTrials {
+  /// eliminated: the solids solved exactly, CG on the fibers; every_body: the mobility alone as
+  /// preconditioner; body_blocks: each body's exact block (integrate/body_block_preconditioner.hpp).
+  enum Path : std::uint8_t { eliminated = 0, every_body = 1, body_blocks = 2 };
+  static constexpr int count = 3;
+  Path choice = eliminated;                       ///< for the period's remaining steps
+  std::array<std::uint32_t, count> steps{};       ///< trial steps solved, by Path
+  std::array<std::uint64_t, count> iterations{};  ///< their Krylov iterations, by Path
 
   void clear() {
     steps = {};
     iterations = {};
   }
-  friend bool operator==(const EliminationTrials&, const EliminationTrials&) = default;
+  friend bool operator==(const PathTrials&, const PathTrials&) = default;
 };
 
 struct SolverState {
-  EliminationTrials elimination{};
+  PathTrials paths{};
   friend bool operator==(const SolverState&, const SolverState&) = default;
 };
 

@@ -15,6 +15,9 @@ struct StepReport {
   bool fell_back = false;
   /// Conjugate gradients solved for the solids by block elimination (eliminate_solids).
   bool eliminated = false;
+  /// Conjugate gradients were preconditioned by each body's block (Preconditioner::block, or
+  /// the automatic choice).
+  bool body_blocks = false;
 };
 
 }  // namespace acto

@@ -131,9 +131,9 @@ std::string checkpoint_bytes(const Scene& scene) {
   w.write(static_cast<std::uint64_t>(scene.seed()));
   w.write(static_cast<std::uint64_t>(scene.step_count()));
   w.write(scene.time());
-  const EliminationTrials& trials = scene.solver_state().elimination;
-  w.write(static_cast<std::uint8_t>(trials.eliminate));
-  for (int path = 0; path < 2; ++path) {
+  const PathTrials& trials = scene.solver_state().paths;
+  w.write(static_cast<std::uint8_t>(trials.choice));
+  for (int path = 0; path < PathTrials::count; ++path) {
     w.write(trials.steps[path]);
     w.write(trials.iterations[path]);
   }
@@ -182,11 +182,12 @@ void restore_checkpoint(Scene& target, std::string_view bytes, const std::string
   const auto time = r.read<double>("time");
   SolverState solver{};
   if (version >= 2) {
-    EliminationTrials& trials = solver.elimination;
-    const auto eliminate = r.read<std::uint8_t>("solver state");
-    if (eliminate > 1) r.fail("solver state: elimination choice " + std::to_string(eliminate) + " (expected 0 or 1)");
-    trials.eliminate = eliminate == 1;
-    for (int path = 0; path < 2; ++path) {
+    PathTrials& trials = solver.paths;
+    const auto choice = r.read<std::uint8_t>("solver state");
+    if (choice >= PathTrials::count)
+      r.fail("solver state: path " + std::to_string(choice) + " (expected 0 to " + std::to_string(PathTrials::count - 1) + ")");
+    trials.choice = static_cast<PathTrials::Path>(choice);
+    for (int path = 0; path < PathTrials::count; ++path) {
       trials.steps[path] = r.read<std::uint32_t>("solver state");
       trials.iterations[path] = r.read<std::uint64_t>("solver state");
     }
