@@ -10,7 +10,7 @@
 // modes (fiber_modes 3: translations; 6: and rotations; solids 6), A_c assembled by one product
 // per coarse unknown and factored by Eigen's SimplicialLDLT (its cost is not the point: it shows
 // how many iterations the coarse space could save). Not built by CMake; research code:
-//   g++ -std=c++20 -O3 -DNDEBUG -Iinclude -I/usr/include/eigen3 \
+//   g++ -std=c++20 -O3 -DNDEBUG -Iinclude -I/usr/include/eigen3 (one line)
 //       benchmarks/experiments/body_blocks_coarse_space.cpp -o body_blocks_coarse_space
 //   ./body_blocks_coarse_space CKPT [fiber_modes=3] [steps=1] [smoother=0] [use_coarse=1]
 // The stopping test is acto's (‖M r‖∞ ≤ 0.05 × the smallest Brownian step).
@@ -162,37 +162,29 @@ int main(int argc, char** argv) {
         }
         Eigen::MatrixXd I = Eigen::MatrixXd::Identity(d, d);
         const bool solid = bodies[b].kind == BodyRef::Kind::solid;
-        if ((smoother == 2 && !solid) || (smoother == 3 && solid)) block[b] = Mb;
-        else if (smoother == 4 && !solid) {
-          // P (μ⁻¹ I − c K̄)⁻¹ P, K̄ the mean of the per-axis sub-blocks, P = Mb/μ.
-          const Eigen::Index np = d / 3;
+        // Fibers: A⁻¹ ⊗ I, A = μ⁻¹ − cK̄, K̄ the mean of the per-axis sub-blocks of K_bb.
+        const Eigen::Index np = d / 3;
+        double mu = 0;
+        Eigen::MatrixXd Ai = Eigen::MatrixXd::Zero(d, d);
+        if (!solid) {
           Eigen::MatrixXd kbar = Eigen::MatrixXd::Zero(np, np);
           for (int ax = 0; ax < 3; ++ax)
             for (Eigen::Index i = 0; i < np; ++i)
               for (Eigen::Index j = 0; j < np; ++j) kbar(i, j) += Kb(3 * i + ax, 3 * j + ax) / 3;
           const auto fiber = objects.fiber(bodies[b].index);
-          const double mu = double(fiber.num_points()) / fiber.drag();
-          Eigen::MatrixXd inv = (Eigen::MatrixXd::Identity(np, np) / mu - c * kbar).inverse();
-          Eigen::MatrixXd full = Eigen::MatrixXd::Zero(d, d);
-          for (int ax = 0; ax < 3; ++ax)
-            for (Eigen::Index i = 0; i < np; ++i)
-              for (Eigen::Index j = 0; j < np; ++j) full(3 * i + ax, 3 * j + ax) = inv(i, j);
-          const Eigen::MatrixXd P = Mb / mu;
-          block[b] = P * full * P;
-        } else if (smoother == 5 && !solid) {
-          // KKT with the per-axis K̄: z = A⁻¹r − A⁻¹Jᵀ(JA⁻¹Jᵀ)⁻¹JA⁻¹r, A = μ⁻¹ − cK̄⊗I.
-          const Eigen::Index np = d / 3;
-          Eigen::MatrixXd kbar = Eigen::MatrixXd::Zero(np, np);
-          for (int ax = 0; ax < 3; ++ax)
-            for (Eigen::Index i = 0; i < np; ++i)
-              for (Eigen::Index j = 0; j < np; ++j) kbar(i, j) += Kb(3 * i + ax, 3 * j + ax) / 3;
-          const auto fiber = objects.fiber(bodies[b].index);
-          const double mu = double(fiber.num_points()) / fiber.drag();
-          Eigen::MatrixXd inv = (Eigen::MatrixXd::Identity(np, np) / mu - c * kbar).inverse();
-          Eigen::MatrixXd Ai = Eigen::MatrixXd::Zero(d, d);
+          mu = double(fiber.num_points()) / fiber.drag();
+          const Eigen::MatrixXd inv = (Eigen::MatrixXd::Identity(np, np) / mu - c * kbar).inverse();
           for (int ax = 0; ax < 3; ++ax)
             for (Eigen::Index i = 0; i < np; ++i)
               for (Eigen::Index j = 0; j < np; ++j) Ai(3 * i + ax, 3 * j + ax) = inv(i, j);
+        }
+        if ((smoother == 2 && !solid) || (smoother == 3 && solid)) block[b] = Mb;
+        else if (smoother == 4 && !solid) {
+          // P (μ⁻¹ I − c K̄)⁻¹ P, K̄ the mean of the per-axis sub-blocks, P = Mb/μ.
+          const Eigen::MatrixXd P = Mb / mu;
+          block[b] = P * Ai * P;
+        } else if (smoother == 5 && !solid) {
+          // KKT with the per-axis K̄: z = A⁻¹r − A⁻¹Jᵀ(JA⁻¹Jᵀ)⁻¹JA⁻¹r, A = μ⁻¹ − cK̄⊗I.
           Eigen::MatrixXd J = Eigen::MatrixXd::Zero(np - 1, d);
           for (Eigen::Index i = 0; i + 1 < np; ++i) {
             const Vec3 dir = (objects.point(bodies[b].first_point + i + 1) - objects.point(bodies[b].first_point + i)).normalized();
