@@ -4,24 +4,33 @@
 // fewer iterations than the mobility alone; a preconditioner CG cannot take is refused.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <vector>
+
 #include <acto/mechanics.hpp>
 
 using namespace acto;
 using Catch::Matchers::Contains;
 
 namespace {
-// Fibers of 0.1 to 1.2 µm (2 to 13 points: every fixed size and the general one), bending and
-// noise only, so that each body's block is the whole of its system.
+// Fibers of 0.1 to 1.2 µm (2 to 13 points: every fixed size and the general one), bent into arcs
+// (on a straight fiber the per-axis inverse already keeps the constraints, and the KKT term
+// would go untested), bending and noise only, so that each body's block is the whole of its system.
 template <int Dim>
 void add_lone_bodies(Objects<Dim>& o) {
   const double lengths[] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 1.2};
   for (int i = 0; i < 8; ++i) {
-    Vec<Dim> start = Vec<Dim>::Zero(), direction = Vec<Dim>::Zero();
-    start[0] = -0.6;
-    start[1] = 0.1 * i - 0.4;
-    direction[0] = 1;
-    direction[1] = 0.1 * (i % 3);  // not along an axis: the constraints mix the axes
-    o.add_fiber({.length = lengths[i], .rigidity = 0.075 * (1 + i)}, start, direction.normalized());
+    const FiberParameters p{.length = lengths[i], .rigidity = 0.075 * (1 + i)};
+    const int n = p.segments();
+    const double radius = 0.4, angle = 2 * std::asin(p.length / n / (2 * radius));  // chords of length L/n
+    std::vector<Vec<Dim>> points;
+    for (int k = 0; k <= n; ++k) {
+      Vec<Dim> x = Vec<Dim>::Zero();
+      x[0] = radius * std::cos(angle * k + 0.3 * i) - 0.6;
+      x[1] = radius * std::sin(angle * k + 0.3 * i) + 0.05 * i;
+      points.push_back(x);
+    }
+    o.add_fiber(p, points);
   }
   Vec<Dim> a = Vec<Dim>::Zero(), b = a, c = a;
   a[1] = 0.6;
