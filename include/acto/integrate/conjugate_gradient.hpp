@@ -4,7 +4,8 @@
 // (the Hessian of the elastic energies, SPEC §2). On the range of M this operator is
 // self-adjoint and positive in the inner product ⟨u, v⟩ = uᵀM⁺v, so CG applies: it is PCG
 // (Hestenes & Stiefel 1952; Saad, Iterative Methods, 2nd ed., Alg. 9.1) on the symmetric
-// system (M⁺ − cK) x = M⁺b with M as preconditioner. One stiffness product and one mobility
+// system (M⁺ − cK) x = M⁺b with M as preconditioner (or the bodies' exact blocks,
+// integrate/body_block_preconditioner.hpp: one pass more per iteration). One stiffness product and one mobility
 // pass per iteration, where BiCGStab takes two of each; M⁺ is applied once, to b.
 //
 // The preconditioned residual z = M r̃ is the residual b − A x of the original system, so the
