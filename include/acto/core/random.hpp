@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "acto/core/ziggurat.hpp"
+
 namespace acto {
 
 namespace detail {
@@ -49,17 +51,20 @@ class RandomStream {
   double uniform() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
   /// Uniform in (0, 1]: safe under a logarithm.
   double uniform_open0() { return 1.0 - uniform(); }
-  /// Standard normal deviate (Box–Muller, both values used).
+  /// Standard normal deviate (the ziggurat: core/ziggurat.hpp).
   double gaussian() {
-    if (has_spare_) {
-      has_spare_ = false;
-      return spare_;
+    const auto& z = detail::NormalZiggurat::table();
+    for (;;) {
+      const std::uint64_t bits = next_u64();
+      const int strip = static_cast<int>(bits & (detail::NormalZiggurat::strips - 1));
+      const double u = static_cast<double>(bits >> 11) * 0x1.0p-52 - 1.0;  // [−1, 1), 53 bits
+      if (std::abs(u) < z.core(strip)) return u * z.x(strip);
+      if (strip == 0) return normal_tail(u < 0);
+      // The wedge: (x, y) uniform in the strip lies under the curve when y < f(x); scaled by f(x).
+      const double x = u * z.x(strip), x0 = z.x(strip), x1 = z.x(strip + 1);
+      const double bottom = std::exp(-0.5 * (x0 * x0 - x * x)), top = std::exp(-0.5 * (x1 * x1 - x * x));
+      if (bottom + uniform() * (top - bottom) < 1.0) return x;
     }
-    const double r = std::sqrt(-2.0 * std::log(uniform_open0()));
-    const double a = 2.0 * 3.14159265358979323846 * uniform();
-    spare_ = r * std::sin(a);
-    has_spare_ = true;
-    return r * std::cos(a);
   }
   /// Exp(1) deviate.
   double exponential() { return -std::log(uniform_open0()); }
@@ -100,6 +105,17 @@ class RandomStream {
   }
 
  private:
+  // |x| > R by Marsaglia's method (Ann. Math. Stat. 35, 1964): x = R + e₁/R, kept when
+  // 2e₂ > (e₁/R)², e exponential.
+  double normal_tail(bool negative) {
+    constexpr double r = detail::NormalZiggurat::tail_start;
+    double x, y;
+    do {
+      x = exponential() / r;
+      y = exponential();
+    } while (2 * y <= x * x);
+    return negative ? -(r + x) : r + x;
+  }
   void refill() {
     block_ = detail::philox4x32_10(counter_, key_);
     ++counter_[0];
@@ -109,8 +125,6 @@ class RandomStream {
   std::array<std::uint32_t, 4> counter_;
   std::array<std::uint32_t, 4> block_{};
   int used_ = 4;
-  bool has_spare_ = false;
-  double spare_ = 0;
 };
 
 /// Channels that name what a stream is for, so that two users of one step never share draws.

@@ -73,10 +73,23 @@ struct LinkSpring {
     const double transverse = std::max(0.0, 1 - rest_length / len);
     m = stiffness * (n * n.transpose() + transverse * (Eigen::Matrix<double, Dim, Dim>::Identity() - n * n.transpose()));
   }
-  /// out += (∂f/∂x) v, isotropic (rest_length = 0: G = k I).
+  /// out += (∂f/∂x) v, isotropic (rest_length = 0: G = k I). The inner loop of every Krylov
+  /// iteration (thousands of links): written on raw coordinates, the same arithmetic as
+  /// extension() and spread(), because the generic path was not inlined (15% of a step, perf).
   template <int Dim>
   void add_stiffness(const Coordinates& v, Coordinates& out) const {
-    spread<Dim>(stiffness * extension<Dim>(v), out);
+    const double* x = v.data();
+    double* o = out.data();
+    const double* xa = x + Dim * a.point;
+    const double* xb = x + Dim * b.point;
+    double fa[Dim];
+    for (int k = 0; k < Dim; ++k) {
+      const double pa = a.weight == 0 ? xa[k] : (1 - a.weight) * xa[k] + a.weight * xa[Dim + k];
+      const double pb = b.weight == 0 ? xb[k] : (1 - b.weight) * xb[k] + b.weight * xb[Dim + k];
+      fa[k] = stiffness * (pb - pa);
+    }
+    add_spread<Dim>(a, -1, fa, o);
+    add_spread<Dim>(b, 1, fa, o);
   }
   /// out += (∂f/∂x) v with the tangent G from tangent().
   template <int Dim>
@@ -110,6 +123,16 @@ struct LinkSpring {
   std::array<Term, 4> coefficients() const {
     return {Term{a.point, -(1 - a.weight)}, Term{a.point + 1, -a.weight}, Term{b.point, 1 - b.weight},
             Term{b.point + 1, b.weight}};
+  }
+  // o −= sign · c · fa on the points flanking `end` (c = 1 − w, w), as spread() does.
+  template <int Dim>
+  static void add_spread(const Interpolation& end, double sign, const double* fa, double* o) {
+    double* p = o + Dim * end.point;
+    const double c0 = sign * (1 - end.weight);
+    for (int k = 0; k < Dim; ++k) p[k] -= c0 * fa[k];
+    if (end.weight == 0) return;
+    const double c1 = sign * end.weight;
+    for (int k = 0; k < Dim; ++k) p[Dim + k] -= c1 * fa[k];
   }
   // Adds fa on end a and −fa on end b, spread on the flanking points: f_m = −c_m fa.
   template <int Dim>
