@@ -2,6 +2,8 @@
 // checkpoints; truncated, altered or mismatched files give a clear acto::error.
 #include <catch2/catch.hpp>
 
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -118,7 +120,7 @@ TEST_CASE("a version-1 checkpoint (no solver state) loads, with a new scene's so
   std::string bytes = checkpoint_bytes(scene);
   // Version 1 had no solver state: 1 + 3 × (4 + 8) bytes after the header and the clock.
   const std::size_t header = 8 + 4 + 4 + 8 + 8 + 8, state = 1 + 3 * (4 + 8);
-  REQUIRE(bytes[8] == 2);
+  REQUIRE(bytes[8] == 3);
   auto as_version = [&](char version) {
     std::string old = bytes.substr(0, header) + bytes.substr(header + state, bytes.size() - header - state - 8);
     old[8] = version;
@@ -131,5 +133,30 @@ TEST_CASE("a version-1 checkpoint (no solver state) loads, with a new scene's so
   CHECK(target.step_count() == 5);
   CHECK(target.objects().positions() == scene.objects().positions());
   CHECK(target.solver_state() == SolverState{});
-  CHECK_THROWS_WITH(restore_checkpoint(target, as_version(3)), Contains("version"));
+  CHECK_THROWS_WITH(restore_checkpoint(target, as_version(4)), Contains("version"));
+}
+
+TEST_CASE("a version-2 checkpoint (unweighed trial iterations) loads them as costs", "[stability][checkpoint]") {
+  PaperLike scene = make_scene();
+  advance(scene, 5);
+  PathTrials& trials = scene.solver_state().paths;
+  trials.choice = PathTrials::body_blocks;
+  trials.steps = {2, 1, 0};
+  trials.cost = {61, 40, 0};
+  std::string bytes = checkpoint_bytes(scene);
+  // Version 2 stored each path's iterations as a 64-bit integer where version 3 stores a double.
+  const std::size_t header = 8 + 4 + 4 + 8 + 8 + 8;
+  REQUIRE(bytes[8] == 3);
+  std::string old = bytes.substr(0, bytes.size() - 8);
+  old[8] = 2;
+  for (int path = 0; path < PathTrials::count; ++path) {
+    const auto iterations = static_cast<std::uint64_t>(trials.cost[static_cast<std::size_t>(path)]);
+    std::memcpy(old.data() + header + 1 + 12 * path + 4, &iterations, 8);
+  }
+  const std::uint64_t sum = detail::fnv1a(old);
+  old.append(reinterpret_cast<const char*>(&sum), 8);
+  PaperLike target = make_scene();
+  restore_checkpoint(target, old);
+  CHECK(target.solver_state() == scene.solver_state());
+  CHECK(target.objects().positions() == scene.objects().positions());
 }

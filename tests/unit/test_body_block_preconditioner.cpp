@@ -43,10 +43,11 @@ void add_lone_bodies(Objects<Dim>& o) {
 }
 
 template <int Dim>
-StepReport lone_step(Preconditioner preconditioner) {
+StepReport lone_step(Preconditioner preconditioner, Elimination elimination = Elimination::never) {
   Scene<Dim, Bending, Brownian> scene({.medium = {}, .seed = 5}, Bending{}, Brownian{});
   add_lone_bodies(scene.objects());
-  ImplicitEuler integrator({.dt = 0.004, .tolerance = 1e-9, .preconditioner = preconditioner, .solver = Solver::conjugate_gradient});
+  ImplicitEuler integrator({.dt = 0.004, .tolerance = 1e-9, .preconditioner = preconditioner, .solver = Solver::conjugate_gradient,
+                            .eliminate_solids = elimination});
   return integrator.step(scene);
 }
 }  // namespace
@@ -57,6 +58,11 @@ TEST_CASE("body blocks are exact where nothing joins the bodies: conjugate gradi
   CHECK(three.iterations == 1);
   CHECK(three.residual <= three.threshold);
   CHECK(plain.iterations > 3);
+  // Eliminating the solids, CG on the fibers takes their blocks: one iteration as well.
+  const StepReport eliminated = lone_step<3>(Preconditioner::none, Elimination::always);
+  CHECK(eliminated.eliminated);
+  CHECK(eliminated.iterations == 1);
+  CHECK(eliminated.residual <= eliminated.threshold);
   const StepReport two = lone_step<2>(Preconditioner::block);
   CHECK(two.iterations == 1);
   CHECK(two.residual <= two.threshold);

@@ -192,13 +192,13 @@ TEST_CASE("automatic paths: trials of the three open each period, their weighed 
   // verdict for 4 steps; 14 steps reach the next period's trials.
   using Path = PathTrials::Path;
   auto path_of = [](const StepReport& r) { return r.eliminated ? PathTrials::eliminated : r.body_blocks ? PathTrials::body_blocks : PathTrials::every_body; };
-  auto run = [](double elimination_ratio, double block_ratio, Elimination mode = Elimination::automatic) {
+  auto run = [](double elimination_ratio, double block_ratio, Elimination mode = Elimination::automatic, double fill_ratio = 0) {
     StericScene scene({.medium = {}, .seed = 9}, Bending{}, Confinement<Box<3>>(Box<3>(0.8), 500.0), Brownian{},
                       ML({}, {.binding_rate = 0, .binding_range = 0.006, .unbinding = {.rate = 0}}), Steric{});
     populate(scene);
     ImplicitEuler integrator({.dt = 0.004, .tolerance = 1e-4, .solver = Solver::conjugate_gradient, .eliminate_solids = mode,
                               .trial_period = 10, .trial_steps = 2, .elimination_cost_ratio = elimination_ratio,
-                              .block_cost_ratio = block_ratio});
+                              .elimination_fill_ratio = fill_ratio, .block_cost_ratio = block_ratio});
     std::vector<StepReport> reports;
     std::vector<Coordinates> states;
     for (int i = 0; i < 14; ++i) {
@@ -231,10 +231,17 @@ TEST_CASE("automatic paths: trials of the three open each period, their weighed 
     CHECK(states[1] == eliminated_states[1]);
   }
   CHECK(verdicts == std::vector<Path>{PathTrials::eliminated, PathTrials::every_body, PathTrials::body_blocks});
+  // The eliminated iterations also weigh by the factor's fill: these spheres touch, so a large
+  // enough price per fill block turns the first verdict away from elimination.
+  {
+    const auto [reports, states] = run(1.0, 10.0, Elimination::automatic, 1e6);
+    for (int i = 6; i < 10; ++i) CHECK(path_of(reports[i]) == PathTrials::every_body);
+  }
   CHECK_THROWS_WITH(ImplicitEuler({.trial_period = 5, .trial_steps = 2}),
                     Catch::Matchers::Contains("trial_period") && Catch::Matchers::Contains("5"));
   CHECK_THROWS_WITH(ImplicitEuler({.elimination_cost_ratio = 0}), Catch::Matchers::Contains("elimination_cost_ratio"));
   CHECK_THROWS_WITH(ImplicitEuler({.block_cost_ratio = -1}), Catch::Matchers::Contains("block_cost_ratio"));
+  CHECK_THROWS_WITH(ImplicitEuler({.elimination_fill_ratio = -1}), Catch::Matchers::Contains("elimination_fill_ratio"));
 }
 
 TEST_CASE("solids without fibers: the eliminated system is empty and the solids' step exact", "[unit][solver]") {

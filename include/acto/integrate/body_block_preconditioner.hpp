@@ -12,7 +12,9 @@
 // It also gives u = M⁺z, which CG carries to form pᵀ(M⁺ − cK)p without applying M⁺: z/μ on a
 // fiber (z satisfies its constraints), J (JᵀJ)⁻¹ Ξ w on a solid (Objects::apply_mobility_preimage).
 // Without the projection in the fiber blocks (A⁻¹ alone, projected) CG needed 46 iterations on the
-// paper scene after 200 s, with it 25, against 63 for the mobility alone.
+// paper scene after 200 s, with it 25, against 63 for the mobility alone. The fibers' blocks
+// alone (factor_fibers) precondition the system left when the solids are eliminated
+// (integrate/solid_elimination.hpp): 20.5 iterations there after 200 s, 57.9 without.
 #include <cstddef>
 #include <vector>
 
@@ -33,26 +35,17 @@ class BodyBlockPreconditioner {
   /// effects' add_preconditioner filled them); false when one is not positive definite (a
   /// stiffness that is not negative semi-definite): then the caller does without.
   bool factor(const Objects<Dim>& objects, BlockStiffness<Dim>& blocks, double c) {
-    const auto& bodies = objects.bodies();
-    entries_.resize(bodies.size());
-    values_.clear();
-    for (std::size_t b = 0; b < bodies.size(); ++b) {
-      const BodyRef& body = bodies[b];
-      Entry& e = entries_[b];
-      e.first = Dim * body.first_point;
-      e.points = body.num_points;
-      e.offset = values_.size();
-      const auto k = blocks.block(b);
-      if (body.kind == BodyRef::Kind::fiber) {
-        if (blocks.form(b) != BlockForm::per_axis || !factor_fiber(objects, body, k, c, e)) return false;
-      } else {
-        if (blocks.form(b) != BlockForm::rigid || !factor_solid(objects, body.index, k, c)) return false;
-      }
-    }
-    return true;
+    return factor(objects, blocks, c, [&](std::size_t b) { return Dim * objects.bodies()[b].first_point; }, true);
+  }
+  /// The fibers' blocks alone, for vectors that hold only the fibers' coordinates, body b's
+  /// starting at first_coordinate(b) (the solids eliminated: integrate/solid_elimination.hpp).
+  template <class FirstCoordinate>
+  bool factor_fibers(const Objects<Dim>& objects, BlockStiffness<Dim>& blocks, double c, FirstCoordinate&& first_coordinate) {
+    return factor(objects, blocks, c, first_coordinate, false);
   }
 
-  /// z = B r and u = M⁺z, B the blocks' inverses (r, z, u on the point layout).
+  /// z = B r and u = M⁺z, B the blocks' inverses (r, z, u on the layout the blocks were factored
+  /// for: every point, or the fibers' alone).
   void apply(const Objects<Dim>& objects, const Eigen::VectorXd& r, Eigen::VectorXd& z, Eigen::VectorXd& u) const {
     z.resize(r.size());
     u.resize(r.size());
@@ -64,6 +57,7 @@ class BodyBlockPreconditioner {
         apply_fiber(e, in, z.data() + e.first, u.data() + e.first);
         continue;
       }
+      if (!with_solids_) continue;
       using Square = Eigen::Map<const Eigen::Matrix<double, R, R, Eigen::RowMajor>>;
       const auto q = objects.solid_load(bodies[b].index, in);
       objects.solid_motion(bodies[b].index, Square(values_.data() + e.offset) * q, z.data() + e.first);
@@ -72,6 +66,29 @@ class BodyBlockPreconditioner {
   }
 
  private:
+  template <class FirstCoordinate>
+  bool factor(const Objects<Dim>& objects, BlockStiffness<Dim>& blocks, double c, FirstCoordinate&& first_coordinate,
+              bool with_solids) {
+    const auto& bodies = objects.bodies();
+    with_solids_ = with_solids;
+    entries_.resize(bodies.size());
+    values_.clear();
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      const BodyRef& body = bodies[b];
+      if (body.kind == BodyRef::Kind::solid && !with_solids) continue;
+      Entry& e = entries_[b];
+      e.first = first_coordinate(b);
+      e.points = body.num_points;
+      e.offset = values_.size();
+      const auto k = blocks.block(b);
+      if (body.kind == BodyRef::Kind::fiber) {
+        if (blocks.form(b) != BlockForm::per_axis || !factor_fiber(objects, body, k, c, e)) return false;
+      } else {
+        if (blocks.form(b) != BlockForm::rigid || !factor_solid(objects, body.index, k, c)) return false;
+      }
+    }
+    return true;
+  }
   struct Entry {
     std::size_t first = 0, points = 0, offset = 0;  // first coordinate, point count, in values_
     double mobility = 0;                             // a fiber's μ per point
@@ -197,6 +214,7 @@ class BodyBlockPreconditioner {
   }
 
   std::vector<Entry> entries_;
+  bool with_solids_ = true;
   std::vector<double> values_;
   mutable std::vector<double> scratch_;
 };

@@ -88,6 +88,10 @@ KrylovResult conjugate_gradient(Stiffness&& stiffness, Mobility&& mobility, doub
     } else {
       precondition(r, z, v);
       next = r.dot(z);
+      // rᵀBr is positive for B positive definite: at or below zero it is rounding, the floor
+      // that a tolerance near machine precision meets (tested at 10⁻⁶ × the Brownian step); the
+      // solve stops there unconverged and the caller takes another path.
+      if (!(next > 0)) break;
       // The stopping test's M r is a pass of its own: taken only where ‖M r‖∞ ≈ ρ √(rᵀB r),
       // ρ from the last test, says the threshold is near, or every check_period iterations.
       const bool due = !(ratio * std::sqrt(next) > check_margin * threshold) ||

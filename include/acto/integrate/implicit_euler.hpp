@@ -47,7 +47,8 @@ namespace acto {
 /// complement on the fibers (the solids eliminated), at one more stiffness product.
 /// Conjugate gradients take none (the mobility alone) or block: each body's exact block of their
 /// symmetric system, the fibers' per axis and on their constraints, the solids' rigid
-/// (integrate/body_block_preconditioner.hpp); the solids are then not eliminated.
+/// (integrate/body_block_preconditioner.hpp); the solids are then not eliminated. (Eliminating
+/// them, CG takes the fibers' blocks of the same kind on the reduced system.)
 enum class Preconditioner { none, block, isotropic, solids, schur };
 
 /// bicgstab: Cytosim's solver, for any force Jacobian. conjugate_gradient: for a symmetric,
@@ -80,22 +81,26 @@ struct IntegratorParameters {
   /// 20 s 15.1 (33.0) / 18.5 (57.1) / 17.8 (26.8); after 200 s 26.5 (46.1) / 19.7 (63.6) / 17.3
   /// (23.1). automatic therefore tries all three: every trial_period steps open with trial_steps
   /// steps of each (eliminated, every body, body blocks), and the rest of the period takes the
-  /// path whose mean iterations, weighed by elimination_cost_ratio and block_cost_ratio, are
-  /// fewest. The choice depends on iteration counts only, never on timing, so a seed still gives
-  /// one trajectory; Scene::solver_state() carries it through checkpoints.
+  /// path whose mean iterations, weighed by elimination_cost_ratio (with the solids' factor's
+  /// fill) and block_cost_ratio, are fewest. The choice depends on iteration counts only, never
+  /// on timing, so a seed still gives one trajectory; Scene::solver_state() carries it through
+  /// checkpoints.
   Elimination eliminate_solids = Elimination::automatic;
   std::uint32_t trial_period = 250;  ///< steps between automatic trials (1 s at 4 ms)
   std::uint32_t trial_steps = 4;     ///< trial steps of each path per period
-  /// The cost of an eliminated iteration in plain ones (the solids' factor solve and a second
-  /// product of the effects that couple them), the per-step work of each path spread over its
-  /// iterations (4.5 ms taken as common): on the paper scene 1.03 after 1 s, 1.26 after 20 s,
-  /// 1.6 after 100 s, 1.7 after 200 s, as the clusters of touching spheres grow.
-  double elimination_cost_ratio = 1.25;
+  /// The cost of an eliminated iteration in plain ones (the solids' factor solve, a second
+  /// product of the effects that couple them, the fibers' blocks) where the solids' factor has
+  /// no fill, plus elimination_fill_ratio per off-diagonal block of that factor per solid
+  /// (SolidElimination::fill), the per-step work of each path spread over its iterations (4.5
+  /// ms taken as common). Paper scene, an eliminated iteration in blocked ones, at fills 0,
+  /// 0.10, 1.33 and 3.28 (after 1, 20, 100 and 200 s): 0.86, 1.03, 1.36, 1.57, fitted by
+  /// 0.97 + 0.20 × fill, i.e. 1.7 + 0.35 × fill plain ones with block_cost_ratio 1.75.
+  double elimination_cost_ratio = 1.7;
+  double elimination_fill_ratio = 0.35;
   /// The cost of an iteration with the body blocks in plain ones, their building included:
-  /// 2.0 after 1 s, 1.7 after 20 s, 1.9 after 100 s, 1.6 after 200 s. With 1.25 and 1.75, the
-  /// mean iterations choose the fastest path in each of those four states (elimination after 1 s
-  /// and 20 s, the blocks after 100 s and 200 s), by 2–6% of weighed iterations after 1 s and
-  /// 100 s: there four trial steps may choose the second best (after 100 s 19.0 ms against 16.4).
+  /// 2.0 after 1 s, 1.7 after 20 s, 1.9 after 100 s, 1.6 after 200 s. With the ratios above the
+  /// trials choose the fastest path in each of those four states (eliminating after 1, 20 and
+  /// 100 s, the blocks after 200 s), by 20–32% of weighed iterations.
   double block_cost_ratio = 1.75;
   double theta = 1.0;             ///< implicitness: 1 backward Euler (Cytosim), ½ trapezoidal
   /// Without noise there is no Brownian scale: the threshold is tolerance × ‖rhs‖∞, floored here.
@@ -111,6 +116,7 @@ struct IntegratorParameters {
       throw_parameter("trial_period", trial_period, ">= 3 × trial_steps");
     require_positive("elimination_cost_ratio", elimination_cost_ratio);
     require_positive("block_cost_ratio", block_cost_ratio);
+    require_non_negative("elimination_fill_ratio", elimination_fill_ratio);
     if (solver == Solver::conjugate_gradient && preconditioner != Preconditioner::none && preconditioner != Preconditioner::block)
       throw_parameter("preconditioner with the conjugate-gradient solver", static_cast<int>(preconditioner), "none (0) or block (1)");
   }
@@ -247,21 +253,21 @@ class ImplicitEuler {
         const auto& blocks = std::get<BodyBlockPreconditioner<Dim>>(body_blocks_);
         solve = conjugate_gradient(stiffness, mobility, p_.theta * dt, rhs_, preimage_, dx_, threshold, p_.max_iterations,
                                    [&](const Eigen::VectorXd& r, Eigen::VectorXd& z, Eigen::VectorXd& u) { blocks.apply(objects, r, z, u); });
-        // The blocks weigh the residual otherwise than the stopping test's M r: near rounding
-        // (a tolerance of 10⁻⁶ on a steric cluster) the recurrence can drift from the true
-        // residual, so it is checked once; a step that fails it goes to BiCGStab.
-        if (solve.converged) {
-          apply(dx_, work_);
-          const double residual = (rhs_ - work_).template lpNorm<Eigen::Infinity>();
-          if (!(residual <= threshold)) solve.converged = false;
-          solve.residual = residual;
-        }
       } else {
         eliminated = path == PathTrials::eliminated && prepare_elimination(scene);
         if (eliminated) solve = eliminated_solve(scene, stiffness, threshold);
         else solve = conjugate_gradient(stiffness, mobility, p_.theta * dt, rhs_, preimage_, dx_, threshold, p_.max_iterations);
       }
-      record_trial(trials, step, blocked ? PathTrials::body_blocks : eliminated ? PathTrials::eliminated : PathTrials::every_body,
+      // The blocks weigh the residual otherwise than the stopping test's M r: near rounding
+      // (a tolerance of 10⁻⁶ on a steric cluster) the recurrence can drift from the true
+      // residual, so it is checked once; a step that fails it goes to BiCGStab.
+      if (solve.converged && (blocked || (eliminated && fiber_blocks_))) {
+        apply(dx_, work_);
+        const double residual = (rhs_ - work_).template lpNorm<Eigen::Infinity>();
+        if (!(residual <= threshold)) solve.converged = false;
+        solve.residual = residual;
+      }
+      record_trial<Dim>(trials, step, blocked ? PathTrials::body_blocks : eliminated ? PathTrials::eliminated : PathTrials::every_body,
                    solve);
       // A breakdown or a stall (a Jacobian that is not symmetric negative semi-definite): BiCGStab
       // takes the step over; a non-finite residual is reported below.
@@ -325,25 +331,37 @@ class ImplicitEuler {
     if (phase < PathTrials::count * trial) return static_cast<PathTrials::Path>(phase / trial);
     return trials.choice;
   }
-  // Counts a trial step taken on its path; after the last, chooses the path of fewest mean
-  // iterations × cost ratio. A path whose trials all failed (a fallback, solids that could not
-  // be eliminated, blocks not positive definite) is not chosen; every body if none succeeded.
+  // The cost of one iteration on `taken` at this step, in plain ones: the eliminated path's grows
+  // with its factor's fill (SolidElimination::fill), the others' are constant.
+  template <int Dim>
+  double iteration_cost(PathTrials::Path taken) const {
+    switch (taken) {
+      case PathTrials::eliminated:
+        return p_.elimination_cost_ratio + p_.elimination_fill_ratio * std::get<SolidElimination<Dim>>(elimination_).fill();
+      case PathTrials::body_blocks: return p_.block_cost_ratio;
+      default: return 1.0;
+    }
+  }
+  // Counts a trial step taken on its path, its iterations weighed by their cost; after the last,
+  // chooses the path of least mean weighed iterations. A path whose trials all failed (a
+  // fallback, solids that could not be eliminated, blocks not positive definite) is not chosen;
+  // every body if none succeeded.
+  template <int Dim>
   void record_trial(PathTrials& trials, std::uint64_t step, PathTrials::Path taken, const KrylovResult& solve) const {
     if (!automatic_paths()) return;
     const std::uint64_t phase = step % p_.trial_period, trial = p_.trial_steps;
     if (phase >= PathTrials::count * trial) return;
     if (solve.converged && taken == static_cast<PathTrials::Path>(phase / trial)) {
       ++trials.steps[taken];
-      trials.iterations[taken] += static_cast<std::uint64_t>(solve.iterations);
+      trials.cost[taken] += iteration_cost<Dim>(taken) * solve.iterations;
     }
     if (phase + 1 < PathTrials::count * trial) return;
-    const double ratio[PathTrials::count] = {p_.elimination_cost_ratio, 1.0, p_.block_cost_ratio};
     trials.choice = PathTrials::every_body;
     double best = 0;
     bool found = false;
     for (int path = 0; path < PathTrials::count; ++path) {
       if (trials.steps[path] == 0) continue;
-      const double cost = ratio[path] * static_cast<double>(trials.iterations[path]) / trials.steps[path];
+      const double cost = trials.cost[path] / trials.steps[path];
       if (!found || cost < best) {
         found = true;
         best = cost;
@@ -385,9 +403,14 @@ class ImplicitEuler {
     });
     if (!known) return false;
     auto& blocks = std::get<BlockStiffness<Dim>>(blocks_);
-    blocks.reset(objects, [&](const BodyRef& body) { return body.kind == BodyRef::Kind::solid ? BlockForm::rigid : BlockForm::none; });
+    blocks.reset(objects, [&](const BodyRef& body) { return body.kind == BodyRef::Kind::solid ? BlockForm::rigid : BlockForm::per_axis; });
     accumulate_blocks(scene, blocks);
-    return std::get<SolidElimination<Dim>>(elimination_).prepare(objects, blocks, couplings, p_.theta * p_.dt);
+    auto& elimination = std::get<SolidElimination<Dim>>(elimination_);
+    if (!elimination.prepare(objects, blocks, couplings, p_.theta * p_.dt)) return false;
+    // The fibers' blocks precondition the reduced system (without them if one is not definite).
+    fiber_blocks_ = std::get<BodyBlockPreconditioner<Dim>>(body_blocks_).factor_fibers(
+        objects, blocks, p_.theta * p_.dt, [&](std::size_t body) { return elimination.reduced_first(body); });
+    return true;
   }
   // Conjugate gradients on the Schur complement of the solids (solid_elimination.hpp), over the
   // fibers' coordinates packed: reduced right-hand side, iteration, then the solids' exact motion.
@@ -427,8 +450,22 @@ class ImplicitEuler {
       elimination.gather(work_, out);
     };
     auto mobility = [&](const Eigen::VectorXd& f, Eigen::VectorXd& out) { elimination.apply_mobility(objects, f, out); };
-    KrylovResult solve =
-        conjugate_gradient(schur, mobility, c, reduced_rhs_, reduced_preimage_, reduced_x_, threshold, p_.max_iterations);
+    const auto& fiber_blocks = std::get<BodyBlockPreconditioner<Dim>>(body_blocks_);
+    KrylovResult solve;
+    int spent = 0;
+    if (fiber_blocks_) {
+      solve = conjugate_gradient(schur, mobility, c, reduced_rhs_, reduced_preimage_, reduced_x_, threshold, p_.max_iterations,
+                                 [&](const Eigen::VectorXd& r, Eigen::VectorXd& z, Eigen::VectorXd& u) { fiber_blocks.apply(objects, r, z, u); });
+      // Unconverged but finite (a tolerance at the rounding floor of rᵀBr): the mobility instead.
+      if (!solve.converged && !solve.breakdown && std::isfinite(solve.residual)) {
+        fiber_blocks_ = false;
+        spent = solve.iterations;
+      }
+    }
+    if (!fiber_blocks_) {
+      solve = conjugate_gradient(schur, mobility, c, reduced_rhs_, reduced_preimage_, reduced_x_, threshold, p_.max_iterations);
+      solve.iterations += spent;
+    }
     if (solve.converged) {
       dx_.setZero(n);
       elimination.scatter(reduced_x_, dx_);
@@ -563,6 +600,7 @@ class ImplicitEuler {
   std::tuple<SolidElimination<2>, SolidElimination<3>> elimination_;
   std::tuple<BodyBlockPreconditioner<2>, BodyBlockPreconditioner<3>> body_blocks_;
   std::tuple<SolidCouplings<2>, SolidCouplings<3>> couplings_;
+  bool fiber_blocks_ = false;                // the eliminated path has the fibers' blocks
   Eigen::VectorXd fibers_only_, solids_only_, reduced_preimage_, reduced_rhs_, reduced_x_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   std::vector<int> pivots_;                  // scratch of invert_in_place

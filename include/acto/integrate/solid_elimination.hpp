@@ -9,7 +9,8 @@
 // by A_sy = −c JᵀK_sy. Block elimination (the Schur complement; Saad, Iterative Methods, 2nd
 // ed., §14.2) leaves
 //     S = A_yy − A_ys A_ss⁻¹ A_sy = M_y⁺ − c (K_yy + c K_ys J A_ss⁻¹ JᵀK_sy),
-// which conjugate gradients solve with M_y as preconditioner; the solids then follow exactly,
+// which conjugate gradients solve preconditioned by the fibers' blocks (body_block_preconditioner.hpp,
+// on K_yy alone; M_y where those fail); the solids then follow exactly,
 // w = A_ss⁻¹ (h − A_sy y), h their part of M⁺b. Their equations hold exactly, so the residual
 // b − (I − cMK)x of the original system is M_y r on the rest and zero on them: CG stops on the
 // same ‖·‖∞ as without. A bound multilinker is the stiffest body of the paper's scene (its hands
@@ -98,6 +99,13 @@ class SolidElimination {
     }
     return true;
   }
+  /// The factor's off-diagonal blocks per solid (BlockSparseLDLT::lower_blocks): 0 for solids
+  /// that touch none, ~2 in the paper scene's condensed clusters. It sets a solve's cost.
+  double fill() const {
+    return solid_body_.empty() ? 0.0 : static_cast<double>(factor_.lower_blocks()) / static_cast<double>(solid_body_.size());
+  }
+  /// Where fiber body b's coordinates start in the reduced vectors.
+  std::size_t reduced_first(std::size_t body) const { return compact_[body]; }
   /// The reduced system's size: the fibers' coordinates.
   Eigen::Index reduced_size() const { return static_cast<Eigen::Index>(reduced_size_); }
   /// compact = the fibers' entries of full.

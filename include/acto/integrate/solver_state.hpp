@@ -8,7 +8,8 @@ namespace acto {
 
 /// The automatic choice of conjugate gradients among its paths (IntegratorParameters::
 /// eliminate_solids = automatic): each period opens with trial steps of every path; their mean
-/// iterations, weighed by the cost of one iteration, decide the rest of the period.
+/// iterations, each weighed by the cost of one iteration on its path at its step, decide the
+/// rest of the period.
 struct PathTrials {
   /// eliminated: the solids solved exactly, CG on the fibers; every_body: the mobility alone as
   /// preconditioner; body_blocks: each body's exact block (integrate/body_block_preconditioner.hpp).
@@ -16,11 +17,11 @@ struct PathTrials {
   static constexpr int count = 3;
   Path choice = eliminated;                       ///< for the period's remaining steps
   std::array<std::uint32_t, count> steps{};       ///< trial steps solved, by Path
-  std::array<std::uint64_t, count> iterations{};  ///< their Krylov iterations, by Path
+  std::array<double, count> cost{};               ///< their weighed Krylov iterations, by Path
 
   void clear() {
     steps = {};
-    iterations = {};
+    cost = {};
   }
   friend bool operator==(const PathTrials&, const PathTrials&) = default;
 };

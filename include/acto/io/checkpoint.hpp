@@ -5,7 +5,8 @@
 // run continues bit for bit as if it had never stopped.
 //
 // Format: "ACTOCKPT", version, dimension, seed, step, time, the solver's state (version 2 on;
-// version 1 files load with the state a new scene has), the positions, then each effect's
+// version 1 files load with the state a new scene has; version 2 stored the trials' iterations
+// unweighed, loaded as weighed by 1), the positions, then each effect's
 // section (its name, its byte count, its bytes), then an FNV-1a checksum of all that precedes.
 // An effect takes part by declaring save(CheckpointWriter&) const and load(CheckpointReader&).
 #include <cstdint>
@@ -118,7 +119,7 @@ inline std::uint64_t fnv1a(std::string_view bytes) {
   return h;
 }
 inline constexpr std::string_view checkpoint_magic = "ACTOCKPT";
-inline constexpr std::uint32_t checkpoint_version = 2;
+inline constexpr std::uint32_t checkpoint_version = 3;
 }  // namespace detail
 
 /// The checkpoint of `scene` as bytes.
@@ -135,7 +136,7 @@ std::string checkpoint_bytes(const Scene& scene) {
   w.write(static_cast<std::uint8_t>(trials.choice));
   for (int path = 0; path < PathTrials::count; ++path) {
     w.write(trials.steps[path]);
-    w.write(trials.iterations[path]);
+    w.write(trials.cost[path]);
   }
   const auto& x = scene.objects().positions();
   w.write(static_cast<std::uint64_t>(scene.objects().num_fibers()));
@@ -175,7 +176,7 @@ void restore_checkpoint(Scene& target, std::string_view bytes, const std::string
   if (stored != detail::fnv1a(body)) check.fail("corrupt (checksum mismatch): truncated or altered");
   CheckpointReader r(body.substr(detail::checkpoint_magic.size()), source);
   const auto version = r.read<std::uint32_t>("version");
-  if (version != 1) r.expect(version, detail::checkpoint_version, "format version");
+  if (version != 1 && version != 2) r.expect(version, detail::checkpoint_version, "format version");
   r.expect(r.read<std::uint32_t>("dimension"), static_cast<std::uint32_t>(Scene::dimension), "dimension");
   const auto seed = r.read<std::uint64_t>("seed");
   const auto step = r.read<std::uint64_t>("step");
@@ -189,7 +190,7 @@ void restore_checkpoint(Scene& target, std::string_view bytes, const std::string
     trials.choice = static_cast<PathTrials::Path>(choice);
     for (int path = 0; path < PathTrials::count; ++path) {
       trials.steps[path] = r.read<std::uint32_t>("solver state");
-      trials.iterations[path] = r.read<std::uint64_t>("solver state");
+      trials.cost[path] = version == 2 ? static_cast<double>(r.read<std::uint64_t>("solver state")) : r.read<double>("solver state");
     }
   }
   r.expect(r.read<std::uint64_t>("fiber count"), static_cast<std::uint64_t>(scene.objects().num_fibers()), "fiber count");
