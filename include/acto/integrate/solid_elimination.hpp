@@ -100,7 +100,7 @@ class SolidElimination {
     return true;
   }
   /// The factor's off-diagonal blocks per solid (BlockSparseLDLT::lower_blocks): 0 for solids
-  /// that touch none, ~2 in the paper scene's condensed clusters. It sets a solve's cost.
+  /// that touch none; in the paper scene 0.1 after 20 s, 1.3 after 100 s, 3.3 after 200 s. It sets a solve's cost.
   double fill() const {
     return solid_body_.empty() ? 0.0 : static_cast<double>(factor_.lower_blocks()) / static_cast<double>(solid_body_.size());
   }

@@ -32,7 +32,9 @@ struct LinkSpring {
   /// d = x_b − x_a (µm).
   template <int Dim, class Derived>
   Vec<Dim> extension(const Eigen::MatrixBase<Derived>& x) const {
-    return b.position<Dim>(x) - a.position<Dim>(x);
+    Vec<Dim> d;
+    extension<Dim>(x.derived().data(), d.data());
+    return d;
   }
   /// Force the spring exerts on end a (pN); end b feels the opposite.
   template <int Dim, class Derived>
@@ -74,22 +76,15 @@ struct LinkSpring {
     m = stiffness * (n * n.transpose() + transverse * (Eigen::Matrix<double, Dim, Dim>::Identity() - n * n.transpose()));
   }
   /// out += (∂f/∂x) v, isotropic (rest_length = 0: G = k I). The inner loop of every Krylov
-  /// iteration (thousands of links): written on raw coordinates, the same arithmetic as
-  /// extension() and spread(), because the generic path was not inlined (15% of a step, perf).
+  /// iteration (thousands of links): on raw coordinates, because the generic Eigen path was not
+  /// inlined (15% of a step, perf).
   template <int Dim>
   void add_stiffness(const Coordinates& v, Coordinates& out) const {
-    const double* x = v.data();
-    double* o = out.data();
-    const double* xa = x + Dim * a.point;
-    const double* xb = x + Dim * b.point;
     double fa[Dim];
-    for (int k = 0; k < Dim; ++k) {
-      const double pa = a.weight == 0 ? xa[k] : (1 - a.weight) * xa[k] + a.weight * xa[Dim + k];
-      const double pb = b.weight == 0 ? xb[k] : (1 - b.weight) * xb[k] + b.weight * xb[Dim + k];
-      fa[k] = stiffness * (pb - pa);
-    }
-    add_spread<Dim>(a, -1, fa, o);
-    add_spread<Dim>(b, 1, fa, o);
+    extension<Dim>(v.data(), fa);
+    for (int k = 0; k < Dim; ++k) fa[k] *= stiffness;
+    add_spread<Dim>(a, -1, fa, out.data());
+    add_spread<Dim>(b, 1, fa, out.data());
   }
   /// out += (∂f/∂x) v with the tangent G from tangent().
   template <int Dim>
@@ -134,11 +129,19 @@ struct LinkSpring {
     const double c1 = sign * end.weight;
     for (int k = 0; k < Dim; ++k) p[Dim + k] -= c1 * fa[k];
   }
+  // d = x_b − x_a on raw coordinates (the one implementation of the extension).
+  template <int Dim>
+  void extension(const double* x, double* d) const {
+    double pa[Dim];
+    a.position<Dim>(x, pa);
+    b.position<Dim>(x, d);
+    for (int k = 0; k < Dim; ++k) d[k] -= pa[k];
+  }
   // Adds fa on end a and −fa on end b, spread on the flanking points: f_m = −c_m fa.
   template <int Dim>
   void spread(const Vec<Dim>& fa, Coordinates& f) const {
-    for (const auto& [m, c] : coefficients())
-      if (c != 0) f.template segment<Dim>(static_cast<Eigen::Index>(Dim * m)) -= c * fa;
+    add_spread<Dim>(a, -1, fa.data(), f.data());
+    add_spread<Dim>(b, 1, fa.data(), f.data());
   }
 };
 

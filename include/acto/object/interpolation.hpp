@@ -20,6 +20,12 @@ struct Interpolation {
     const auto b = x.template segment<Dim>(Dim * (point + 1));
     return (1 - weight) * a + weight * b;
   }
+  /// The same position on raw coordinates (out: Dim values), for inner loops.
+  template <int Dim>
+  void position(const double* x, double* out) const {
+    const double* a = x + Dim * point;
+    for (int k = 0; k < Dim; ++k) out[k] = weight == 0 ? a[k] : (1 - weight) * a[k] + weight * a[Dim + k];
+  }
 };
 
 }  // namespace acto
