@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include <acto/integrate/block_stiffness.hpp>
+#include <acto/integrate/body_block_preconditioner.hpp>
 #include <acto/mechanics.hpp>
 
 #include "step_loop.hpp"
@@ -35,9 +37,36 @@ void fibers_confined(benchmark::State& state) {
   place_fibers(scene.objects(), n, FiberParameters{}, box, 1);
   run(state, scene, static_cast<Preconditioner>(state.range(1)));
 }
+
+// One application of conjugate gradients' fiber blocks (BodyBlockPreconditioner::apply, the
+// KKT solve of each fiber: bending in the block), the paper's 6-point fibers: the kernel run once
+// per iteration of the eliminated and blocked paths.
+void fiber_blocks_apply(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  Scene<3, Bending, Brownian> scene({.medium = {}, .seed = 1}, Bending{}, Brownian{});
+  place_fibers(scene.objects(), n, FiberParameters{}, paper_density_box(n), 1);
+  auto& objects = scene.objects();
+  objects.prepare();
+  BlockStiffness<3> blocks;
+  blocks.reset(objects, [](const BodyRef&) { return BlockForm::per_axis; });
+  scene.for_each_effect([&](const auto& e, std::uint32_t) {
+    if constexpr (has_preconditioner<std::decay_t<decltype(e)>, 3>) e.add_preconditioner(objects, blocks);
+  });
+  BodyBlockPreconditioner<3> preconditioner;
+  if (!preconditioner.factor(objects, blocks, 0.004)) state.SkipWithError("blocks not positive definite");
+  const Eigen::VectorXd r = Eigen::VectorXd::Ones(objects.positions().size());
+  Eigen::VectorXd z, u;
+  for (auto _ : state) {
+    preconditioner.apply(objects, r, z, u);
+    benchmark::DoNotOptimize(z.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["points"] = static_cast<double>(objects.num_points());
+}
 }  // namespace
 
 // Second argument: 0 = no preconditioner, 1 = exact per-body blocks, 2 = isotropic fiber blocks.
 BENCHMARK(fibers_alone)->ArgsProduct({{100, 1000, 10000}, {0, 1, 2}})->Unit(benchmark::kMicrosecond);
 BENCHMARK(fibers_confined)->ArgsProduct({{100, 1000, 10000}, {0, 1, 2}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(fiber_blocks_apply)->Arg(1000)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

@@ -2,7 +2,8 @@
 // V = 2 and 6, steric on and off; the cost of each effect added one at a time at 1000 filaments
 // (fibers → + confinement → + crosslinkers → + motors → + multilinkers → + steric); memory per
 // filament. Each scene is first run for 1 s so that binding has started, as in a real run;
-// paper_after_20s runs 20 s first, where most of a long trajectory's time goes.
+// paper_after_20s runs 20 s first, where most of a long trajectory's time goes. The solver is
+// an argument (the last): 0 BiCGStab (Cytosim's), 1 conjugate gradients, paths `auto`.
 #include <benchmark/benchmark.h>
 
 #include <malloc.h>
@@ -27,14 +28,18 @@ constexpr int warmup = 250;  // 1 s of the paper's dt
 // does not shrink between benchmarks.
 double heap_bytes() { return static_cast<double>(mallinfo2().uordblks); }
 
+IntegratorParameters with_solver(std::int64_t solver) {
+  return {.dt = 0.004, .solver = solver == 1 ? Solver::conjugate_gradient : Solver::bicgstab};
+}
+
 template <class Scene, class Populate>
-void measure(benchmark::State& state, Populate&& populate, Scene&& scene_arguments, int warmup_steps = warmup) {
+void measure(benchmark::State& state, Populate&& populate, Scene&& scene_arguments) {
   const double before = heap_bytes();
   Scene scene = std::move(scene_arguments);
   const auto n = static_cast<std::size_t>(state.range(0));
   place_fibers(scene.objects(), n, FiberParameters{}, box, 1);
   populate(scene, n);
-  bench::run_steps(state, scene, {.dt = 0.004}, warmup_steps);
+  bench::run_steps(state, scene, with_solver(state.range(1)), warmup);
   state.counters["bytes_per_filament"] = (heap_bytes() - before) / static_cast<double>(n);
 }
 
@@ -62,7 +67,8 @@ void paper(benchmark::State& state) {
 // cost of most of a long trajectory. The 20 s state is computed once (plain BiCGStab) and kept
 // as a checkpoint, from which each solver runs: second argument the preconditioner (none 0,
 // schur 4), third the solver (BiCGStab 0, conjugate gradients over every body 1, conjugate
-// gradients with the solids eliminated 2).
+// gradients with the solids eliminated 2, conjugate gradients `auto` 3; preconditioner block 1
+// with conjugate gradients: the body blocks).
 using PaperScene = Scene<3, Bending, Confinement<Box3>, Brownian, Crosslinkers, Motors, Multilinkers<6>, Steric>;
 PaperScene paper_scene(std::size_t n) {
   PaperScene scene({.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}, crosslinkers(n), motors(n), Multilinkers<6>{}, Steric{});
@@ -86,7 +92,9 @@ void paper_after_20s(benchmark::State& state) {
                    {.dt = 0.004,
                     .preconditioner = static_cast<Preconditioner>(state.range(1)),
                     .solver = state.range(2) > 0 ? Solver::conjugate_gradient : Solver::bicgstab,
-                    .eliminate_solids = state.range(2) == 2 ? Elimination::always : Elimination::never},
+                    .eliminate_solids = state.range(2) == 2   ? Elimination::always
+                                        : state.range(2) == 3 ? Elimination::automatic
+                                                              : Elimination::never},
                    0);
 }
 
@@ -111,15 +119,15 @@ void ladder_5_multilinkers(benchmark::State& state) { paper<6, false>(state); }
 void ladder_6_steric(benchmark::State& state) { paper<6, true>(state); }
 }  // namespace
 
-BENCHMARK(paper<2, false>)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond);
-BENCHMARK(paper<2, true>)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond);
-BENCHMARK(paper<6, false>)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond);
-BENCHMARK(paper<6, true>)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond);
-BENCHMARK(paper_after_20s)->Args({1000, 0, 0})->Args({1000, 4, 0})->Args({1000, 0, 1})->Args({1000, 0, 2})->Iterations(250)->Unit(benchmark::kMillisecond);
-BENCHMARK(ladder_1_fibers)->Arg(1000)->Unit(benchmark::kMillisecond);
-BENCHMARK(ladder_2_confinement)->Arg(1000)->Unit(benchmark::kMillisecond);
-BENCHMARK(ladder_3_crosslinkers)->Arg(1000)->Unit(benchmark::kMillisecond);
-BENCHMARK(ladder_4_motors)->Arg(1000)->Unit(benchmark::kMillisecond);
-BENCHMARK(ladder_5_multilinkers)->Arg(1000)->Unit(benchmark::kMillisecond);
-BENCHMARK(ladder_6_steric)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(paper<2, false>)->ArgsProduct({{250, 500, 1000}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(paper<2, true>)->ArgsProduct({{250, 500, 1000}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(paper<6, false>)->ArgsProduct({{250, 500, 1000}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(paper<6, true>)->ArgsProduct({{250, 500, 1000}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(paper_after_20s)->Args({1000, 0, 0})->Args({1000, 4, 0})->Args({1000, 0, 1})->Args({1000, 0, 2})->Args({1000, 1, 1})->Args({1000, 0, 3})->Iterations(250)->Unit(benchmark::kMillisecond);
+BENCHMARK(ladder_1_fibers)->ArgsProduct({{1000}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(ladder_2_confinement)->ArgsProduct({{1000}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(ladder_3_crosslinkers)->ArgsProduct({{1000}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(ladder_4_motors)->ArgsProduct({{1000}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(ladder_5_multilinkers)->ArgsProduct({{1000}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(ladder_6_steric)->ArgsProduct({{1000}, {0, 1}})->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
