@@ -267,8 +267,8 @@ class ImplicitEuler {
         if (!(residual <= threshold)) solve.converged = false;
         solve.residual = residual;
       }
-      record_trial<Dim>(trials, step, blocked ? PathTrials::body_blocks : eliminated ? PathTrials::eliminated : PathTrials::every_body,
-                   solve);
+      record_trial(trials, step, blocked ? PathTrials::body_blocks : eliminated ? PathTrials::eliminated : PathTrials::every_body,
+                   solve, std::get<SolidElimination<Dim>>(elimination_).fill());
       // A breakdown or a stall (a Jacobian that is not symmetric negative semi-definite): BiCGStab
       // takes the step over; a non-finite residual is reported below.
       solved = solve.converged || !std::isfinite(solve.residual);
@@ -333,11 +333,9 @@ class ImplicitEuler {
   }
   // The cost of one iteration on `taken` at this step, in plain ones: the eliminated path's grows
   // with its factor's fill (SolidElimination::fill), the others' are constant.
-  template <int Dim>
-  double iteration_cost(PathTrials::Path taken) const {
+  double iteration_cost(PathTrials::Path taken, double fill) const {
     switch (taken) {
-      case PathTrials::eliminated:
-        return p_.elimination_cost_ratio + p_.elimination_fill_ratio * std::get<SolidElimination<Dim>>(elimination_).fill();
+      case PathTrials::eliminated: return p_.elimination_cost_ratio + p_.elimination_fill_ratio * fill;
       case PathTrials::body_blocks: return p_.block_cost_ratio;
       default: return 1.0;
     }
@@ -345,15 +343,14 @@ class ImplicitEuler {
   // Counts a trial step taken on its path, its iterations weighed by their cost; after the last,
   // chooses the path of least mean weighed iterations. A path whose trials all failed (a
   // fallback, solids that could not be eliminated, blocks not positive definite) is not chosen;
-  // every body if none succeeded.
-  template <int Dim>
-  void record_trial(PathTrials& trials, std::uint64_t step, PathTrials::Path taken, const KrylovResult& solve) const {
+  // every body if none succeeded. `fill`: the solids' factor's, at this step.
+  void record_trial(PathTrials& trials, std::uint64_t step, PathTrials::Path taken, const KrylovResult& solve, double fill) const {
     if (!automatic_paths()) return;
     const std::uint64_t phase = step % p_.trial_period, trial = p_.trial_steps;
     if (phase >= PathTrials::count * trial) return;
     if (solve.converged && taken == static_cast<PathTrials::Path>(phase / trial)) {
       ++trials.steps[taken];
-      trials.cost[taken] += iteration_cost<Dim>(taken) * solve.iterations;
+      trials.cost[taken] += iteration_cost(taken, fill) * solve.iterations;
     }
     if (phase + 1 < PathTrials::count * trial) return;
     trials.choice = PathTrials::every_body;

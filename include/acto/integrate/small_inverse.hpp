@@ -11,6 +11,24 @@
 #include <vector>
 
 namespace acto {
+namespace detail {
+// One Gauss–Jordan step on the pivot (c, c) of value `pivot`: row c scaled, column c cleared from
+// the other rows. Column c becomes column c of the inverse as the row operations act on the
+// identity. n is N when fixed, so that the loops unroll.
+template <int N = 0>
+void gauss_jordan_step(double* a, int n, int c, double pivot) {
+  if constexpr (N > 0) n = N;
+  a[c * n + c] = 1;
+  for (int j = 0; j < n; ++j) a[c * n + j] /= pivot;
+  for (int r = 0; r < n; ++r) {
+    if (r == c) continue;
+    const double factor = a[r * n + c];
+    if (factor == 0) continue;
+    a[r * n + c] = 0;
+    for (int j = 0; j < n; ++j) a[r * n + j] -= factor * a[c * n + j];
+  }
+}
+}  // namespace detail
 
 /// Replaces a (row-major, n×n) by its inverse; `pivots` is scratch. Returns false, with a in an
 /// unspecified state, if a is singular (a zero pivot) or not finite.
@@ -24,16 +42,7 @@ inline bool invert_in_place(double* a, int n, std::vector<int>& pivots) {
     if (!(std::abs(value) > 0) || !std::isfinite(value)) return false;
     if (pivot != c) std::swap_ranges(a + c * n, a + c * n + n, a + pivot * n);
     pivots[static_cast<std::size_t>(c)] = pivot;
-    // Column c becomes column c of the inverse as the row operations act on the identity.
-    a[c * n + c] = 1;
-    for (int j = 0; j < n; ++j) a[c * n + j] /= value;
-    for (int r = 0; r < n; ++r) {
-      if (r == c) continue;
-      const double factor = a[r * n + c];
-      if (factor == 0) continue;
-      a[r * n + c] = 0;
-      for (int j = 0; j < n; ++j) a[r * n + j] -= factor * a[c * n + j];
-    }
+    detail::gauss_jordan_step(a, n, c, value);
   }
   // The row swaps of the factorisation are column swaps of the inverse, undone last first.
   for (int c = n - 1; c >= 0; --c) {
@@ -54,14 +63,7 @@ bool invert_positive_definite_in_place(double* a, int n = N) {
   for (int c = 0; c < n; ++c) {
     const double value = a[c * n + c];
     if (!(value > 0) || !std::isfinite(value)) return false;
-    a[c * n + c] = 1;
-    for (int j = 0; j < n; ++j) a[c * n + j] /= value;
-    for (int r = 0; r < n; ++r) {
-      if (r == c) continue;
-      const double factor = a[r * n + c];
-      a[r * n + c] = 0;
-      for (int j = 0; j < n; ++j) a[r * n + j] -= factor * a[c * n + j];
-    }
+    detail::gauss_jordan_step<N>(a, n, c, value);
   }
   return true;
 }
