@@ -14,58 +14,31 @@
 //       benchmarks/experiments/body_blocks_coarse_space.cpp -o body_blocks_coarse_space
 //   ./body_blocks_coarse_space CKPT [fiber_modes=3] [steps=1] [smoother=0] [use_coarse=1]
 // The stopping test is acto's (‖M r‖∞ ≤ 0.05 × the smallest Brownian step).
-#include <acto/abp.hpp>
-#include <acto/io/checkpoint.hpp>
-#include <acto/mechanics.hpp>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #include <chrono>
 #include <cstdio>
 #include <string>
-using namespace acto;
-using Crosslinkers = Couples<Hand<Binder>>;
-using Motors = Couples<Hand<Motor>>;
-using ML = Multilinkers<6>;
-using S = Scene<3, Bending, Confinement<Box<3>>, Brownian, Crosslinkers, Motors, ML, Steric>;
+
+#include "paper_state.hpp"
+using namespace experiments;
 static double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 int main(int argc, char** argv) {
   const std::string ckpt = argv[1];
   const int fiber_modes = argc > 2 ? std::atoi(argv[2]) : 3;  // 3 translations, or 6 with rotations
   const int steps = argc > 3 ? std::atoi(argv[3]) : 1;
-  const Box<3> box(2.0);
-  S scene({.medium = {}, .seed = 1}, Bending{}, Confinement<Box<3>>(box, 100.0), Brownian{},
-          Crosslinkers(1000, box, CouplesParameters{.stiffness = 250}, paper_binder(), paper_binder()),
-          Motors(1000, box, CouplesParameters{.stiffness = 250}, paper_motor(), paper_motor()), ML{}, Steric{});
-  place_fibers(scene.objects(), 1000, FiberParameters{}, box, 1);
-  scene.effect<ML>().place(scene.objects(), 1000, box, 1);
-  load_checkpoint(scene, ckpt);
+  auto scene = paper_scene<6, Steric>(ckpt);
   ImplicitEuler integrate({.dt = 0.004, .tolerance = 0.05, .solver = Solver::conjugate_gradient, .eliminate_solids = Elimination::never});
   for (int st = 0; st < steps; ++st) {
     auto& objects = scene.objects();
     const double dt = 0.004, c = dt;
     const Eigen::Index n = objects.positions().size();
-    objects.prepare();
-    scene.for_each_effect([&](auto& e, std::uint32_t ch) {
-      if constexpr (has_prepare<std::decay_t<decltype(e)>, 3>) e.prepare(objects, scene.context(dt, ch));
-    });
-    Eigen::VectorXd force = Eigen::VectorXd::Zero(n), rhs(n), pre, x, work(n);
-    scene.for_each_effect([&](const auto& e, std::uint32_t) {
-      if constexpr (has_force<std::decay_t<decltype(e)>, 3>) e.add_force(objects, force);
-    });
-    objects.apply_mobility(force, rhs);
-    rhs *= dt;
-    scene.for_each_effect([&](const auto& e, std::uint32_t ch) {
-      if constexpr (has_noise<std::decay_t<decltype(e)>, 3>) e.add_noise(objects, scene.context(dt, ch), rhs);
-    });
-    const double threshold = 0.05 * objects.min_brownian_displacement(dt);
-    objects.apply_mobility_preimage(rhs, pre);
-    auto stiffness = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
-      out.setZero(n);
-      scene.for_each_effect([&](const auto& e, std::uint32_t) {
-        if constexpr (has_stiffness<std::decay_t<decltype(e)>, 3>) e.add_stiffness(objects, v, out);
-      });
-    };
+    const StepSystem system = step_system(scene, dt);
+    const Eigen::VectorXd &rhs = system.rhs, &pre = system.preimage;
+    const double threshold = system.threshold;
+    Eigen::VectorXd x;
+    auto stiffness = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) { experiments::stiffness(scene, v, out); };
     auto mobility = [&](const Eigen::VectorXd& f, Eigen::VectorXd& out) { objects.apply_mobility(f, out); };
     double t0 = now();
     const KrylovResult plain = conjugate_gradient(stiffness, mobility, c, rhs, pre, x, threshold, 1000);

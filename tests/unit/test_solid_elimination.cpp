@@ -192,13 +192,15 @@ TEST_CASE("automatic paths: trials of the three open each period, their weighed 
   // verdict for 4 steps; 14 steps reach the next period's trials.
   using Path = PathTrials::Path;
   auto path_of = [](const StepReport& r) { return r.eliminated ? PathTrials::eliminated : r.body_blocks ? PathTrials::body_blocks : PathTrials::every_body; };
-  auto run = [](double elimination_ratio, double block_ratio, Elimination mode = Elimination::automatic, double fill_ratio = 0) {
+  auto run = [](double elimination_ratio, double block_ratio, Elimination mode = Elimination::automatic, double fill_ratio = 0,
+                double step_cost = 0) {
     StericScene scene({.medium = {}, .seed = 9}, Bending{}, Confinement<Box<3>>(Box<3>(0.8), 500.0), Brownian{},
                       ML({}, {.binding_rate = 0, .binding_range = 0.006, .unbinding = {.rate = 0}}), Steric{});
     populate(scene);
     ImplicitEuler integrator({.dt = 0.004, .tolerance = 1e-4, .solver = Solver::conjugate_gradient, .eliminate_solids = mode,
                               .trial_period = 10, .trial_steps = 2, .elimination_cost_ratio = elimination_ratio,
-                              .elimination_fill_ratio = fill_ratio, .block_cost_ratio = block_ratio});
+                              .elimination_fill_ratio = fill_ratio, .block_cost_ratio = block_ratio,
+                              .elimination_step_cost = step_cost, .block_step_cost = step_cost});
     std::vector<StepReport> reports;
     std::vector<Coordinates> states;
     for (int i = 0; i < 14; ++i) {
@@ -237,11 +239,26 @@ TEST_CASE("automatic paths: trials of the three open each period, their weighed 
     const auto [reports, states] = run(1.0, 10.0, Elimination::automatic, 1e6);
     for (int i = 6; i < 10; ++i) CHECK(path_of(reports[i]) == PathTrials::every_body);
   }
+  // A cost per step on the eliminated and blocked paths: with equal iteration costs the fewest
+  // iterations win (the eliminated path), until a step's own cost outweighs the iterations it
+  // saves over every body (45 − 27 here; the trials' iterations do not depend on the costs).
+  {
+    const auto [reports, states] = run(1.0, 1.0);
+    const double saved = 0.5 * (reports[2].iterations + reports[3].iterations - reports[0].iterations - reports[1].iterations);
+    REQUIRE(saved > 4);
+    for (int i = 6; i < 10; ++i) CHECK(path_of(reports[i]) == PathTrials::eliminated);
+    const auto [cheap, cheap_states] = run(1.0, 1.0, Elimination::automatic, 0, saved - 2);
+    for (int i = 6; i < 10; ++i) CHECK(path_of(cheap[i]) == PathTrials::eliminated);
+    const auto [dear, dear_states] = run(1.0, 1.0, Elimination::automatic, 0, saved + 2);
+    for (int i = 6; i < 10; ++i) CHECK(path_of(dear[i]) == PathTrials::every_body);
+  }
   CHECK_THROWS_WITH(ImplicitEuler({.trial_period = 5, .trial_steps = 2}),
                     Catch::Matchers::Contains("trial_period") && Catch::Matchers::Contains("5"));
   CHECK_THROWS_WITH(ImplicitEuler({.elimination_cost_ratio = 0}), Catch::Matchers::Contains("elimination_cost_ratio"));
   CHECK_THROWS_WITH(ImplicitEuler({.block_cost_ratio = -1}), Catch::Matchers::Contains("block_cost_ratio"));
   CHECK_THROWS_WITH(ImplicitEuler({.elimination_fill_ratio = -1}), Catch::Matchers::Contains("elimination_fill_ratio"));
+  CHECK_THROWS_WITH(ImplicitEuler({.elimination_step_cost = -1}), Catch::Matchers::Contains("elimination_step_cost"));
+  CHECK_THROWS_WITH(ImplicitEuler({.block_step_cost = -2}), Catch::Matchers::Contains("block_step_cost") && Catch::Matchers::Contains("-2"));
 }
 
 TEST_CASE("solids without fibers: the eliminated system is empty and the solids' step exact", "[unit][solver]") {

@@ -76,32 +76,37 @@ struct IntegratorParameters {
   Solver solver = Solver::bicgstab;
   /// Conjugate gradients only (preconditioner none): solve for the solids exactly by block
   /// elimination (integrate/solid_elimination.hpp) and iterate on the fibers. Which path pays
-  /// depends on the state: paper scene, 1000 filaments, ms/step (iterations), eliminating / over
-  /// every body / with the body blocks: after 1 s 9.99 (28.8) / 10.4 (38.5) / 14.3 (21.6); after
-  /// 20 s 15.1 (33.0) / 18.5 (57.1) / 17.8 (26.8); after 200 s 26.5 (46.1) / 19.7 (63.6) / 17.3
-  /// (23.1). automatic therefore tries all three: every trial_period steps open with trial_steps
+  /// depends on the scene and its state: paper scene, 1000 filaments, ms per step (iterations),
+  /// eliminating / over every body / with the body blocks: after 1 s 9.06 (15) / 10.8 (36) / 12.4
+  /// (23); after 200 s 15.3 (16) / 23.1 (65) / 15.7 (22); crosslinkers and motors alone after 1 s
+  /// – / 4.22 (25) / 4.73 (14), after 20 s – / 7.73 (54) / 6.38 (22) (path_costs, below).
+  /// automatic therefore tries all three: every trial_period steps open with trial_steps
   /// steps of each (eliminated, every body, body blocks), and the rest of the period takes the
-  /// path whose mean iterations, weighed by elimination_cost_ratio (with the solids' factor's
-  /// fill) and block_cost_ratio, are fewest. The choice depends on iteration counts only, never
+  /// path of least mean modelled cost (the cost model below: iterations weighed by their cost,
+  /// plus each path's cost per step). The choice depends on iteration counts only, never
   /// on timing, so a seed still gives one trajectory; Scene::solver_state() carries it through
   /// checkpoints.
   Elimination eliminate_solids = Elimination::automatic;
   std::uint32_t trial_period = 250;  ///< steps between automatic trials (1 s at 4 ms)
   std::uint32_t trial_steps = 4;     ///< trial steps of each path per period
-  /// The cost of an eliminated iteration in plain ones (the solids' factor solve, a second
-  /// product of the effects that couple them, the fibers' blocks) where the solids' factor has
-  /// no fill, plus elimination_fill_ratio per off-diagonal block of that factor per solid
-  /// (SolidElimination::fill), the per-step work of each path spread over its iterations (4.5
-  /// ms taken as common). Paper scene, an eliminated iteration in blocked ones, at fills 0,
-  /// 0.10, 1.33 and 3.28 (after 1, 20, 100 and 200 s): 0.86, 1.03, 1.36, 1.57, fitted by
-  /// 0.97 + 0.20 × fill, i.e. 1.7 + 0.35 × fill plain ones with block_cost_ratio 1.75.
-  double elimination_cost_ratio = 1.7;
-  double elimination_fill_ratio = 0.35;
-  /// The cost of an iteration with the body blocks in plain ones, their building included:
-  /// 2.0 after 1 s, 1.7 after 20 s, 1.9 after 100 s, 1.6 after 200 s. With the ratios above the
-  /// trials choose the fastest path in each of those four states (eliminating after 1, 20 and
-  /// 100 s, the blocks after 200 s), by 20–32% of weighed iterations.
-  double block_cost_ratio = 1.75;
+  /// The trials' cost model, in plain iterations (CG over every body) of the same scene: a step
+  /// on a path costs its step cost plus its iterations, each weighed by its iteration cost.
+  /// Measured with benchmarks/experiments/path_costs.cpp (one step from a saved state on each
+  /// path at two tolerances, processor time = per step + iterations × per iteration; medians of
+  /// 21 interleaved repetitions) in ten states: the paper scene after 1, 20, 100 and 200 s, in the
+  /// 1 µm box after 1 and 20 s, with V = 2 after 1 and 20 s, without multilinkers after 1 and 20 s.
+  /// An eliminated iteration costs 1.3–1.5 plain ones, more as the solids' factor fills
+  /// (SolidElimination::fill, 0–1.8 there), a blocked one 1.35–1.6; their steps cost 7–16 plain
+  /// iterations more than a plain step (building the blocks, factoring the solids, the
+  /// elimination's products on the right-hand side). Constant ratios without those per-step
+  /// costs (1.7 and 1.75, before 2026-12-16) took the blocks on crosslinkers and motors alone
+  /// after 1 s (14 iterations against 25: 4.73 ms per step against 4.22) and eliminated with
+  /// V = 2 after 20 s (11.2 ms against 10.5); the values below choose the fastest path in all ten.
+  double elimination_cost_ratio = 1.35;
+  double elimination_fill_ratio = 0.2;
+  double block_cost_ratio = 1.5;
+  double elimination_step_cost = 12;
+  double block_step_cost = 9;
   double theta = 1.0;             ///< implicitness: 1 backward Euler (Cytosim), ½ trapezoidal
   /// Without noise there is no Brownian scale: the threshold is tolerance × ‖rhs‖∞, floored here.
   double deterministic_floor = 1e-15;
@@ -117,6 +122,8 @@ struct IntegratorParameters {
     require_positive("elimination_cost_ratio", elimination_cost_ratio);
     require_positive("block_cost_ratio", block_cost_ratio);
     require_non_negative("elimination_fill_ratio", elimination_fill_ratio);
+    require_non_negative("elimination_step_cost", elimination_step_cost);
+    require_non_negative("block_step_cost", block_step_cost);
     if (solver == Solver::conjugate_gradient && preconditioner != Preconditioner::none && preconditioner != Preconditioner::block)
       throw_parameter("preconditioner with the conjugate-gradient solver", static_cast<int>(preconditioner), "none (0) or block (1)");
   }
@@ -267,8 +274,9 @@ class ImplicitEuler {
         if (!(residual <= threshold)) solve.converged = false;
         solve.residual = residual;
       }
-      record_trial(trials, step, blocked ? PathTrials::body_blocks : eliminated ? PathTrials::eliminated : PathTrials::every_body,
-                   solve, std::get<SolidElimination<Dim>>(elimination_).fill());
+      if (in_trial(step))
+        record_trial(trials, step, blocked ? PathTrials::body_blocks : eliminated ? PathTrials::eliminated : PathTrials::every_body,
+                     solve, std::get<SolidElimination<Dim>>(elimination_).fill());
       // A breakdown or a stall (a Jacobian that is not symmetric negative semi-definite): BiCGStab
       // takes the step over; a non-finite residual is reported below.
       solved = solve.converged || !std::isfinite(solve.residual);
@@ -331,26 +339,29 @@ class ImplicitEuler {
     if (phase < PathTrials::count * trial) return static_cast<PathTrials::Path>(phase / trial);
     return trials.choice;
   }
-  // The cost of one iteration on `taken` at this step, in plain ones: the eliminated path's grows
-  // with its factor's fill (SolidElimination::fill), the others' are constant.
-  double iteration_cost(PathTrials::Path taken, double fill) const {
+  // The cost of a step on `taken` with `iterations`, in plain iterations (the cost model above):
+  // the eliminated path's iterations grow dearer with its factor's fill (SolidElimination::fill).
+  double step_cost(PathTrials::Path taken, int iterations, double fill) const {
     switch (taken) {
-      case PathTrials::eliminated: return p_.elimination_cost_ratio + p_.elimination_fill_ratio * fill;
-      case PathTrials::body_blocks: return p_.block_cost_ratio;
-      default: return 1.0;
+      case PathTrials::eliminated:
+        return p_.elimination_step_cost + (p_.elimination_cost_ratio + p_.elimination_fill_ratio * fill) * iterations;
+      case PathTrials::body_blocks: return p_.block_step_cost + p_.block_cost_ratio * iterations;
+      default: return iterations;
     }
   }
-  // Counts a trial step taken on its path, its iterations weighed by their cost; after the last,
-  // chooses the path of least mean weighed iterations. A path whose trials all failed (a
+  // Counts a trial step taken on its path at its modelled cost (step_cost); after the last,
+  // chooses the path of least mean cost. A path whose trials all failed (a
   // fallback, solids that could not be eliminated, blocks not positive definite) is not chosen;
   // every body if none succeeded. `fill`: the solids' factor's, at this step.
+  bool in_trial(std::uint64_t step) const {
+    return automatic_paths() && step % p_.trial_period < PathTrials::count * static_cast<std::uint64_t>(p_.trial_steps);
+  }
+  // Called on trial steps only (in_trial).
   void record_trial(PathTrials& trials, std::uint64_t step, PathTrials::Path taken, const KrylovResult& solve, double fill) const {
-    if (!automatic_paths()) return;
     const std::uint64_t phase = step % p_.trial_period, trial = p_.trial_steps;
-    if (phase >= PathTrials::count * trial) return;
     if (solve.converged && taken == static_cast<PathTrials::Path>(phase / trial)) {
       ++trials.steps[taken];
-      trials.cost[taken] += iteration_cost(taken, fill) * solve.iterations;
+      trials.cost[taken] += step_cost(taken, solve.iterations, fill);
     }
     if (phase + 1 < PathTrials::count * trial) return;
     trials.choice = PathTrials::every_body;

@@ -8,8 +8,8 @@ namespace acto {
 
 /// The automatic choice of conjugate gradients among its paths (IntegratorParameters::
 /// eliminate_solids = automatic): each period opens with trial steps of every path; their mean
-/// iterations, each weighed by the cost of one iteration on its path at its step, decide the
-/// rest of the period.
+/// modelled cost (iterations weighed by their cost on that path, plus its cost per step, in
+/// plain iterations) decides the rest of the period.
 struct PathTrials {
   /// eliminated: the solids solved exactly, CG on the fibers; every_body: the mobility alone as
   /// preconditioner; body_blocks: each body's exact block (integrate/body_block_preconditioner.hpp).
@@ -17,7 +17,7 @@ struct PathTrials {
   static constexpr int count = 3;
   Path choice = eliminated;                       ///< for the period's remaining steps
   std::array<std::uint32_t, count> steps{};       ///< trial steps solved, by Path
-  std::array<double, count> cost{};               ///< their weighed Krylov iterations, by Path
+  std::array<double, count> cost{};               ///< their summed modelled cost, by Path
 
   void clear() {
     steps = {};

@@ -12,19 +12,18 @@ struct Interpolation {
   std::size_t point = 0;  ///< index of the first stored point
   double weight = 0;      ///< in [0, 1]
 
-  /// The interpolated position in the flat coordinate vector x.
-  template <int Dim, class Derived>
-  Vec<Dim> position(const Eigen::MatrixBase<Derived>& x) const {
-    const auto a = x.template segment<Dim>(Dim * point);
-    if (weight == 0) return a;
-    const auto b = x.template segment<Dim>(Dim * (point + 1));
-    return (1 - weight) * a + weight * b;
-  }
-  /// The same position on raw coordinates (out: Dim values), for inner loops.
+  /// The interpolated position on raw coordinates x (out: Dim values), for inner loops.
   template <int Dim>
   void position(const double* x, double* out) const {
     const double* a = x + Dim * point;
     for (int k = 0; k < Dim; ++k) out[k] = weight == 0 ? a[k] : (1 - weight) * a[k] + weight * a[Dim + k];
+  }
+  /// The same position in the flat coordinate vector x.
+  template <int Dim>
+  Vec<Dim> position(const Eigen::VectorXd& x) const {
+    Vec<Dim> out;
+    position<Dim>(x.data(), out.data());
+    return out;
   }
 };
 
