@@ -349,14 +349,14 @@ class ImplicitEuler {
       default: return iterations;
     }
   }
-  // Counts a trial step taken on its path at its modelled cost (step_cost); after the last,
-  // chooses the path of least mean cost. A path whose trials all failed (a
-  // fallback, solids that could not be eliminated, blocks not positive definite) is not chosen;
-  // every body if none succeeded. `fill`: the solids' factor's, at this step.
+  // Whether `step` is one of the automatic paths' trial steps.
   bool in_trial(std::uint64_t step) const {
     return automatic_paths() && step % p_.trial_period < PathTrials::count * static_cast<std::uint64_t>(p_.trial_steps);
   }
-  // Called on trial steps only (in_trial).
+  // On a trial step (in_trial): counts it on its path at its modelled cost (step_cost); after the
+  // last, chooses the path of least mean cost. A path whose trials all failed (a fallback,
+  // solids that could not be eliminated, blocks not positive definite) is not chosen; every body
+  // if none succeeded. `fill`: the solids' factor's, at this step.
   void record_trial(PathTrials& trials, std::uint64_t step, PathTrials::Path taken, const KrylovResult& solve, double fill) const {
     const std::uint64_t phase = step % p_.trial_period, trial = p_.trial_steps;
     if (solve.converged && taken == static_cast<PathTrials::Path>(phase / trial)) {
