@@ -11,7 +11,8 @@
 //                    [--eliminate-solids auto|on|off]
 //
 // Defaults: the paper's high-motor composition 1000:1000:1000:1000, V = 6, a 2 µm cube (the
-// paper's configuration; SPEC §3 explains why not the 1 µm of its text: --box 1), dt = 4 ms.
+// paper's configuration; SPEC §3 explains why not the 1 µm of its text: --box 1), dt = 4 ms,
+// conjugate gradients choosing their path by trials (--solver bicgstab: Cytosim's solver).
 // Writes DIR/frames/NNNNNN.csv (filament,vertex,x,y,z in µm) every frame interval and appends
 // to DIR/links.csv (time,filament_a,filament_b,kind), each file written whole, then renamed.
 // Every record interval it appends the order parameters (the columns acto_order_parameters
@@ -54,7 +55,10 @@ struct Options {
   std::vector<double> graphml_at;
   std::string checkpoint, restart;
   acto::Preconditioner preconditioner = acto::Preconditioner::none;
-  acto::Solver solver = acto::Solver::bicgstab;
+  // Conjugate gradients by default: level with or ahead of BiCGStab in every scene measured, 1.7×
+  // ahead on this one once the multilinkers bind (README, "Step cost"); same tolerance and test.
+  acto::Solver solver = acto::Solver::conjugate_gradient;
+  bool solver_given = false;
   acto::Elimination eliminate_solids = acto::Elimination::automatic;  // with --solver cg
 };
 
@@ -126,6 +130,7 @@ Options parse(int argc, char** argv) {
     } else if (flag == "--solver") {
       if (value != "bicgstab" && value != "cg") throw UsageError{"--solver = " + value + ": expected bicgstab or cg"};
       o.solver = value == "cg" ? acto::Solver::conjugate_gradient : acto::Solver::bicgstab;
+      o.solver_given = true;
     } else if (flag == "--eliminate-solids") {
       if (value != "auto" && value != "on" && value != "off")
         throw UsageError{"--eliminate-solids = " + value + ": expected auto, on or off"};
@@ -148,6 +153,12 @@ Options parse(int argc, char** argv) {
       o.restart = value;
     } else throw UsageError{"unknown flag " + flag};
   }
+  // --preconditioner names BiCGStab's preconditioners: alone it chooses BiCGStab, as when that was
+  // the default; with --solver cg only block (the body blocks' path) means something.
+  if (o.preconditioner != acto::Preconditioner::none && !o.solver_given) o.solver = acto::Solver::bicgstab;
+  if (o.solver == acto::Solver::conjugate_gradient && o.preconditioner != acto::Preconditioner::none &&
+      o.preconditioner != acto::Preconditioner::block)
+    throw UsageError{"--preconditioner: with --solver cg expected none or block (isotropic, solids, schur are BiCGStab's)"};
   if (o.filaments == 0) throw UsageError{"--filaments = 0: expected at least 1"};
   if (o.dt > o.time) throw UsageError{"--dt = " + std::to_string(o.dt) + ": expected at most --time"};
   return o;

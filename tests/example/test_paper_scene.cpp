@@ -118,6 +118,8 @@ TEST_CASE("paper scene: a bad flag or value exits with status 2 naming it", "[ex
   CHECK(read(err).find("--preconditioner") != std::string::npos);
   CHECK(run("--solver gmres") == 2);
   CHECK(read(err).find("--solver") != std::string::npos);
+  CHECK(run("--solver cg --preconditioner schur") == 2);  // BiCGStab's preconditioner
+  CHECK(read(err).find("--preconditioner") != std::string::npos);
   CHECK(run("--eliminate-solids yes") == 2);
   CHECK(read(err).find("--eliminate-solids") != std::string::npos);
   CHECK(run("--dt -1") == 2);
