@@ -84,3 +84,19 @@ TEST_CASE("block-sparse LDLT refuses a matrix that is not positive definite", "[
   factor.add(1, 1, -10 * dense.block<B, B>(B, B));
   CHECK_FALSE(factor.factor());
 }
+
+TEST_CASE("block-sparse LDLT reused on a new pattern solves it alone (nothing left from the last)", "[unit][solver]") {
+  // As the solids' factor is each step: one object, reset, another pattern (the lone nodes move
+  // ahead of the joined ones in the order, so the two factors' orders differ).
+  std::mt19937 random(11);
+  BlockSparseLDLT<B> factor;
+  const std::vector<std::pair<std::size_t, std::size_t>> first{{1, 0}, {2, 1}, {3, 2}, {5, 4}}, second{{6, 3}, {6, 0}};
+  for (const auto* edges : {&first, &second}) {
+    const Eigen::MatrixXd dense = build(7, *edges, factor, random);
+    REQUIRE(factor.factor());
+    CHECK(factor.lower_blocks() == edges->size());  // trees: no fill
+    Eigen::VectorXd h = Eigen::VectorXd::LinSpaced(dense.rows(), -1.0, 2.0), x;
+    factor.solve(h, x);
+    CHECK((dense * x - h).lpNorm<Eigen::Infinity>() <= 1e-12 * h.lpNorm<Eigen::Infinity>() * 7);
+  }
+}

@@ -14,6 +14,8 @@
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCore>
 
+#include "acto/integrate/small_inverse.hpp"
+
 namespace acto {
 
 template <int B>
@@ -39,7 +41,8 @@ class BlockSparseLDLT {
     const std::size_t n = diagonal_.size();
     order_nodes();
     schur_ = diagonal_;
-    columns_.assign(n, {});
+    columns_.resize(n);
+    for (auto& column : columns_) column.clear();  // capacities kept: no allocation per step
     for (const auto& t : lower_) {
       const std::size_t i = rank_[t.row], j = rank_[t.column];
       if (i > j) add_to(columns_[j], i, t.block);
@@ -48,9 +51,10 @@ class BlockSparseLDLT {
     pivots_.resize(n);
     for (std::size_t k = 0; k < n; ++k) {
       const std::size_t node = order_[k];
-      const Eigen::LDLT<Block> ldlt(schur_[node]);
-      if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 0) || !ldlt.vectorD().allFinite()) return false;
-      pivots_[k] = ldlt.solve(Block::Identity());
+      // Gauss–Jordan without pivots: a pivot ≤ 0 says the block is not positive definite (with
+      // Eigen's LDLT and a solve per column, the solids' factor took 2.4× longer on the paper scene).
+      pivots_[k] = schur_[node];
+      if (!invert_positive_definite_in_place<B>(pivots_[k].data())) return false;
       auto& column = columns_[k];
       factors_.resize(column.size());
       for (std::size_t a = 0; a < column.size(); ++a) factors_[a] = column[a].block * pivots_[k];  // L_ik
@@ -108,26 +112,41 @@ class BlockSparseLDLT {
       }
     column.push_back({row, a});
   }
-  // Minimum-degree order of the nodes' graph: order_[k] is the k-th node eliminated.
+  // Minimum-degree order of the nodes' graph: order_[k] is the k-th node eliminated. Nodes
+  // without an off-diagonal term make no fill wherever they go: they come first, in index order,
+  // and the minimum-degree ordering runs on the others alone (most solids of the paper scene
+  // touch none: ordering all 1000 each step cost more than factoring them).
   void order_nodes() {
-    const auto n = static_cast<Eigen::Index>(diagonal_.size());
-    std::vector<Eigen::Triplet<double>> pattern;
-    pattern.reserve(2 * lower_.size() + diagonal_.size());
-    for (Eigen::Index i = 0; i < n; ++i) pattern.emplace_back(i, i, 1.0);
-    for (const auto& t : lower_) {
-      pattern.emplace_back(static_cast<Eigen::Index>(t.row), static_cast<Eigen::Index>(t.column), 1.0);
-      pattern.emplace_back(static_cast<Eigen::Index>(t.column), static_cast<Eigen::Index>(t.row), 1.0);
+    const std::size_t n = diagonal_.size();
+    constexpr std::size_t isolated = static_cast<std::size_t>(-1);
+    compact_.assign(n, isolated);
+    for (const auto& t : lower_) compact_[t.row] = compact_[t.column] = 0;
+    order_.clear();
+    joined_.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (compact_[i] == isolated) order_.push_back(i);
+      else {
+        compact_[i] = joined_.size();
+        joined_.push_back(i);
+      }
     }
-    Eigen::SparseMatrix<double> graph(n, n);
-    graph.setFromTriplets(pattern.begin(), pattern.end());
-    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> permutation;
-    Eigen::AMDOrdering<int>()(graph, permutation);
-    order_.resize(diagonal_.size());
-    rank_.resize(diagonal_.size());
-    for (std::size_t k = 0; k < diagonal_.size(); ++k) {
-      order_[k] = static_cast<std::size_t>(permutation.indices()[static_cast<Eigen::Index>(k)]);
-      rank_[order_[k]] = k;
+    if (!joined_.empty()) {
+      const auto m = static_cast<Eigen::Index>(joined_.size());
+      pattern_.clear();
+      for (Eigen::Index i = 0; i < m; ++i) pattern_.emplace_back(i, i, 1.0);
+      for (const auto& t : lower_) {
+        const auto i = static_cast<Eigen::Index>(compact_[t.row]), j = static_cast<Eigen::Index>(compact_[t.column]);
+        pattern_.emplace_back(i, j, 1.0);
+        pattern_.emplace_back(j, i, 1.0);
+      }
+      Eigen::SparseMatrix<double> graph(m, m);
+      graph.setFromTriplets(pattern_.begin(), pattern_.end());
+      Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> permutation;
+      Eigen::AMDOrdering<int>()(graph, permutation);
+      for (Eigen::Index k = 0; k < m; ++k) order_.push_back(joined_[static_cast<std::size_t>(permutation.indices()[k])]);
     }
+    rank_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) rank_[order_[k]] = k;
   }
 
   std::vector<Block> diagonal_;              // by node: A_kk
@@ -137,6 +156,8 @@ class BlockSparseLDLT {
   std::vector<std::vector<Entry>> columns_;  // by position: A_ik (i > k), then L_ik
   std::vector<Block> pivots_;                // by position: D_k⁻¹
   std::vector<Block> factors_;               // scratch: one column's L_ik
+  std::vector<std::size_t> compact_, joined_;  // scratch of order_nodes: the nodes with terms
+  std::vector<Eigen::Triplet<double>> pattern_;
   mutable Eigen::VectorXd work_;
 };
 

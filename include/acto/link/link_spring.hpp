@@ -94,19 +94,13 @@ struct LinkSpring {
   /// K(m, n) += −c_m c_n k I into the blocks (terms across bodies are ignored by BlockStiffness).
   template <int Dim>
   void add_preconditioner(BlockStiffness<Dim>& blocks) const {
-    const auto ends = coefficients();
-    for (const auto& [i, ci] : ends)
-      for (const auto& [j, cj] : ends)
-        if (ci != 0 && cj != 0) blocks.add_isotropic(i, j, -ci * cj * stiffness);
+    for_each_term(blocks, [&](std::size_t i, std::size_t j, double cc) { blocks.add_isotropic(i, j, -cc * stiffness); });
   }
   /// K(m, n) += −c_m c_n G.
   template <int Dim>
   void add_preconditioner(const double* g, BlockStiffness<Dim>& blocks) const {
     const Eigen::Map<const Eigen::Matrix<double, Dim, Dim>> m(g);
-    const auto ends = coefficients();
-    for (const auto& [i, ci] : ends)
-      for (const auto& [j, cj] : ends)
-        if (ci != 0 && cj != 0) blocks.add(i, j, (-ci * cj) * m);
+    for_each_term(blocks, [&](std::size_t i, std::size_t j, double cc) { blocks.add(i, j, (-cc) * m); });
   }
 
  private:
@@ -118,6 +112,19 @@ struct LinkSpring {
   std::array<Term, 4> coefficients() const {
     return {Term{a.point, -(1 - a.weight)}, Term{a.point + 1, -a.weight}, Term{b.point, 1 - b.weight},
             Term{b.point + 1, b.weight}};
+  }
+  // term(i, j, c_i c_j) for the pairs of flanking points the blocks keep: both ends' own pairs,
+  // and the pairs across the ends only when both are on one body (the blocks drop the others:
+  // a multilinker hand's four, skipped here before their two look-ups each).
+  template <int Dim, class Term2>
+  void for_each_term(const BlockStiffness<Dim>& blocks, Term2&& term) const {
+    const auto ends = coefficients();
+    const bool joined = blocks.same_body(a.point, b.point);
+    for (std::size_t m = 0; m < ends.size(); ++m)
+      for (std::size_t n = 0; n < ends.size(); ++n) {
+        if (ends[m].c == 0 || ends[n].c == 0 || (!joined && (m < 2) != (n < 2))) continue;
+        term(ends[m].point, ends[n].point, ends[m].c * ends[n].c);
+      }
   }
   // o −= sign · c · fa on the points flanking `end` (c = 1 − w, w), as spread() does.
   template <int Dim>
