@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -123,6 +124,7 @@ class Objects {
     for (std::size_t i = 0; i < points.size(); ++i) append_points({points[i]}, radii[i] > 0);
     solids_.push_back(std::move(s));
     bodies_.push_back({BodyRef::Kind::solid, solids_.size() - 1, first, points.size()});
+    arms_.resize(num_points());
     prepare_solid(solids_.back());
     return solids_.size() - 1;
   }
@@ -156,6 +158,7 @@ class Objects {
   /// solid centres and rotational drag). Called once per step before any projection.
   void prepare() {
     for (auto& f : fibers_) prepare_fiber(f);
+    arms_.resize(x_.size() / Dim);
     for (auto& s : solids_) prepare_solid(s);
   }
   /// v = μ P f for every body (v may not alias f).
@@ -186,7 +189,7 @@ class Objects {
   using RigidVector = Eigen::Matrix<double, rigid_dofs, 1>;
   using RigidJacobian = Eigen::Matrix<double, Dim, rigid_dofs>;
   /// Point i of a solid less its centre, at the last prepare(): the arm of its rigid motions.
-  const Vec<Dim>& solid_arm(std::size_t solid, std::size_t i) const { return solids_[solid].arm[i]; }
+  const Vec<Dim>& solid_arm(std::size_t solid, std::size_t i) const { return arms_[solids_[solid].first_point + i]; }
   using ArmJacobian = Eigen::Matrix<double, Dim, rotations>;
   /// The rotation part A of a point's rigid Jacobian [I  A] at arm r (ω × r = A ω): [r]×ᵀ in 3D,
   /// the column (−r_y, r_x) in 2D.
@@ -213,7 +216,8 @@ class Objects {
   class GramSolver {
    public:
     GramSolver(const Objects& objects, std::size_t solid) {
-      const auto& arms = objects.solids_[solid].arm;
+      const detail::SolidRecord<Dim>& record = objects.solids_[solid];
+      const std::span<const Vec<Dim>> arms(objects.arms_.data() + record.first_point, record.num_points());
       n_ = static_cast<double>(arms.size());
       s_.setZero();
       for (const auto& r : arms) s_ += r;
@@ -486,7 +490,7 @@ class Objects {
     return worst;
   }
 
-  void prepare_solid(detail::SolidRecord<Dim>& s) const {
+  void prepare_solid(detail::SolidRecord<Dim>& s) {
     Vec<Dim> c = Vec<Dim>::Zero();
     double w = 0;
     for (std::size_t i = 0; i < s.num_points(); ++i) {
@@ -494,13 +498,13 @@ class Objects {
       w += s.radius[i];
     }
     s.centre = c / w;
-    s.arm.resize(s.num_points());
-    for (std::size_t i = 0; i < s.num_points(); ++i) s.arm[i] = point(s.first_point + i) - s.centre;
+    Vec<Dim>* arm = arms_.data() + s.first_point;
+    for (std::size_t i = 0; i < s.num_points(); ++i) arm[i] = point(s.first_point + i) - s.centre;
     // Rotational drag about c: each bead's own rotation plus its translation around c.
     double rot = 0;
     for (std::size_t i = 0; i < s.num_points(); ++i) {
       const double r = s.radius[i];
-      rot += 8 * units::pi * medium_.viscosity * r * r * r + 6 * units::pi * medium_.viscosity * r * s.arm[i].squaredNorm();
+      rot += 8 * units::pi * medium_.viscosity * r * r * r + 6 * units::pi * medium_.viscosity * r * arm[i].squaredNorm();
     }
     s.drag_rotation = rot;
   }
@@ -516,9 +520,10 @@ class Objects {
   RigidVector load(const detail::SolidRecord<Dim>& s, const double* force) const {
     Vec<Dim> total = Vec<Dim>::Zero();
     Eigen::Matrix<double, rotations, 1> torque = decltype(torque)::Zero();
+    const Vec<Dim>* arm = arms_.data() + s.first_point;
     for (std::size_t i = 0; i < s.num_points(); ++i) {
       const Eigen::Map<const Vec<Dim>> fi(force + Dim * i);
-      const Vec<Dim>& r = s.arm[i];
+      const Vec<Dim>& r = arm[i];
       total += fi;
       if constexpr (Dim == 3) torque += r.cross(fi);
       else torque[0] += r[0] * fi[1] - r[1] * fi[0];
@@ -532,8 +537,9 @@ class Objects {
   void rigid_motion(const detail::SolidRecord<Dim>& s, const RigidVector& w, double* v, Store store = {}) const {
     const Vec<Dim> vt = w.template head<Dim>();
     const Eigen::Matrix<double, rotations, 1> omega = w.template tail<rotations>();
+    const Vec<Dim>* arm = arms_.data() + s.first_point;
     for (std::size_t i = 0; i < s.num_points(); ++i) {
-      const Vec<Dim> vi = vt + cross(omega, s.arm[i]);
+      const Vec<Dim> vi = vt + cross(omega, arm[i]);
       for (int d = 0; d < Dim; ++d) store(v, static_cast<std::ptrdiff_t>(Dim * i + d), vi[d]);
     }
   }
@@ -555,6 +561,9 @@ class Objects {
   std::vector<BodyRef> bodies_;
   std::vector<detail::FiberRecord> fibers_;
   std::vector<detail::SolidRecord<Dim>> solids_;
+  // Per point, a solid's point less its centre at the last prepare() (fibers' entries unused):
+  // flat, so that a solid's loads and motions read its arms beside its coordinates.
+  std::vector<Vec<Dim>> arms_;
 };
 
 }  // namespace acto

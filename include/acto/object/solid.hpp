@@ -23,7 +23,6 @@ struct SolidRecord {
   double drag_translation = 0;    ///< 6πη ΣRᵢ (pN·s/µm)
   double drag_rotation = 0;       ///< Σ 8πηRᵢ³ + 6πηRᵢ|xᵢ − c|² (pN·µm·s), refreshed each step
   Vec<Dim> centre = Vec<Dim>::Zero();  ///< drag-weighted centre c, refreshed each step
-  std::vector<Vec<Dim>> arm;      ///< xᵢ − c per point, refreshed each step (the mobility's lever arms)
   std::size_t num_points() const { return radius.size(); }
 };
 
