@@ -41,9 +41,9 @@ struct Outcome {
   Coordinates x;
   StepReport report;
 };
-Outcome one_step(Solver solver, Elimination eliminate) {
+Outcome one_step(Solver solver, Elimination eliminate, StericParameters steric = {}) {
   StericScene scene({.medium = {}, .seed = 9}, Bending{}, Confinement<Box<3>>(Box<3>(0.8), 500.0), Brownian{},
-                    ML({}, {.binding_rate = 0, .binding_range = 0.006, .unbinding = {.rate = 0}}), Steric{});
+                    ML({}, {.binding_rate = 0, .binding_range = 0.006, .unbinding = {.rate = 0}}), Steric(steric));
   populate(scene);
   ImplicitEuler integrator({.dt = 0.004, .tolerance = 1e-6, .solver = solver, .eliminate_solids = eliminate});
   const StepReport report = integrator.step(scene);
@@ -99,6 +99,15 @@ TEST_CASE("eliminating the solids solves the same step, steric clusters of spher
   CHECK((whole.x - eliminated.x).lpNorm<Eigen::Infinity>() > 0);  // another path: not trivial
   // The stiff spheres are out of the iteration.
   CHECK(eliminated.report.iterations < whole.report.iterations);
+}
+
+TEST_CASE("eliminating the solids with steric fibers: contacts between fibers and spheres couple them back", "[unit][solver]") {
+  // Steric's product onto the fibers is then the whole product (not the spheres' nothing).
+  const StericParameters steric{.fibers = true};
+  const auto reference = one_step(Solver::bicgstab, Elimination::never, steric);
+  const auto eliminated = one_step(Solver::conjugate_gradient, Elimination::always, steric);
+  CHECK(eliminated.report.eliminated);
+  CHECK((reference.x - eliminated.x).lpNorm<Eigen::Infinity>() < 20 * reference.report.threshold);
 }
 
 TEST_CASE("block-preconditioned CG solves the same step as BiCGStab, in fewer iterations than the mobility alone", "[unit][solver]") {

@@ -22,6 +22,11 @@
 //   static constexpr bool stiffness_couples_solids = false   declares that its stiffness
 //                                          couples no solid point to another body (the schur
 //                                          preconditioner then skips it); absent: it may
+//   void add_stiffness_on_fibers(const Objects<Dim>&, const Coordinates& v, Coordinates& out) const
+//                                          out's fibers' entries += those of (∂f/∂x) v, for v zero
+//                                          on the fibers (the eliminated solids' motion); its
+//                                          solids' entries unspecified. Optional: add_stiffness
+//                                          serves without it, at a full product's cost
 //   void add_solid_couplings(const Objects<Dim>&, SolidCouplings<Dim>&) const
 //                                          the terms of ∂f/∂x between points of two different
 //                                          solids: with them, conjugate gradients eliminate
@@ -72,6 +77,10 @@ constexpr bool couples_solids() {
 template <class E, int Dim>
 concept has_solid_couplings = requires(const E& e, const Objects<Dim>& o, SolidCouplings<Dim>& c) {
   e.add_solid_couplings(o, c);
+};
+template <class E, int Dim>
+concept has_stiffness_on_fibers = requires(const E& e, const Objects<Dim>& o, const Coordinates& v, Coordinates& out) {
+  e.add_stiffness_on_fibers(o, v, out);
 };
 template <class E, int Dim>
 concept has_energy = requires(const E& e, const Objects<Dim>& o) { { e.energy(o) } -> std::convertible_to<double>; };

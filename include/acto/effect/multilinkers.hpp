@@ -225,6 +225,12 @@ class Multilinkers {
   void add_stiffness(const Objects<Dim>&, const Coordinates& v, Coordinates& out) const {
     for (const auto& l : links_) l.template add_stiffness<Dim>(v, out);
   }
+  /// The fibers' part of K v for v zero on the fibers (the eliminated solids' motion): each
+  /// hand's pull on its fiber, without the anchors' half (one pass of the eliminated CG's two).
+  template <int Dim>
+  void add_stiffness_on_fibers(const Objects<Dim>&, const Coordinates& v, Coordinates& out) const {
+    for (const auto& l : links_) l.template add_stiffness_onto_b<Dim>(v, out);  // a: anchor, b: fiber
+  }
   template <int Dim>
   void add_preconditioner(const Objects<Dim>&, BlockStiffness<Dim>& blocks) const {
     for (const auto& l : links_) l.template add_preconditioner<Dim>(blocks);

@@ -103,6 +103,12 @@ class Steric {
         if (k.c[m] != 0) out.template segment<Dim>(static_cast<Eigen::Index>(Dim * k.point[m])) += k.c[m] * df;
     }
   }
+  /// The fibers' part of K v for v zero on the fibers: nothing between spheres alone (the
+  /// paper's phantom filaments); with steric fibers, the whole product (a superset).
+  template <int Dim>
+  void add_stiffness_on_fibers(const Objects<Dim>& objects, const Coordinates& v, Coordinates& out) const {
+    if (p_.fibers) add_stiffness(objects, v, out);
+  }
   template <int Dim>
   void add_preconditioner(const Objects<Dim>&, BlockStiffness<Dim>& blocks) const {
     for (const auto& k : contacts<Dim>())

@@ -436,6 +436,15 @@ class ImplicitEuler {
         if constexpr (has_stiffness<E, Dim> && couples_solids<E>()) e.add_stiffness(objects, v, out);
       });
     };
+    // out's fibers' entries += K_yc v, v zero on the fibers: the same effects, through their
+    // cheaper product onto the fibers where they have one.
+    auto add_coupling_to_fibers = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
+      scene.for_each_effect([&](const auto& e, std::uint32_t) {
+        using E = std::decay_t<decltype(e)>;
+        if constexpr (has_stiffness_on_fibers<E, Dim> && couples_solids<E>()) e.add_stiffness_on_fibers(objects, v, out);
+        else if constexpr (has_stiffness<E, Dim> && couples_solids<E>()) e.add_stiffness(objects, v, out);
+      });
+    };
     // Vectors on the point layout that are zero on the solids (fibers_only_) or on the fibers
     // (solids_only_): the fibers' part of an iterate, the solids' response to it.
     fibers_only_.setZero(n);
@@ -443,7 +452,7 @@ class ImplicitEuler {
     // g = (M⁺b)_y + c K_ys J A_ss⁻¹ h, and M_y g.
     elimination.solve_solids(objects, &preimage_, nullptr, c, solids_only_);
     work_.setZero(n);
-    add_coupling(solids_only_, work_);
+    add_coupling_to_fibers(solids_only_, work_);
     work_ = preimage_ + c * work_;
     elimination.gather(work_, reduced_preimage_);
     elimination.apply_mobility(objects, reduced_preimage_, reduced_rhs_);
@@ -454,7 +463,7 @@ class ImplicitEuler {
       elimination.scatter(p, fibers_only_);
       stiffness(fibers_only_, work_);
       elimination.solve_solids(objects, nullptr, &work_, c, solids_only_);
-      add_coupling(solids_only_, work_);
+      add_coupling_to_fibers(solids_only_, work_);
       elimination.gather(work_, out);
     };
     auto mobility = [&](const Eigen::VectorXd& f, Eigen::VectorXd& out) { elimination.apply_mobility(objects, f, out); };

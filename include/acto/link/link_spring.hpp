@@ -86,6 +86,16 @@ struct LinkSpring {
     add_spread<Dim>(a, -1, fa, out.data());
     add_spread<Dim>(b, 1, fa, out.data());
   }
+  /// The same product on end b's points alone, for v zero there (isotropic): how a motion of
+  /// end a alone (a solid's anchor, eliminated) pulls on end b (a hand's fiber). The same
+  /// arithmetic as add_stiffness, less end a's half.
+  template <int Dim>
+  void add_stiffness_onto_b(const Coordinates& v, Coordinates& out) const {
+    double fa[Dim];
+    a.position<Dim>(v.data(), fa);
+    for (int k = 0; k < Dim; ++k) fa[k] = stiffness * (0.0 - fa[k]);
+    add_spread<Dim>(b, 1, fa, out.data());
+  }
   /// out += (∂f/∂x) v with the tangent G from tangent().
   template <int Dim>
   void add_stiffness(const double* g, const Coordinates& v, Coordinates& out) const {

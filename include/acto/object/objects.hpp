@@ -544,7 +544,8 @@ class Objects {
     }
   }
   void restore_solid(detail::SolidRecord<Dim>& s) {
-    std::vector<Vec<Dim>> now(s.num_points());
+    std::vector<Vec<Dim>>& now = restore_scratch_;  // no allocation per solid and step
+    now.resize(s.num_points());
     Vec<Dim> centroid = Vec<Dim>::Zero();
     for (std::size_t i = 0; i < s.num_points(); ++i) centroid += (now[i] = point(s.first_point + i));
     centroid /= static_cast<double>(s.num_points());
@@ -564,6 +565,7 @@ class Objects {
   // Per point, a solid's point less its centre at the last prepare() (fibers' entries unused):
   // flat, so that a solid's loads and motions read its arms beside its coordinates.
   std::vector<Vec<Dim>> arms_;
+  std::vector<Vec<Dim>> restore_scratch_;
 };
 
 }  // namespace acto
