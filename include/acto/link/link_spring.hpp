@@ -104,13 +104,13 @@ struct LinkSpring {
   /// K(m, n) += −c_m c_n k I into the blocks (terms across bodies are ignored by BlockStiffness).
   template <int Dim>
   void add_preconditioner(BlockStiffness<Dim>& blocks) const {
-    for_each_term(blocks, [&](std::size_t i, std::size_t j, double cc) { blocks.add_isotropic(i, j, -cc * stiffness); });
+    for_each_term([&](std::size_t i, std::size_t j, double cc) { blocks.add_isotropic(i, j, -cc * stiffness); });
   }
   /// K(m, n) += −c_m c_n G.
   template <int Dim>
   void add_preconditioner(const double* g, BlockStiffness<Dim>& blocks) const {
     const Eigen::Map<const Eigen::Matrix<double, Dim, Dim>> m(g);
-    for_each_term(blocks, [&](std::size_t i, std::size_t j, double cc) { blocks.add(i, j, (-cc) * m); });
+    for_each_term([&](std::size_t i, std::size_t j, double cc) { blocks.add(i, j, (-cc) * m); });
   }
 
  private:
@@ -123,18 +123,14 @@ struct LinkSpring {
     return {Term{a.point, -(1 - a.weight)}, Term{a.point + 1, -a.weight}, Term{b.point, 1 - b.weight},
             Term{b.point + 1, b.weight}};
   }
-  // term(i, j, c_i c_j) for the pairs of flanking points the blocks keep: both ends' own pairs,
-  // and the pairs across the ends only when both are on one body (the blocks drop the others:
-  // a multilinker hand's four, skipped here before their two look-ups each).
-  template <int Dim, class Term2>
-  void for_each_term(const BlockStiffness<Dim>& blocks, Term2&& term) const {
+  // term(i, j, c_i c_j) for every pair of flanking points (BlockStiffness drops the pairs
+  // across two bodies).
+  template <class Term2>
+  void for_each_term(Term2&& term) const {
     const auto ends = coefficients();
-    const bool joined = blocks.same_body(a.point, b.point);
-    for (std::size_t m = 0; m < ends.size(); ++m)
-      for (std::size_t n = 0; n < ends.size(); ++n) {
-        if (ends[m].c == 0 || ends[n].c == 0 || (!joined && (m < 2) != (n < 2))) continue;
-        term(ends[m].point, ends[n].point, ends[m].c * ends[n].c);
-      }
+    for (const auto& [i, ci] : ends)
+      for (const auto& [j, cj] : ends)
+        if (ci != 0 && cj != 0) term(i, j, ci * cj);
   }
   // o −= sign · c · fa on the points flanking `end` (c = 1 − w, w), as spread() does.
   template <int Dim>

@@ -124,7 +124,8 @@ class Objects {
     for (std::size_t i = 0; i < points.size(); ++i) append_points({points[i]}, radii[i] > 0);
     solids_.push_back(std::move(s));
     bodies_.push_back({BodyRef::Kind::solid, solids_.size() - 1, first, points.size()});
-    arms_.resize(num_points());
+    solids_.back().first_arm = arms_.size();
+    arms_.resize(arms_.size() + points.size());
     prepare_solid(solids_.back());
     return solids_.size() - 1;
   }
@@ -158,7 +159,6 @@ class Objects {
   /// solid centres and rotational drag). Called once per step before any projection.
   void prepare() {
     for (auto& f : fibers_) prepare_fiber(f);
-    arms_.resize(x_.size() / Dim);
     for (auto& s : solids_) prepare_solid(s);
   }
   /// v = μ P f for every body (v may not alias f).
@@ -189,7 +189,7 @@ class Objects {
   using RigidVector = Eigen::Matrix<double, rigid_dofs, 1>;
   using RigidJacobian = Eigen::Matrix<double, Dim, rigid_dofs>;
   /// Point i of a solid less its centre, at the last prepare(): the arm of its rigid motions.
-  const Vec<Dim>& solid_arm(std::size_t solid, std::size_t i) const { return arms_[solids_[solid].first_point + i]; }
+  const Vec<Dim>& solid_arm(std::size_t solid, std::size_t i) const { return arms_[solids_[solid].first_arm + i]; }
   using ArmJacobian = Eigen::Matrix<double, Dim, rotations>;
   /// The rotation part A of a point's rigid Jacobian [I  A] at arm r (ω × r = A ω): [r]×ᵀ in 3D,
   /// the column (−r_y, r_x) in 2D.
@@ -217,7 +217,7 @@ class Objects {
    public:
     GramSolver(const Objects& objects, std::size_t solid) {
       const detail::SolidRecord<Dim>& record = objects.solids_[solid];
-      const std::span<const Vec<Dim>> arms(objects.arms_.data() + record.first_point, record.num_points());
+      const std::span<const Vec<Dim>> arms(objects.arms_.data() + record.first_arm, record.num_points());
       n_ = static_cast<double>(arms.size());
       s_.setZero();
       for (const auto& r : arms) s_ += r;
@@ -498,7 +498,7 @@ class Objects {
       w += s.radius[i];
     }
     s.centre = c / w;
-    Vec<Dim>* arm = arms_.data() + s.first_point;
+    Vec<Dim>* arm = arms_.data() + s.first_arm;
     for (std::size_t i = 0; i < s.num_points(); ++i) arm[i] = point(s.first_point + i) - s.centre;
     // Rotational drag about c: each bead's own rotation plus its translation around c.
     double rot = 0;
@@ -520,7 +520,7 @@ class Objects {
   RigidVector load(const detail::SolidRecord<Dim>& s, const double* force) const {
     Vec<Dim> total = Vec<Dim>::Zero();
     Eigen::Matrix<double, rotations, 1> torque = decltype(torque)::Zero();
-    const Vec<Dim>* arm = arms_.data() + s.first_point;
+    const Vec<Dim>* arm = arms_.data() + s.first_arm;
     for (std::size_t i = 0; i < s.num_points(); ++i) {
       const Eigen::Map<const Vec<Dim>> fi(force + Dim * i);
       const Vec<Dim>& r = arm[i];
@@ -537,7 +537,7 @@ class Objects {
   void rigid_motion(const detail::SolidRecord<Dim>& s, const RigidVector& w, double* v, Store store = {}) const {
     const Vec<Dim> vt = w.template head<Dim>();
     const Eigen::Matrix<double, rotations, 1> omega = w.template tail<rotations>();
-    const Vec<Dim>* arm = arms_.data() + s.first_point;
+    const Vec<Dim>* arm = arms_.data() + s.first_arm;
     for (std::size_t i = 0; i < s.num_points(); ++i) {
       const Vec<Dim> vi = vt + cross(omega, arm[i]);
       for (int d = 0; d < Dim; ++d) store(v, static_cast<std::ptrdiff_t>(Dim * i + d), vi[d]);
@@ -562,8 +562,8 @@ class Objects {
   std::vector<BodyRef> bodies_;
   std::vector<detail::FiberRecord> fibers_;
   std::vector<detail::SolidRecord<Dim>> solids_;
-  // Per point, a solid's point less its centre at the last prepare() (fibers' entries unused):
-  // flat, so that a solid's loads and motions read its arms beside its coordinates.
+  // Each solid's points less its centre at the last prepare(), solid after solid (SolidRecord::
+  // first_arm): flat, so that the solids' loads and motions read them in order.
   std::vector<Vec<Dim>> arms_;
   std::vector<Vec<Dim>> restore_scratch_;
 };

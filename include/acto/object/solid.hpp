@@ -18,6 +18,7 @@ namespace detail {
 template <int Dim>
 struct SolidRecord {
   std::size_t first_point = 0;
+  std::size_t first_arm = 0;      ///< where its points' lever arms start in Objects' flat array
   std::vector<double> radius;     ///< per point (µm); 0 = massless
   std::vector<Vec<Dim>> shape;    ///< reference shape, centred on its centroid
   double drag_translation = 0;    ///< 6πη ΣRᵢ (pN·s/µm)
