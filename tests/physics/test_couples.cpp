@@ -74,6 +74,51 @@ TEST_CASE("a hand kept in range is bound p_on/(p_on+p_off) of the time", "[coupl
   }
 }
 
+TEST_CASE("a hand with two candidates binds the nearer with p, the farther with (1 - p) p", "[couples][kinetics]") {
+  // Cytosim's rule tests the candidates nearest first, each with p: the first success's index is
+  // Geometric(p). The nearest wrong rules differ by far more than 5 standard errors: a candidate
+  // drawn at random among those in range gives each (1 − (1 − p)²)/2 = 0.32, the reverse order
+  // swaps 0.4 and 0.24.
+  const double p = 0.4, range = 0.02;
+  const int draws = 200000 / scale;
+  Objects<3> o;
+  add_straight_fiber<3>(o, v3(0, 0, 0), 0);     // 5 nm below the hand
+  add_straight_fiber<3>(o, v3(0, 0.015, 0), 0); // 10 nm above it
+  SegmentGrid<3> grid;
+  grid.rebuild(o, range);
+  std::vector<BindingCandidate> scratch;
+  double near = 0, far = 0;
+  for (int i = 0; i < draws; ++i) {
+    RandomStream random(33, 0, 7, static_cast<std::uint32_t>(i));
+    if (const auto site = attempt_binding(o, grid, v3(0.3, 0.005, 0), range, p, random, scratch)) (site->fiber == 0 ? near : far) += 1;
+  }
+  const double n = draws, expected_near = p, expected_far = (1 - p) * p;
+  INFO("nearer " << near / n << " (expected " << expected_near << "), farther " << far / n << " (expected " << expected_far << ")");
+  CHECK(std::abs(near / n - expected_near) < 5 * std::sqrt(expected_near * (1 - expected_near) / n));
+  CHECK(std::abs(far / n - expected_far) < 5 * std::sqrt(expected_far * (1 - expected_far) / n));
+}
+
+TEST_CASE("first_success is Geometric(p): P(k) = (1 - p)^k p", "[couples][kinetics]") {
+  RandomStream certain(1, 0, 0, 0);
+  CHECK(first_success(1.0, certain) == 0);
+  const double p = 0.02;  // the paper's kon τ
+  const int draws = 100000 / scale;
+  double sum = 0, beyond = 0;
+  const double cell = 25;  // a grid cell's segment count: beyond it, no search
+  for (int i = 0; i < draws; ++i) {
+    RandomStream random(5, 1, 2, static_cast<std::uint32_t>(i));
+    const double k = first_success(p, random);
+    REQUIRE(k == std::floor(k));
+    REQUIRE(k >= 0);
+    sum += k;
+    beyond += k >= cell ? 1 : 0;
+  }
+  const double n = draws, mean = (1 - p) / p, sd = std::sqrt(1 - p) / p;
+  CHECK(std::abs(sum / n - mean) < 5 * sd / std::sqrt(n));
+  const double skip = std::pow(1 - p, cell);  // P(k ≥ 25) = (1 − p)^25 ≈ 0.60
+  CHECK(std::abs(beyond / n - skip) < 5 * std::sqrt(skip * (1 - skip) / n));
+}
+
 using Crosslinkers = Couples<Hand<Binder>>;
 
 namespace {

@@ -275,17 +275,21 @@ class Multilinkers {
         } else if (hand_.binding_rate > 0 && objects.num_fibers() > 0) {
           if (!grid) grid = &context.segment_grid();
           const Vec<Dim> from = objects.point(s.anchor);
+          // Beyond the count of its cell's segments the first success binds nowhere: no search.
+          const double first = first_success(probability, random);
+          const std::size_t cell = grid->cell_of(from);
+          if (!(first < static_cast<double>(grid->cell_segments(cell).size()))) continue;
           if (!near_found) {
             const Vec<Dim> centre = objects.point(solids_[m].centre_point());
             near_cell = grid->cell_of(centre);
             segments_near(objects, grid->cell_segments(near_cell), centre, p_.radius + hand_.binding_range, near_);
             near_found = true;
           }
-          if (near_cell != SegmentGrid<Dim>::outside_grid && grid->cell_of(from) == near_cell)
+          if (near_cell != SegmentGrid<Dim>::outside_grid && cell == near_cell)
             binding_candidates_among(objects, std::span<const SegmentRef>(near_), from, hand_.binding_range, scratch_);
           else
             binding_candidates(objects, *grid, from, hand_.binding_range, scratch_);
-          if (const auto site = choose_binding_site(scratch_, probability, random))
+          if (const auto site = binding_site_at(scratch_, first))
             bind(objects, s.hand, site->fiber, site->abscissa, draw_unbinding_counter(random));
         }
       }

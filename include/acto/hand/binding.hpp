@@ -4,7 +4,8 @@
 //
 // Binding: a free hand at p with range r gathers every fiber segment whose orthogonal
 // projection of p falls on it at distance ≤ r ("candidates"), nearest first; each is tested
-// with p_bind = 1 − exp(−kon τ) and the first success binds at the projection. With k
+// with p_bind = 1 − exp(−kon τ) and the first success binds at the projection (drawn at once as
+// the index of the first success, first_success(), with the same law). With k
 // candidates the per-step probability is 1 − (1 − p_bind)^k. The binding region of a fiber is
 // thus a chain of open cylinders: a point beyond an end is not captured, and a vertex belongs
 // to the segment that starts there (the last vertex to the last segment), so a straight fiber
@@ -100,13 +101,19 @@ void binding_candidates_among(const Objects<Dim>& objects, std::span<const Segme
   detail::sort_candidates(out);
 }
 
+/// Throws unless the grid was built for queries within `range`.
+template <int Dim>
+void check_binding_range(const SegmentGrid<Dim>& grid, double range) {
+  if (range > grid.reach())
+    throw_parameter("binding range (µm)", range, "<= the segment grid's reach " + detail::to_text(grid.reach()));
+}
+
 /// The candidates of a hand at p with range r, nearest first, through the segment grid (whose
 /// reach must be ≥ r). accept(fiber, abscissa) may exclude sites (e.g. a couple's min_loop).
 template <int Dim, class Accept = AcceptAnySite>
 void binding_candidates(const Objects<Dim>& objects, const SegmentGrid<Dim>& grid, const Vec<Dim>& p, double range,
                         std::vector<BindingCandidate>& out, Accept accept = {}) {
-  if (range > grid.reach())
-    throw_parameter("binding range (µm)", range, "<= the segment grid's reach " + detail::to_text(grid.reach()));
+  check_binding_range(grid, range);
   binding_candidates_among(objects, grid.cell_segments(grid.cell_of(p)), p, range, out, accept);
 }
 
@@ -140,22 +147,47 @@ void binding_candidates_brute_force(const Objects<Dim>& objects, const Vec<Dim>&
   detail::sort_candidates(out);
 }
 
-/// Tests the candidates in order, each with `probability`; the first success is the site.
+/// Where the first success falls in a sequence of independent trials of success `probability`:
+/// the number of failures before it, Geometric(p), P(k) = (1 − p)^k p (inversion of its
+/// distribution function: Devroye, Non-Uniform Random Variate Generation, 1986, §X.2). One draw
+/// stands for Cytosim's test of every candidate in turn, with the same law; and since a hand has
+/// no more candidates than segments in its grid cell, an index at or beyond that count says
+/// "binds nowhere" without a search (most hands, at kon τ ≪ 1).
+inline double first_success(double probability, RandomStream& random) {
+  if (!(probability < 1)) return 0;
+  return std::floor(std::log(random.uniform_open0()) / std::log1p(-probability));
+}
+
+/// The candidate at `index` (first_success) if there is one: the first success among candidates
+/// tested in order, each with its probability.
+inline std::optional<BindingSite> binding_site_at(const std::vector<BindingCandidate>& candidates, double index) {
+  if (!(index < static_cast<double>(candidates.size()))) return std::nullopt;
+  const BindingCandidate& c = candidates[static_cast<std::size_t>(index)];
+  return BindingSite{c.fiber, c.abscissa};
+}
+
+/// Tests the candidates in order, each with `probability`; the first success is the site
+/// (one draw: first_success).
 inline std::optional<BindingSite> choose_binding_site(const std::vector<BindingCandidate>& candidates,
                                                       double probability, RandomStream& random) {
-  for (const auto& c : candidates)
-    if (random.uniform() < probability) return BindingSite{c.fiber, c.abscissa};
-  return std::nullopt;
+  return binding_site_at(candidates, first_success(probability, random));
 }
 
 /// One binding attempt of a free hand at p (range r, per-candidate probability): Cytosim's rule.
-/// `scratch` holds the candidates (reused to avoid allocation).
+/// The candidates are gathered only if the first success falls within the count of segments in
+/// p's grid cell. `scratch` holds the candidates (reused to avoid allocation).
 template <int Dim, class Accept = AcceptAnySite>
 std::optional<BindingSite> attempt_binding(const Objects<Dim>& objects, const SegmentGrid<Dim>& grid, const Vec<Dim>& p,
                                            double range, double probability, RandomStream& random,
                                            std::vector<BindingCandidate>& scratch, Accept accept = {}) {
+  const double index = first_success(probability, random);
+  const std::size_t cell = grid.cell_of(p);
+  if (!(index < static_cast<double>(grid.cell_segments(cell).size()))) {
+    check_binding_range(grid, range);
+    return std::nullopt;
+  }
   binding_candidates(objects, grid, p, range, scratch, accept);
-  return choose_binding_site(scratch, probability, random);
+  return binding_site_at(scratch, index);
 }
 
 }  // namespace acto
