@@ -104,7 +104,7 @@ TEST_CASE("first_success is Geometric(p): P(k) = (1 - p)^k p", "[couples][kineti
   const double p = 0.02;  // the paper's kon τ
   const int draws = 100000 / scale;
   double sum = 0, beyond = 0;
-  const double cell = 25;  // a grid cell's segment count: beyond it, no search
+  const double cell = 25;  // the tail beyond 25 trials
   for (int i = 0; i < draws; ++i) {
     RandomStream random(5, 1, 2, static_cast<std::uint32_t>(i));
     const double k = first_success(p, random);

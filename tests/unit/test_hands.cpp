@@ -183,8 +183,7 @@ void check_grid_equals_brute_force(std::uint64_t seed) {
     SegmentGrid<Dim> grid;
     grid.rebuild(o, reach);
     std::vector<BindingCandidate> a, b;
-    std::vector<SegmentRef> near;
-    std::size_t found = 0, shared_found = 0;
+    std::size_t found = 0;
     for (int q = 0; q < 4000; ++q) {
       Vec<Dim> p;
       if (q % 4 == 0) {  // near a fiber: the interesting case
@@ -201,23 +200,17 @@ void check_grid_equals_brute_force(std::uint64_t seed) {
         binding_candidates_brute_force(o, p, range, b);
         REQUIRE(a == b);
         found += a.size();
-        // A multilinker's shortcut: the segments of its centre's cell within r + range of the
-        // centre, for a hand grafted r away in the same cell, give the same candidates.
-        const double r = 0.006;
-        Vec<Dim> offset;
-        for (int d = 0; d < Dim; ++d) offset[d] = random.gaussian();
-        const Vec<Dim> centre = p + r * offset.normalized();
-        const auto cell = grid.cell_of(centre);
-        if (cell != SegmentGrid<Dim>::outside_grid && cell == grid.cell_of(p)) {
-          segments_near(o, grid.cell_segments(cell), centre, r + range, near);
-          binding_candidates_among(o, std::span<const SegmentRef>(near), p, range, a);
-          REQUIRE(a == b);
-          shared_found += a.size();
+        // Binding with probability 1 marks every segment of the cell: the nearest candidate.
+        RandomStream certain(1, 2, 3, static_cast<std::uint32_t>(q));
+        const auto site = attempt_binding(o, grid, p, range, 1.0, certain, a);
+        REQUIRE(site.has_value() == !b.empty());
+        if (site) {
+          REQUIRE(site->fiber == b.front().fiber);
+          REQUIRE(site->abscissa == b.front().abscissa);
         }
       }
     }
     CHECK(found > 500);  // the comparison saw many non-empty candidate lists
-    CHECK(shared_found > 300);
   }
 }
 }  // namespace

@@ -254,10 +254,6 @@ class Multilinkers {
     const SegmentGrid<Dim>* grid = nullptr;
     for (std::size_t m = 0; m < size(); ++m) {
       RandomStream random = context.random(static_cast<std::uint32_t>(m));
-      // The segments of the centre's cell within reach of any anchor, found at the first free
-      // hand: hands whose anchor shares that cell test only these (the same candidates).
-      std::size_t near_cell = SegmentGrid<Dim>::outside_grid;
-      bool near_found = false;
       for (int a = 0; a < V; ++a) {
         SingleState& s = singles_[index(m, a)];
         if (s.bound()) {
@@ -274,22 +270,8 @@ class Multilinkers {
           s.hand.at = fiber.interpolate(s.hand.abscissa);
         } else if (hand_.binding_rate > 0 && objects.num_fibers() > 0) {
           if (!grid) grid = &context.segment_grid();
-          const Vec<Dim> from = objects.point(s.anchor);
-          // Beyond the count of its cell's segments the first success binds nowhere: no search.
-          const double first = first_success(probability, random);
-          const std::size_t cell = grid->cell_of(from);
-          if (!(first < static_cast<double>(grid->cell_segments(cell).size()))) continue;
-          if (!near_found) {
-            const Vec<Dim> centre = objects.point(solids_[m].centre_point());
-            near_cell = grid->cell_of(centre);
-            segments_near(objects, grid->cell_segments(near_cell), centre, p_.radius + hand_.binding_range, near_);
-            near_found = true;
-          }
-          if (near_cell != SegmentGrid<Dim>::outside_grid && cell == near_cell)
-            binding_candidates_among(objects, std::span<const SegmentRef>(near_), from, hand_.binding_range, scratch_);
-          else
-            binding_candidates(objects, *grid, from, hand_.binding_range, scratch_);
-          if (const auto site = binding_site_at(scratch_, first))
+          if (const auto site = attempt_binding(objects, *grid, Vec<Dim>(objects.point(s.anchor)), hand_.binding_range, probability,
+                                                random, scratch_))
             bind(objects, s.hand, site->fiber, site->abscissa, draw_unbinding_counter(random));
         }
       }
@@ -348,7 +330,6 @@ class Multilinkers {
   std::vector<SingleState> singles_;
   std::vector<LinkSpring> links_;
   std::vector<BindingCandidate> scratch_;
-  std::vector<SegmentRef> near_;
 };
 
 }  // namespace acto

@@ -4,8 +4,8 @@
 //
 // Binding: a free hand at p with range r gathers every fiber segment whose orthogonal
 // projection of p falls on it at distance ≤ r ("candidates"), nearest first; each is tested
-// with p_bind = 1 − exp(−kon τ) and the first success binds at the projection (drawn at once as
-// the index of the first success, first_success(), with the same law). With k
+// with p_bind = 1 − exp(−kon τ) and the first success binds at the projection (drawn with the
+// same law by marking segments, attempt_binding(), so that few are tested). With k
 // candidates the per-step probability is 1 − (1 − p_bind)^k. The binding region of a fiber is
 // thus a chain of open cylinders: a point beyond an end is not captured, and a vertex belongs
 // to the segment that starts there (the last vertex to the last segment), so a straight fiber
@@ -89,18 +89,6 @@ inline void sort_candidates(std::vector<BindingCandidate>& out) {
 }
 }  // namespace detail
 
-/// The candidates of a hand at p among the given segments only (a superset of those in range:
-/// p's grid cell, or what segments_near() kept of it), nearest first.
-template <int Dim, class Accept = AcceptAnySite>
-void binding_candidates_among(const Objects<Dim>& objects, std::span<const SegmentRef> segments, const Vec<Dim>& p,
-                              double range, std::vector<BindingCandidate>& out, Accept accept = {}) {
-  out.clear();
-  const double range2 = range * range;
-  for (const SegmentRef& ref : segments)
-    detail::test_segment(objects.fiber(ref.fiber), ref.fiber, ref.segment, p, range2, accept, out);
-  detail::sort_candidates(out);
-}
-
 /// Throws unless the grid was built for queries within `range`.
 template <int Dim>
 void check_binding_range(const SegmentGrid<Dim>& grid, double range) {
@@ -114,23 +102,12 @@ template <int Dim, class Accept = AcceptAnySite>
 void binding_candidates(const Objects<Dim>& objects, const SegmentGrid<Dim>& grid, const Vec<Dim>& p, double range,
                         std::vector<BindingCandidate>& out, Accept accept = {}) {
   check_binding_range(grid, range);
-  binding_candidates_among(objects, grid.cell_segments(grid.cell_of(p)), p, range, out, accept);
-}
-
-/// The segments of a grid cell whose closest approach to `centre` is within `radius` (plus a
-/// 1e-9 µm margin against rounding): for hands grafted within r of a centre with range ρ,
-/// radius = r + ρ keeps every segment any of them can reach (the triangle inequality), so a
-/// multilinker scans its cell once instead of once per hand.
-template <int Dim>
-void segments_near(const Objects<Dim>& objects, std::span<const SegmentRef> cell, const Vec<Dim>& centre, double radius,
-                   std::vector<SegmentRef>& out) {
   out.clear();
-  const double limit = (radius + 1e-9) * (radius + 1e-9);
-  for (const SegmentRef& ref : cell) {
-    const auto fiber = objects.fiber(ref.fiber);
-    const int s = static_cast<int>(ref.segment);
-    if (closest_on_segment<Dim>(centre, fiber.point(s), fiber.point(s + 1)).second <= limit) out.push_back(ref);
-  }
+  const double range2 = range * range;
+  grid.for_each_near(p, [&](std::span<const SegmentRef> run) {
+    for (const SegmentRef& ref : run) detail::test_segment(objects.fiber(ref.fiber), ref.fiber, ref.segment, p, range2, accept, out);
+  });
+  detail::sort_candidates(out);
 }
 
 /// The same candidates by scanning every segment: the reference the grid is tested against.
@@ -149,45 +126,38 @@ void binding_candidates_brute_force(const Objects<Dim>& objects, const Vec<Dim>&
 
 /// Where the first success falls in a sequence of independent trials of success `probability`:
 /// the number of failures before it, Geometric(p), P(k) = (1 − p)^k p (inversion of its
-/// distribution function: Devroye, Non-Uniform Random Variate Generation, 1986, §X.2). One draw
-/// stands for Cytosim's test of every candidate in turn, with the same law; and since a hand has
-/// no more candidates than segments in its grid cell, an index at or beyond that count says
-/// "binds nowhere" without a search (most hands, at kon τ ≪ 1).
+/// distribution function: Devroye, Non-Uniform Random Variate Generation, 1986, §X.2).
 inline double first_success(double probability, RandomStream& random) {
   if (!(probability < 1)) return 0;
   return std::floor(std::log(random.uniform_open0()) / std::log1p(-probability));
 }
 
-/// The candidate at `index` (first_success) if there is one: the first success among candidates
-/// tested in order, each with its probability.
-inline std::optional<BindingSite> binding_site_at(const std::vector<BindingCandidate>& candidates, double index) {
-  if (!(index < static_cast<double>(candidates.size()))) return std::nullopt;
-  const BindingCandidate& c = candidates[static_cast<std::size_t>(index)];
-  return BindingSite{c.fiber, c.abscissa};
-}
-
-/// Tests the candidates in order, each with `probability`; the first success is the site
-/// (one draw: first_success).
-inline std::optional<BindingSite> choose_binding_site(const std::vector<BindingCandidate>& candidates,
-                                                      double probability, RandomStream& random) {
-  return binding_site_at(candidates, first_success(probability, random));
-}
-
-/// One binding attempt of a free hand at p (range r, per-candidate probability): Cytosim's rule.
-/// The candidates are gathered only if the first success falls within the count of segments in
-/// p's grid cell. `scratch` holds the candidates (reused to avoid allocation).
+/// One binding attempt of a free hand at p (range r, per-candidate probability): Cytosim's rule,
+/// each candidate nearest first succeeds with `probability` and the first success binds. The
+/// same law, drawn otherwise: every segment the grid lists near p is marked with that
+/// probability, independently (the gaps between marks are Geometric(p): first_success), and the
+/// nearest marked candidate binds. Only the ~p × count marked segments are tested, not all: at
+/// the paper's kon τ = 0.02, 3 of the ~160 segments near a hand inside a contracted network.
+/// `scratch` holds the marked candidates (reused to avoid allocation).
 template <int Dim, class Accept = AcceptAnySite>
 std::optional<BindingSite> attempt_binding(const Objects<Dim>& objects, const SegmentGrid<Dim>& grid, const Vec<Dim>& p,
                                            double range, double probability, RandomStream& random,
                                            std::vector<BindingCandidate>& scratch, Accept accept = {}) {
-  const double index = first_success(probability, random);
-  const std::size_t cell = grid.cell_of(p);
-  if (!(index < static_cast<double>(grid.cell_segments(cell).size()))) {
-    check_binding_range(grid, range);
-    return std::nullopt;
-  }
-  binding_candidates(objects, grid, p, range, scratch, accept);
-  return binding_site_at(scratch, index);
+  check_binding_range(grid, range);
+  scratch.clear();
+  const double range2 = range * range;
+  double next = first_success(probability, random);  // the next mark, from the start of the run
+  grid.for_each_near(p, [&](std::span<const SegmentRef> run) {
+    const double size = static_cast<double>(run.size());
+    for (; next < size; next += 1 + first_success(probability, random)) {
+      const SegmentRef& ref = run[static_cast<std::size_t>(next)];
+      detail::test_segment(objects.fiber(ref.fiber), ref.fiber, ref.segment, p, range2, accept, scratch);
+    }
+    next -= size;
+  });
+  if (scratch.empty()) return std::nullopt;
+  detail::sort_candidates(scratch);
+  return BindingSite{scratch.front().fiber, scratch.front().abscissa};
 }
 
 }  // namespace acto

@@ -1,9 +1,11 @@
 #pragma once
 // SegmentGrid<Dim>: a uniform cell grid over the fiber segments of a scene (SPEC §3). Each
-// segment is registered in every cell that its bounding box, grown by `reach`, overlaps; a
-// point's own cell then lists every segment within `reach` of it (and a few more). Rebuilt in
-// O(segments + cells touched) with flat arrays: counting sort, no per-cell allocation, and no
-// clearing of cells that were never touched.
+// segment is registered once, in the cell of its midpoint, with cells at least `reach` + half the
+// longest segment wide: a segment within `reach` of a point p has its midpoint within one cell of
+// p on every axis, so p's cell and its neighbours (3^Dim) list it (and a few more). Rebuilt in
+// O(segments + cells) by a counting sort over flat arrays: one entry per segment, no per-cell
+// allocation. (Registering each segment in every cell its grown bounding box touched, as before
+// 2026-12-17, made 15 entries per segment and cost 0.55 ms per step on the paper scene.)
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -41,29 +43,34 @@ class SegmentGrid {
   void rebuild(const Objects<Dim>& objects, double reach) {
     require_non_negative("segment grid reach (µm)", reach);
     reach_ = reach;
-    entries_.clear();
     std::size_t segments = 0;
-    double mean_segment = 0;
+    double longest = 0;
     Vec<Dim> lo = Vec<Dim>::Constant(1e300), hi = Vec<Dim>::Constant(-1e300);
+    midpoints_.clear();
     for (std::size_t f = 0; f < objects.num_fibers(); ++f) {
       const auto fiber = objects.fiber(f);
       segments += static_cast<std::size_t>(fiber.num_segments());
-      mean_segment += fiber.length();
-      for (int i = 0; i < fiber.num_points(); ++i) {
-        lo = lo.cwiseMin(fiber.point(i));
-        hi = hi.cwiseMax(fiber.point(i));
+      for (int s = 0; s < fiber.num_segments(); ++s) {
+        const Vec<Dim> a = fiber.point(s), b = fiber.point(s + 1);
+        longest = std::max(longest, (b - a).squaredNorm());
+        const Vec<Dim> m = 0.5 * (a + b);
+        lo = lo.cwiseMin(m);
+        hi = hi.cwiseMax(m);
+        midpoints_.push_back(m);
       }
     }
+    entries_.clear();
     if (segments == 0) {
       dims_.fill(0);
       start_.assign(1, 0);
       return;
     }
-    mean_segment /= static_cast<double>(segments);
-    origin_ = lo.array() - reach;
-    const Vec<Dim> extent = (hi - lo).array() + 2 * reach;
-    // Cells about the segmentation (or the reach, if larger), capped at ~ 8 cells per segment.
-    cell_ = std::max({mean_segment, reach, 1e-9});
+    // A segment's points are within half its length of its midpoint: the margin (a relative
+    // 1e-9 and 1e-12 µm) keeps rounding from dropping one at exactly reach.
+    cell_ = std::max((reach + 0.5 * std::sqrt(longest)) * (1 + 1e-9) + 1e-12, 1e-9);
+    origin_ = lo;
+    const Vec<Dim> extent = hi - lo;
+    // At most ~ 8 cells per segment, so that sparse scenes do not pay for empty cells.
     for (;;) {
       std::size_t cells = 1;
       for (int d = 0; d < Dim; ++d) cells *= static_cast<std::size_t>(std::floor(extent[d] / cell_)) + 1;
@@ -75,65 +82,48 @@ class SegmentGrid {
       dims_[d] = static_cast<std::int64_t>(std::floor(extent[d] / cell_)) + 1;
       cells *= static_cast<std::size_t>(dims_[d]);
     }
+    cell_of_segment_.resize(segments);
     start_.assign(cells + 1, 0);
-    // Two passes (count, then fill) over the same cell ranges.
-    for (int pass = 0; pass < 2; ++pass) {
-      for (std::size_t f = 0; f < objects.num_fibers(); ++f) {
-        const auto fiber = objects.fiber(f);
-        for (int s = 0; s < fiber.num_segments(); ++s) {
-          const Vec<Dim> a = fiber.point(s), b = fiber.point(s + 1);
-          std::array<std::int64_t, 3> c0{0, 0, 0}, c1{0, 0, 0};
-          for (int d = 0; d < Dim; ++d) {
-            c0[d] = clamp_cell(d, (std::min(a[d], b[d]) - reach - origin_[d]) / cell_);
-            c1[d] = clamp_cell(d, (std::max(a[d], b[d]) + reach - origin_[d]) / cell_);
-          }
-          for (std::int64_t z = c0[2]; z <= c1[2]; ++z)
-            for (std::int64_t y = c0[1]; y <= c1[1]; ++y)
-              for (std::int64_t x = c0[0]; x <= c1[0]; ++x) {
-                const std::size_t cell = flat({x, y, z});
-                if (pass == 0) ++start_[cell + 1];
-                else entries_[cursor_[cell]++] = {static_cast<std::uint32_t>(f), static_cast<std::uint32_t>(s)};
-              }
-        }
-      }
-      if (pass == 0) {
-        for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
-        entries_.resize(start_[cells]);
-        cursor_.assign(start_.begin(), start_.end() - 1);
-      }
+    for (std::size_t i = 0; i < segments; ++i) {
+      std::array<std::int64_t, 3> c{0, 0, 0};
+      for (int d = 0; d < Dim; ++d) c[d] = std::min<std::int64_t>(static_cast<std::int64_t>((midpoints_[i][d] - origin_[d]) / cell_), dims_[d] - 1);
+      ++start_[(cell_of_segment_[i] = flat(c)) + 1];
     }
+    for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
+    entries_.resize(segments);
+    cursor_.assign(start_.begin(), start_.end() - 1);
+    std::size_t i = 0;
+    for (std::size_t f = 0; f < objects.num_fibers(); ++f)
+      for (int s = 0; s < objects.fiber(f).num_segments(); ++s, ++i)
+        entries_[cursor_[cell_of_segment_[i]]++] = {static_cast<std::uint32_t>(f), static_cast<std::uint32_t>(s)};
   }
-  /// The cell holding p, or outside_grid: its segments (cell_segments) are a superset of those
-  /// within `reach` of p, the same for every point of the cell; outside the grid nothing is in
-  /// reach.
-  static constexpr std::size_t outside_grid = static_cast<std::size_t>(-1);
-  std::size_t cell_of(const Vec<Dim>& p) const {
-    if (entries_.empty()) return outside_grid;
-    std::array<std::int64_t, 3> c{0, 0, 0};
+
+  /// Calls visit(span) for runs of segments that together hold every segment within `reach` of
+  /// p (and a few more), in a fixed order for a given grid: one run per row of neighbouring
+  /// cells (3^(Dim−1) rows, the cells of a row adjacent in memory). Nothing beyond the grid.
+  template <class Visit>
+  void for_each_near(const Vec<Dim>& p, Visit&& visit) const {
+    if (entries_.empty()) return;
+    std::array<std::int64_t, 3> c0{0, 0, 0}, c1{0, 0, 0};
     for (int d = 0; d < Dim; ++d) {
-      const double u = (p[d] - origin_[d]) / cell_;
-      if (!(u >= 0 && u < static_cast<double>(dims_[d]))) return outside_grid;
-      c[d] = static_cast<std::int64_t>(u);
+      const double u = std::floor((p[d] - origin_[d]) / cell_);
+      if (!(u >= -1 && u <= static_cast<double>(dims_[d]))) return;  // no midpoint within a cell (NaN too)
+      const auto k = static_cast<std::int64_t>(u);
+      c0[d] = std::max<std::int64_t>(k - 1, 0);
+      c1[d] = std::min<std::int64_t>(k + 1, dims_[d] - 1);
+      if (c0[d] > c1[d]) return;
     }
-    return flat(c);
-  }
-  /// The segments registered in a cell (none outside the grid).
-  std::span<const SegmentRef> cell_segments(std::size_t cell) const {
-    if (cell == outside_grid) return {};
-    return {entries_.data() + start_[cell], entries_.data() + start_[cell + 1]};
+    for (std::int64_t z = c0[2]; z <= c1[2]; ++z)
+      for (std::int64_t y = c0[1]; y <= c1[1]; ++y) {
+        const std::size_t first = start_[flat({c0[0], y, z})], last = start_[flat({c1[0], y, z}) + 1];
+        if (last > first) visit(std::span<const SegmentRef>(entries_.data() + first, last - first));
+      }
   }
   double reach() const { return reach_; }
   double cell_size() const { return cell_; }
   std::size_t num_entries() const { return entries_.size(); }
 
  private:
-  // ⌊u⌋ clamped to [0, dims − 1]; truncation is the floor once u > 0, and it avoids a libm call
-  // per cell bound (floor is not inlined without SSE4.1). NaN maps to 0.
-  std::int64_t clamp_cell(int d, double u) const {
-    if (!(u > 0)) return 0;
-    const auto last = static_cast<double>(dims_[d] - 1);
-    return u >= last ? dims_[d] - 1 : static_cast<std::int64_t>(u);
-  }
   std::size_t flat(const std::array<std::int64_t, 3>& c) const {
     std::size_t index = static_cast<std::size_t>(c[Dim - 1]);
     for (int d = Dim - 2; d >= 0; --d) index = index * static_cast<std::size_t>(dims_[d]) + static_cast<std::size_t>(c[d]);
@@ -143,7 +133,8 @@ class SegmentGrid {
   Vec<Dim> origin_ = Vec<Dim>::Zero();
   std::array<std::int64_t, 3> dims_{0, 0, 0};
   std::vector<std::size_t> start_{0};
-  std::vector<std::size_t> cursor_;
+  std::vector<std::size_t> cursor_, cell_of_segment_;
+  std::vector<Vec<Dim>> midpoints_;
   std::vector<SegmentRef> entries_;
 };
 
