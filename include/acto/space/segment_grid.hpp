@@ -86,7 +86,7 @@ class SegmentGrid {
     start_.assign(cells + 1, 0);
     for (std::size_t i = 0; i < segments; ++i) {
       std::array<std::int64_t, 3> c{0, 0, 0};
-      for (int d = 0; d < Dim; ++d) c[d] = std::min<std::int64_t>(static_cast<std::int64_t>((midpoints_[i][d] - origin_[d]) / cell_), dims_[d] - 1);
+      for (int d = 0; d < Dim; ++d) c[d] = clamp_cell(d, (midpoints_[i][d] - origin_[d]) / cell_);
       ++start_[(cell_of_segment_[i] = flat(c)) + 1];
     }
     for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
@@ -124,6 +124,12 @@ class SegmentGrid {
   std::size_t num_entries() const { return entries_.size(); }
 
  private:
+  // ⌊u⌋ clamped to [0, dims − 1], compared as a double before the conversion (NaN maps to 0).
+  std::int64_t clamp_cell(int d, double u) const {
+    if (!(u > 0)) return 0;
+    const auto last = static_cast<double>(dims_[d] - 1);
+    return u >= last ? dims_[d] - 1 : static_cast<std::int64_t>(u);
+  }
   std::size_t flat(const std::array<std::int64_t, 3>& c) const {
     std::size_t index = static_cast<std::size_t>(c[Dim - 1]);
     for (int d = Dim - 2; d >= 0; --d) index = index * static_cast<std::size_t>(dims_[d]) + static_cast<std::size_t>(c[d]);
