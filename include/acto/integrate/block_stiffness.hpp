@@ -71,6 +71,8 @@ class BlockStiffness {
     return Block(values_.data() + offsets_[body], n, n);
   }
   Form form(std::size_t body) const { return forms_[body]; }
+  /// Whether points i and j belong to one body (terms across bodies are dropped).
+  bool same_body(std::size_t i, std::size_t j) const { return objects_->body_index_of(i) == objects_->body_index_of(j); }
   std::size_t size() const { return forms_.size(); }
 
  private:

@@ -200,13 +200,11 @@ class BodyBlockPreconditioner {
       for (std::size_t j = 0; j < s; ++j) sum += schur_inverse[i * s + j] * t[j];
       lambda[i] = sum;
     }
-    // Jᵀλ into u as scratch, then z = y − A⁻¹Jᵀλ.
-    for (std::size_t i = 0; i < Dim * n; ++i) u[i] = 0;
-    for (std::size_t j = 0; j < s; ++j)
-      for (int k = 0; k < Dim; ++k) {
-        u[Dim * j + k] -= lambda[j] * d[Dim * j + k];
-        u[Dim * (j + 1) + k] += lambda[j] * d[Dim * j + k];
-      }
+    // Jᵀλ into u as scratch (point i: λ_{i−1} d_{i−1} − λ_i d_i, each point written once: a
+    // zeroing pass first was 8% of the kernel), then z = y − A⁻¹Jᵀλ.
+    for (std::size_t i = 0; i < n; ++i)
+      for (int k = 0; k < Dim; ++k)
+        u[Dim * i + k] = (i > 0 ? lambda[i - 1] * d[Dim * (i - 1) + k] : 0.0) - (i < s ? lambda[i] * d[Dim * i + k] : 0.0);
     for (std::size_t i = 0; i < Dim * n; ++i) z[i] = y[i];
     per_axis(u, z, true);
     const double drag = 1 / e.mobility;

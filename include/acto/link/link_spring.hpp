@@ -104,13 +104,14 @@ struct LinkSpring {
   /// K(m, n) += −c_m c_n k I into the blocks (terms across bodies are ignored by BlockStiffness).
   template <int Dim>
   void add_preconditioner(BlockStiffness<Dim>& blocks) const {
-    for_each_term([&](std::size_t i, std::size_t j, double cc) { blocks.add_isotropic(i, j, -cc * stiffness); });
+    for_each_term(blocks.same_body(a.point, b.point),
+                  [&](std::size_t i, std::size_t j, double cc) { blocks.add_isotropic(i, j, -cc * stiffness); });
   }
   /// K(m, n) += −c_m c_n G.
   template <int Dim>
   void add_preconditioner(const double* g, BlockStiffness<Dim>& blocks) const {
     const Eigen::Map<const Eigen::Matrix<double, Dim, Dim>> m(g);
-    for_each_term([&](std::size_t i, std::size_t j, double cc) { blocks.add(i, j, (-cc) * m); });
+    for_each_term(blocks.same_body(a.point, b.point), [&](std::size_t i, std::size_t j, double cc) { blocks.add(i, j, (-cc) * m); });
   }
 
  private:
@@ -123,14 +124,16 @@ struct LinkSpring {
     return {Term{a.point, -(1 - a.weight)}, Term{a.point + 1, -a.weight}, Term{b.point, 1 - b.weight},
             Term{b.point + 1, b.weight}};
   }
-  // term(i, j, c_i c_j) for every pair of flanking points (BlockStiffness drops the pairs
-  // across two bodies).
+  // term(i, j, c_i c_j) for every pair of flanking points on one body: an end's two points
+  // always are, the two ends only when `joined` (BlockStiffness would drop the pairs across
+  // bodies, after looking both up: most links join two bodies).
   template <class Term2>
-  void for_each_term(Term2&& term) const {
+  void for_each_term(bool joined, Term2&& term) const {
     const auto ends = coefficients();
-    for (const auto& [i, ci] : ends)
-      for (const auto& [j, cj] : ends)
-        if (ci != 0 && cj != 0) term(i, j, ci * cj);
+    for (std::size_t m = 0; m < ends.size(); ++m)
+      for (std::size_t n = 0; n < ends.size(); ++n)
+        if (ends[m].c != 0 && ends[n].c != 0 && (joined || (m < 2) == (n < 2)))
+          term(ends[m].point, ends[n].point, ends[m].c * ends[n].c);
   }
   // o −= sign · c · fa on the points flanking `end` (c = 1 − w, w), as spread() does.
   template <int Dim>
