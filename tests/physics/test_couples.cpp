@@ -104,18 +104,18 @@ TEST_CASE("first_success is Geometric(p): P(k) = (1 - p)^k p", "[couples][kineti
   const double p = 0.02;  // the paper's kon τ
   const int draws = 100000 / scale;
   double sum = 0, beyond = 0;
-  const double cell = 25;  // the tail beyond 25 trials
+  const double tail = 25;  // the tail from 25 failures on
   for (int i = 0; i < draws; ++i) {
     RandomStream random(5, 1, 2, static_cast<std::uint32_t>(i));
     const double k = first_success(p, random);
     REQUIRE(k == std::floor(k));
     REQUIRE(k >= 0);
     sum += k;
-    beyond += k >= cell ? 1 : 0;
+    beyond += k >= tail ? 1 : 0;
   }
   const double n = draws, mean = (1 - p) / p, sd = std::sqrt(1 - p) / p;
   CHECK(std::abs(sum / n - mean) < 5 * sd / std::sqrt(n));
-  const double skip = std::pow(1 - p, cell);  // P(k ≥ 25) = (1 − p)^25 ≈ 0.60
+  const double skip = std::pow(1 - p, tail);  // P(k ≥ 25) = (1 − p)^25 ≈ 0.60
   CHECK(std::abs(beyond / n - skip) < 5 * std::sqrt(skip * (1 - skip) / n));
 }
 

@@ -96,18 +96,34 @@ void check_binding_range(const SegmentGrid<Dim>& grid, double range) {
     throw_parameter("binding range (µm)", range, "<= the segment grid's reach " + detail::to_text(grid.reach()));
 }
 
+namespace detail {
+// Tests the segments the grid lists near p (its reach must be ≥ range) into `out`, nearest first,
+// skipping gap() of them before each test: none for every candidate, Geometric ones for marks.
+template <int Dim, class Gap, class Accept>
+void test_near(const Objects<Dim>& objects, const SegmentGrid<Dim>& grid, const Vec<Dim>& p, double range, Gap&& gap,
+               Accept& accept, std::vector<BindingCandidate>& out) {
+  check_binding_range(grid, range);
+  out.clear();
+  const double range2 = range * range;
+  double next = gap();  // the next segment tested, from the start of the run
+  grid.for_each_near(p, [&](std::span<const SegmentRef> run) {
+    const double size = static_cast<double>(run.size());
+    for (; next < size; next += 1 + gap()) {
+      const SegmentRef& ref = run[static_cast<std::size_t>(next)];
+      test_segment(objects.fiber(ref.fiber), ref.fiber, ref.segment, p, range2, accept, out);
+    }
+    next -= size;
+  });
+  sort_candidates(out);
+}
+}  // namespace detail
+
 /// The candidates of a hand at p with range r, nearest first, through the segment grid (whose
 /// reach must be ≥ r). accept(fiber, abscissa) may exclude sites (e.g. a couple's min_loop).
 template <int Dim, class Accept = AcceptAnySite>
 void binding_candidates(const Objects<Dim>& objects, const SegmentGrid<Dim>& grid, const Vec<Dim>& p, double range,
                         std::vector<BindingCandidate>& out, Accept accept = {}) {
-  check_binding_range(grid, range);
-  out.clear();
-  const double range2 = range * range;
-  grid.for_each_near(p, [&](std::span<const SegmentRef> run) {
-    for (const SegmentRef& ref : run) detail::test_segment(objects.fiber(ref.fiber), ref.fiber, ref.segment, p, range2, accept, out);
-  });
-  detail::sort_candidates(out);
+  detail::test_near(objects, grid, p, range, [] { return 0.0; }, accept, out);
 }
 
 /// The same candidates by scanning every segment: the reference the grid is tested against.
@@ -143,20 +159,8 @@ template <int Dim, class Accept = AcceptAnySite>
 std::optional<BindingSite> attempt_binding(const Objects<Dim>& objects, const SegmentGrid<Dim>& grid, const Vec<Dim>& p,
                                            double range, double probability, RandomStream& random,
                                            std::vector<BindingCandidate>& scratch, Accept accept = {}) {
-  check_binding_range(grid, range);
-  scratch.clear();
-  const double range2 = range * range;
-  double next = first_success(probability, random);  // the next mark, from the start of the run
-  grid.for_each_near(p, [&](std::span<const SegmentRef> run) {
-    const double size = static_cast<double>(run.size());
-    for (; next < size; next += 1 + first_success(probability, random)) {
-      const SegmentRef& ref = run[static_cast<std::size_t>(next)];
-      detail::test_segment(objects.fiber(ref.fiber), ref.fiber, ref.segment, p, range2, accept, scratch);
-    }
-    next -= size;
-  });
+  detail::test_near(objects, grid, p, range, [&] { return first_success(probability, random); }, accept, scratch);
   if (scratch.empty()) return std::nullopt;
-  detail::sort_candidates(scratch);
   return BindingSite{scratch.front().fiber, scratch.front().abscissa};
 }
 
