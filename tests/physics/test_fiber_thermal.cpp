@@ -55,8 +55,8 @@ template <int D>
 ThermalResult constrained_chain(double a, int n, double segment, int samples, std::pair<double, double>& unweighted) {
   RandomStream random(2026, 12, 17, static_cast<std::uint32_t>(D));
   const auto lags = static_cast<std::size_t>(n - 1);
-  std::vector<double> swx(lags + 1, 0), sw2(lags + 1, 0), sw2x(lags + 1, 0), sw2x2(lags + 1, 0);
-  double total = 0, plain = 0, plain2 = 0;
+  std::vector<double> swx(lags + 1, 0), sw2x(lags + 1, 0), sw2x2(lags + 1, 0);
+  double total = 0, sw2 = 0, plain = 0, plain2 = 0;
   std::vector<Vec<D>> t(static_cast<std::size_t>(n));
   for (int k = 0; k < samples; ++k) {
     t[0] = Vec<D>::Zero();
@@ -87,9 +87,9 @@ ThermalResult constrained_chain(double a, int n, double segment, int samples, st
     }
     const double w = std::sqrt(det);
     total += w;
+    sw2 += w * w;
     auto add = [&](std::size_t q, double x) {
       swx[q] += w * x;
-      sw2[q] += w * w;
       sw2x[q] += w * w * x;
       sw2x2[q] += w * w * x * x;
     };
@@ -111,7 +111,7 @@ ThermalResult constrained_chain(double a, int n, double segment, int samples, st
   ThermalResult out;
   for (std::size_t q = 0; q <= lags; ++q) {
     const double mean = swx[q] / total;
-    const double error = std::sqrt(std::max(0.0, sw2x2[q] - 2 * mean * sw2x[q] + mean * mean * sw2[q])) / total;
+    const double error = std::sqrt(std::max(0.0, sw2x2[q] - 2 * mean * sw2x[q] + mean * mean * sw2)) / total;
     if (q < lags) {
       out.correlation.push_back(mean);
       out.correlation_error.push_back(error);

@@ -6,6 +6,8 @@
 #include <random>
 #include <string_view>
 
+#include <Eigen/Dense>
+
 #include <acto/integrate/conjugate_gradient.hpp>
 #include <acto/mechanics.hpp>
 
@@ -18,23 +20,46 @@ Eigen::MatrixXd random_matrix(Eigen::Index rows, Eigen::Index cols, std::mt19937
   for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = gaussian(generator);
   return m;
 }
+
+// A dense implicit step (I − cMK)x = b: M symmetric PSD of rank 10 in 14 dimensions (singular, as
+// the fibers' projections make it), K symmetric negative definite, b in the range of M.
+struct DenseStep {
+  static constexpr Eigen::Index n = 14, rank = 10;
+  static constexpr double c = 0.05;
+  Eigen::MatrixXd basis, mobility, stiffness, pseudo_inverse, op;
+  Eigen::VectorXd b, exact;
+  explicit DenseStep(std::mt19937& generator)
+      : basis(random_matrix(n, rank, generator)), mobility(basis * basis.transpose() / n) {
+    const Eigen::MatrixXd a = random_matrix(n, n, generator);
+    stiffness = -(a * a.transpose());
+    b = mobility * random_matrix(n, 1, generator);
+    pseudo_inverse = mobility.completeOrthogonalDecomposition().pseudoInverse();
+    op = Eigen::MatrixXd::Identity(n, n) - c * mobility * stiffness;
+    exact = op.partialPivLu().solve(b);
+  }
+  auto apply_k() const {
+    return [this](const Eigen::VectorXd& v, Eigen::VectorXd& out) { out = stiffness * v; };
+  }
+  auto apply_m() const {
+    return [this](const Eigen::VectorXd& f, Eigen::VectorXd& out) { out = mobility * f; };
+  }
+};
 }  // namespace
 
 TEST_CASE("conjugate gradients solve (I − cMK)x = b with a singular M, and flag an indefinite operator", "[unit][solver]") {
   std::mt19937 generator(11);
-  const Eigen::Index n = 14, rank = 10;
-  const Eigen::MatrixXd basis = random_matrix(n, rank, generator);
-  const Eigen::MatrixXd mobility = basis * basis.transpose() / n;  // PSD, rank 10
-  const Eigen::MatrixXd a = random_matrix(n, n, generator);
-  const Eigen::MatrixXd stiffness = -(a * a.transpose());  // symmetric, negative definite
-  const double c = 0.05;
-  const Eigen::VectorXd force = random_matrix(n, 1, generator);
-  const Eigen::VectorXd b = mobility * force;
-  const Eigen::VectorXd preimage = mobility.completeOrthogonalDecomposition().pseudoInverse() * b;
-  const Eigen::MatrixXd op = Eigen::MatrixXd::Identity(n, n) - c * mobility * stiffness;
-  const Eigen::VectorXd exact = op.partialPivLu().solve(b);
-  auto apply_k = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) { out = stiffness * v; };
-  auto apply_m = [&](const Eigen::VectorXd& f, Eigen::VectorXd& out) { out = mobility * f; };
+  const DenseStep system(generator);
+  const Eigen::MatrixXd& basis = system.basis;
+  const Eigen::MatrixXd& stiffness = system.stiffness;
+  const Eigen::MatrixXd& pseudo_inverse = system.pseudo_inverse;
+  const Eigen::MatrixXd& op = system.op;
+  const Eigen::VectorXd& b = system.b;
+  const Eigen::VectorXd& exact = system.exact;
+  const Eigen::Index rank = DenseStep::rank;
+  const double c = DenseStep::c;
+  const Eigen::VectorXd preimage = pseudo_inverse * b;
+  const auto apply_k = system.apply_k();
+  const auto apply_m = system.apply_m();
   Eigen::VectorXd x;
   const double threshold = 1e-11 * b.lpNorm<Eigen::Infinity>();
   const KrylovResult result = conjugate_gradient(apply_k, apply_m, c, b, preimage, x, threshold, 100);
@@ -55,6 +80,49 @@ TEST_CASE("conjugate gradients solve (I − cMK)x = b with a singular M, and fla
   const KrylovResult failed = conjugate_gradient(unstable, apply_m, c, b, preimage, x, threshold, 100);
   CHECK(failed.breakdown);
   CHECK_FALSE(failed.converged);
+}
+
+TEST_CASE("a block preconditioner exact to rounding: CG stops at rᵀBr's floor instead of stepping along rounding noise", "[unit][solver]") {
+  // B inverts the system exactly on the range of M (as the fibers' KKT blocks do on the motions
+  // their constraints allow), plus rounding ε‖z‖ normal to it; the preimage has a part in M's
+  // null space (as forces have along the constraints). One iteration solves the system; its
+  // rᵀBr is then rounding, and the next direction is noise: without the floor, 5 (and 4) of these
+  // 10 systems end 7·10⁹–5·10¹¹ × the threshold off, unconverged, and the caller would fall back.
+  for (const double null_part : {0.0, 100.0}) {
+    for (unsigned seed = 1; seed <= 10; ++seed) {
+      CAPTURE(null_part, seed);
+      std::mt19937 generator(seed);
+      const DenseStep system(generator);
+      const Eigen::MatrixXd& basis = system.basis;
+      const Eigen::MatrixXd& stiffness = system.stiffness;
+      const Eigen::MatrixXd& pseudo_inverse = system.pseudo_inverse;
+      const Eigen::MatrixXd& op = system.op;
+      const Eigen::VectorXd& b = system.b;
+      const Eigen::VectorXd& exact = system.exact;
+      const Eigen::Index n = DenseStep::n, rank = DenseStep::rank;
+      const double c = DenseStep::c;
+      const Eigen::MatrixXd range = basis.householderQr().householderQ() * Eigen::MatrixXd::Identity(n, rank);
+      const Eigen::MatrixXd null = Eigen::MatrixXd(basis.transpose().fullPivLu().kernel()).householderQr().householderQ() *
+                                   Eigen::MatrixXd::Identity(n, n - rank);
+      const Eigen::MatrixXd symmetric = pseudo_inverse - c * stiffness;
+      const Eigen::MatrixXd block = range * (range.transpose() * symmetric * range).inverse() * range.transpose();
+      const Eigen::VectorXd preimage = pseudo_inverse * b + null_part * b.norm() * (null * random_matrix(n - rank, 1, generator));
+      auto precondition = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z, Eigen::VectorXd& u) {
+        z = block * r;
+        z += 1e-16 * z.norm() * (null * random_matrix(n - rank, 1, generator));
+        u = pseudo_inverse * z;
+      };
+      // The null-space part's rounding (100 ε ‖b‖) bounds what its residual can reach.
+      const double threshold = (null_part > 0 ? 1e-9 : 1e-12) * b.lpNorm<Eigen::Infinity>();
+      Eigen::VectorXd x;
+      const KrylovResult result = conjugate_gradient(system.apply_k(), system.apply_m(), c, b, preimage, x, threshold, 100, precondition);
+      CHECK_FALSE(result.breakdown);
+      CHECK(result.converged);
+      CHECK(result.iterations == 1);
+      CHECK((b - op * x).lpNorm<Eigen::Infinity>() <= 2 * threshold);
+      CHECK((x - exact).lpNorm<Eigen::Infinity>() < 1e-9 * exact.lpNorm<Eigen::Infinity>());
+    }
+  }
 }
 
 TEST_CASE("a solid's Gram solve agrees with the pseudo-inverse, collinear and single-point solids too", "[unit][solver]") {

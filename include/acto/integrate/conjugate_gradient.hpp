@@ -11,6 +11,7 @@
 // The preconditioned residual z = M r̃ is the residual b − A x of the original system, so the
 // solve stops on the same ‖b − A x‖∞ ≤ threshold as BiCGStab (SPEC §2).
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 #include <Eigen/Core>
@@ -55,6 +56,10 @@ KrylovResult conjugate_gradient(Stiffness&& stiffness, Mobility&& mobility, doub
   }
   p = z;
   double gamma = r.dot(z);
+  // rᵀBr's rounding floor: the residual's components that B does not see (normal to the fibers'
+  // constraints, of the order of the first residual) times z's rounding there; measured at
+  // 0.3–0.6 ε × the first rᵀBr where the blocks are exact.
+  [[maybe_unused]] const double floor = 64 * std::numeric_limits<double>::epsilon() * gamma;
   [[maybe_unused]] double ratio = result.residual / std::sqrt(gamma);  // blocked: ‖M r‖∞ / √(rᵀB r) at the last test
   [[maybe_unused]] int last_check = 0;
   // With another preconditioner than M, the residual's test waits until its estimate is within
@@ -88,14 +93,18 @@ KrylovResult conjugate_gradient(Stiffness&& stiffness, Mobility&& mobility, doub
     } else {
       precondition(r, z, v);
       next = r.dot(z);
-      // rᵀBr is positive for B positive definite: at or below zero it is rounding, the floor
-      // that a tolerance near machine precision meets (tested at 10⁻⁶ × the Brownian step); the
-      // solve stops there unconverged and the caller takes another path.
-      if (!(next > 0)) break;
+      // At its floor rᵀBr is rounding, which a tolerance near machine precision meets (tested at
+      // 10⁻⁶ × the Brownian step), or a block exact to rounding (one iteration); the solve stops
+      // there, converged only if the last check below passes, else the caller takes another path.
+      // Beyond it a direction of rounding noise would get a step of 10¹³ (seen with a kernel that
+      // rounded otherwise).
+      if (!(next > floor)) break;
       // The stopping test's M r is a pass of its own: taken only where ‖M r‖∞ ≈ ρ √(rᵀB r),
-      // ρ from the last test, says the threshold is near, or every check_period iterations.
+      // ρ from the last test, says the threshold is near, or every check_period iterations, or
+      // after a drop of rᵀBr by 10⁸ in one iteration (a block exact for most of the residual),
+      // where rounding has a share in rᵀBr and ρ √(rᵀB r) no longer tracks ‖M r‖∞.
       const bool due = !(ratio * std::sqrt(next) > check_margin * threshold) ||
-                       result.iterations - last_check >= check_period;
+                       result.iterations - last_check >= check_period || next < 1e-8 * gamma;
       if (due) {
         last_check = result.iterations;
         mobility(r, m);

@@ -101,7 +101,7 @@ struct LinkSpring {
   void add_stiffness(const double* g, const Coordinates& v, Coordinates& out) const {
     spread<Dim>(Eigen::Map<const Eigen::Matrix<double, Dim, Dim>>(g) * extension<Dim>(v), out);
   }
-  /// K(m, n) += −c_m c_n k I into the blocks (terms across bodies are ignored by BlockStiffness).
+  /// K(m, n) += −c_m c_n k I into the blocks, for the pairs within one body (the blocks hold no others).
   template <int Dim>
   void add_preconditioner(BlockStiffness<Dim>& blocks) const {
     for_each_term(blocks.same_body(a.point, b.point),
