@@ -49,35 +49,29 @@ struct DenseStep {
 TEST_CASE("conjugate gradients solve (I − cMK)x = b with a singular M, and flag an indefinite operator", "[unit][solver]") {
   std::mt19937 generator(11);
   const DenseStep system(generator);
-  const Eigen::MatrixXd& basis = system.basis;
-  const Eigen::MatrixXd& stiffness = system.stiffness;
-  const Eigen::MatrixXd& pseudo_inverse = system.pseudo_inverse;
-  const Eigen::MatrixXd& op = system.op;
-  const Eigen::VectorXd& b = system.b;
-  const Eigen::VectorXd& exact = system.exact;
   const Eigen::Index rank = DenseStep::rank;
   const double c = DenseStep::c;
-  const Eigen::VectorXd preimage = pseudo_inverse * b;
+  const Eigen::VectorXd preimage = system.pseudo_inverse * system.b;
   const auto apply_k = system.apply_k();
   const auto apply_m = system.apply_m();
   Eigen::VectorXd x;
-  const double threshold = 1e-11 * b.lpNorm<Eigen::Infinity>();
-  const KrylovResult result = conjugate_gradient(apply_k, apply_m, c, b, preimage, x, threshold, 100);
+  const double threshold = 1e-11 * system.b.lpNorm<Eigen::Infinity>();
+  const KrylovResult result = conjugate_gradient(apply_k, apply_m, c, system.b, preimage, x, threshold, 100);
   CHECK_FALSE(result.breakdown);
   REQUIRE(result.converged);
   CAPTURE(result.iterations);
   CHECK(result.iterations <= rank + 4);  // exact in ≤ rank steps, plus roundoff
-  CHECK((b - op * x).lpNorm<Eigen::Infinity>() <= 2 * threshold);  // the reported residual is the true one
-  CHECK((x - exact).lpNorm<Eigen::Infinity>() < 1e-8 * exact.lpNorm<Eigen::Infinity>());
+  CHECK((system.b - system.op * x).lpNorm<Eigen::Infinity>() <= 2 * threshold);  // the reported residual is the true one
+  CHECK((x - system.exact).lpNorm<Eigen::Infinity>() < 1e-8 * system.exact.lpNorm<Eigen::Infinity>());
   // Any preimage does: one shifted by a null vector of M gives the same iterates.
-  const Eigen::VectorXd null = basis.transpose().fullPivLu().kernel().col(0);
+  const Eigen::VectorXd null = system.basis.transpose().fullPivLu().kernel().col(0);
   Eigen::VectorXd shifted;
-  conjugate_gradient(apply_k, apply_m, c, b, Eigen::VectorXd(preimage + null), shifted, threshold, 100);
+  conjugate_gradient(apply_k, apply_m, c, system.b, Eigen::VectorXd(preimage + null), shifted, threshold, 100);
   CHECK((shifted - x).lpNorm<Eigen::Infinity>() < 1e-10 * x.lpNorm<Eigen::Infinity>());
 
   // A Jacobian with positive curvature (an unstable force) makes M⁺ − cK indefinite.
-  auto unstable = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) { out = -1000 * stiffness * v; };
-  const KrylovResult failed = conjugate_gradient(unstable, apply_m, c, b, preimage, x, threshold, 100);
+  auto unstable = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) { out = -1000 * system.stiffness * v; };
+  const KrylovResult failed = conjugate_gradient(unstable, apply_m, c, system.b, preimage, x, threshold, 100);
   CHECK(failed.breakdown);
   CHECK_FALSE(failed.converged);
 }
@@ -93,34 +87,30 @@ TEST_CASE("a block preconditioner exact to rounding: CG stops at rᵀBr's floor 
       CAPTURE(null_part, seed);
       std::mt19937 generator(seed);
       const DenseStep system(generator);
-      const Eigen::MatrixXd& basis = system.basis;
-      const Eigen::MatrixXd& stiffness = system.stiffness;
-      const Eigen::MatrixXd& pseudo_inverse = system.pseudo_inverse;
-      const Eigen::MatrixXd& op = system.op;
-      const Eigen::VectorXd& b = system.b;
-      const Eigen::VectorXd& exact = system.exact;
       const Eigen::Index n = DenseStep::n, rank = DenseStep::rank;
       const double c = DenseStep::c;
-      const Eigen::MatrixXd range = basis.householderQr().householderQ() * Eigen::MatrixXd::Identity(n, rank);
-      const Eigen::MatrixXd null = Eigen::MatrixXd(basis.transpose().fullPivLu().kernel()).householderQr().householderQ() *
+      const Eigen::MatrixXd range = system.basis.householderQr().householderQ() * Eigen::MatrixXd::Identity(n, rank);
+      const Eigen::MatrixXd null = Eigen::MatrixXd(system.basis.transpose().fullPivLu().kernel()).householderQr().householderQ() *
                                    Eigen::MatrixXd::Identity(n, n - rank);
-      const Eigen::MatrixXd symmetric = pseudo_inverse - c * stiffness;
+      const Eigen::MatrixXd symmetric = system.pseudo_inverse - c * system.stiffness;
       const Eigen::MatrixXd block = range * (range.transpose() * symmetric * range).inverse() * range.transpose();
-      const Eigen::VectorXd preimage = pseudo_inverse * b + null_part * b.norm() * (null * random_matrix(n - rank, 1, generator));
+      const Eigen::VectorXd preimage =
+          system.pseudo_inverse * system.b + null_part * system.b.norm() * (null * random_matrix(n - rank, 1, generator));
       auto precondition = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z, Eigen::VectorXd& u) {
         z = block * r;
         z += 1e-16 * z.norm() * (null * random_matrix(n - rank, 1, generator));
-        u = pseudo_inverse * z;
+        u = system.pseudo_inverse * z;
       };
       // The null-space part's rounding (100 ε ‖b‖) bounds what its residual can reach.
-      const double threshold = (null_part > 0 ? 1e-9 : 1e-12) * b.lpNorm<Eigen::Infinity>();
+      const double threshold = (null_part > 0 ? 1e-9 : 1e-12) * system.b.lpNorm<Eigen::Infinity>();
       Eigen::VectorXd x;
-      const KrylovResult result = conjugate_gradient(system.apply_k(), system.apply_m(), c, b, preimage, x, threshold, 100, precondition);
+      const KrylovResult result =
+          conjugate_gradient(system.apply_k(), system.apply_m(), c, system.b, preimage, x, threshold, 100, precondition);
       CHECK_FALSE(result.breakdown);
       CHECK(result.converged);
       CHECK(result.iterations == 1);
-      CHECK((b - op * x).lpNorm<Eigen::Infinity>() <= 2 * threshold);
-      CHECK((x - exact).lpNorm<Eigen::Infinity>() < 1e-9 * exact.lpNorm<Eigen::Infinity>());
+      CHECK((system.b - system.op * x).lpNorm<Eigen::Infinity>() <= 2 * threshold);
+      CHECK((x - system.exact).lpNorm<Eigen::Infinity>() < 1e-9 * system.exact.lpNorm<Eigen::Infinity>());
     }
   }
 }
