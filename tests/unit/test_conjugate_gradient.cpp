@@ -80,8 +80,10 @@ TEST_CASE("a block preconditioner exact to rounding: CG stops at rᵀBr's floor 
   // B inverts the system exactly on the range of M (as the fibers' KKT blocks do on the motions
   // their constraints allow), plus rounding ε‖z‖ normal to it; the preimage has a part in M's
   // null space (as forces have along the constraints). One iteration solves the system; its
-  // rᵀBr is then rounding, and the next direction is noise: without the floor, 5 (and 4) of these
-  // 10 systems end 7·10⁹–5·10¹¹ × the threshold off, unconverged, and the caller would fall back.
+  // rᵀBr is then rounding, and the next direction is noise: without the guard 5 of the first 10
+  // systems and 4 of the second 10 end 7·10⁹–5·10¹¹ × the threshold off, unconverged, and the
+  // caller would fall back; the floor alone mends the first 5, the others need the check after
+  // a drop of rᵀBr.
   for (const double null_part : {0.0, 100.0}) {
     for (unsigned seed = 1; seed <= 10; ++seed) {
       CAPTURE(null_part, seed);
