@@ -25,17 +25,24 @@ const Box3 box(2.0);
 constexpr int warmup = 250;  // 1 s of the paper's dt
 
 // Heap bytes in use (glibc's mallinfo2): the scene's own memory, unlike the resident set, which
-// does not shrink between benchmarks.
-double heap_bytes() { return static_cast<double>(mallinfo2().uordblks); }
+// does not shrink between benchmarks. Blocks above glibc's mmap threshold are mapped apart
+// (hblkhd), and which ones depends on what ran before (the threshold rises as they are freed),
+// so both parts count.
+double heap_bytes() {
+  const struct mallinfo2 info = mallinfo2();
+  return static_cast<double>(info.uordblks + info.hblkhd);
+}
 
 IntegratorParameters with_solver(std::int64_t solver) {
   return {.dt = 0.004, .solver = solver == 1 ? Solver::conjugate_gradient : Solver::bicgstab};
 }
 
-template <class Scene, class Populate>
-void measure(benchmark::State& state, Populate&& populate, Scene&& scene_arguments) {
+// make() builds the scene after the first heap reading, so that the effects' own storage (the
+// couples' and multilinkers' arrays, allocated by their constructors) counts.
+template <class MakeScene, class Populate>
+void measure(benchmark::State& state, Populate&& populate, MakeScene&& make) {
   const double before = heap_bytes();
-  Scene scene = std::move(scene_arguments);
+  auto scene = make();
   const auto n = static_cast<std::size_t>(state.range(0));
   place_fibers(scene.objects(), n, FiberParameters{}, box, 1);
   populate(scene, n);
@@ -54,12 +61,14 @@ void paper(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   if constexpr (WithSteric) {
     measure(state, multilinkers<V>,
-            Scene<3, Bending, Confinement<Box3>, Brownian, Crosslinkers, Motors, Multilinkers<V>, Steric>(
-                {.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}, crosslinkers(n), motors(n), Multilinkers<V>{}, Steric{}));
+            [&] {
+              return Scene<3, Bending, Confinement<Box3>, Brownian, Crosslinkers, Motors, Multilinkers<V>, Steric>(
+                  {.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}, crosslinkers(n), motors(n), Multilinkers<V>{}, Steric{}); });
   } else {
     measure(state, multilinkers<V>,
-            Scene<3, Bending, Confinement<Box3>, Brownian, Crosslinkers, Motors, Multilinkers<V>>(
-                {.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}, crosslinkers(n), motors(n), Multilinkers<V>{}));
+            [&] {
+              return Scene<3, Bending, Confinement<Box3>, Brownian, Crosslinkers, Motors, Multilinkers<V>>(
+                  {.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}, crosslinkers(n), motors(n), Multilinkers<V>{}); });
   }
 }
 
@@ -100,20 +109,20 @@ void paper_after_20s(benchmark::State& state) {
 
 // The ladder, one effect more each rung.
 void ladder_1_fibers(benchmark::State& state) {
-  measure(state, no_solids, Scene<3, Bending, Brownian>({.seed = 1}, Bending{}, Brownian{}));
+  measure(state, no_solids, [&] { return Scene<3, Bending, Brownian>({.seed = 1}, Bending{}, Brownian{}); });
 }
 void ladder_2_confinement(benchmark::State& state) {
-  measure(state, no_solids, Scene<3, Bending, Confinement<Box3>, Brownian>({.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}));
+  measure(state, no_solids, [&] { return Scene<3, Bending, Confinement<Box3>, Brownian>({.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}); });
 }
 void ladder_3_crosslinkers(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  measure(state, no_solids, Scene<3, Bending, Confinement<Box3>, Brownian, Crosslinkers>(
-                                {.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}, crosslinkers(n)));
+  measure(state, no_solids, [&] { return Scene<3, Bending, Confinement<Box3>, Brownian, Crosslinkers>(
+                                {.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}, crosslinkers(n)); });
 }
 void ladder_4_motors(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  measure(state, no_solids, Scene<3, Bending, Confinement<Box3>, Brownian, Crosslinkers, Motors>(
-                                {.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}, crosslinkers(n), motors(n)));
+  measure(state, no_solids, [&] { return Scene<3, Bending, Confinement<Box3>, Brownian, Crosslinkers, Motors>(
+                                {.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}, crosslinkers(n), motors(n)); });
 }
 void ladder_5_multilinkers(benchmark::State& state) { paper<6, false>(state); }
 void ladder_6_steric(benchmark::State& state) { paper<6, true>(state); }
