@@ -37,8 +37,8 @@ IntegratorParameters with_solver(std::int64_t solver) {
   return {.dt = 0.004, .solver = solver == 1 ? Solver::conjugate_gradient : Solver::bicgstab};
 }
 
-// make() builds the scene after the first heap reading, so that the effects' own storage (the
-// couples' and multilinkers' arrays, allocated by their constructors) counts.
+// make() builds the scene after the first heap reading, so that what the effects' constructors
+// allocate (the couples' arrays) counts.
 template <class MakeScene, class Populate>
 void measure(benchmark::State& state, Populate&& populate, MakeScene&& make) {
   const double before = heap_bytes();
