@@ -82,7 +82,7 @@ class MaxCliqueSearch {
     improved_ = false;
     current_.clear();
     level(0).P = candidates;
-    expand(prefix_size, 0);
+    search(prefix_size);
     best = best_;
     return improved_;
   }
@@ -94,35 +94,64 @@ class MaxCliqueSearch {
     std::vector<std::uint64_t> P;  // candidates: common neighbours of the current clique
     std::vector<std::uint32_t> vertex, colour;
     std::vector<std::uint64_t> uncoloured, q;
+    std::size_t size = 0;          // clique size at this level
+    std::size_t next = 0;          // branching candidates left: vertex[0, next)
   };
   // A deque keeps references to existing levels valid while deeper ones are added.
   Level& level(std::size_t depth) {
     while (levels_.size() <= depth) levels_.emplace_back();
     return levels_[depth];
   }
-  void expand(std::size_t size, std::size_t depth) {
-    Level& L = level(depth);
-    Level& child = level(depth + 1);
+  void enter(Level& L, std::size_t size) {
     colour_sort(L.P, size, L);
-    child.P.resize(W_);
-    for (std::size_t i = L.vertex.size(); i-- > 0;) {
-      if (size + L.colour[i] <= best_) return;
-      const auto v = L.vertex[i];
-      const std::uint64_t* row = adj_.row(v);
-      bool any = false;
-      for (std::size_t k = 0; k < W_; ++k) any |= (child.P[k] = L.P[k] & row[k]) != 0;
-      current_.push_back(v);
-      if (!any) {
-        if (size + 1 > best_) {
-          best_ = size + 1;
+    L.size = size;
+    L.next = L.vertex.size();
+  }
+  // Branch and bound from level 0, depth-first over explicit levels rather than by recursion, so
+  // that with_fast_popcount's copy holds the whole search (a recursive call would leave the
+  // POPCNT-compiled code). Candidates in descending colour; a level is done when its next
+  // candidate's colour cannot beat best_.
+  void search(std::size_t prefix_size) {
+    std::size_t depth = 0;
+    enter(level(0), prefix_size);
+    for (;;) {
+      Level& L = levels_[depth];
+      bool descend = false;
+      while (L.next > 0) {
+        const std::size_t i = --L.next;
+        if (L.size + L.colour[i] <= best_) {
+          L.next = 0;
+          break;
+        }
+        const auto v = L.vertex[i];
+        const std::uint64_t* row = adj_.row(v);
+        Level& child = level(depth + 1);
+        child.P.resize(W_);
+        bool any = false;
+        for (std::size_t k = 0; k < W_; ++k) any |= (child.P[k] = L.P[k] & row[k]) != 0;
+        current_.push_back(v);
+        if (any) {
+          enter(child, L.size + 1);
+          descend = true;
+          break;
+        }
+        if (L.size + 1 > best_) {
+          best_ = L.size + 1;
           clique_ = current_;
           improved_ = true;
         }
-      } else {
-        expand(size + 1, depth + 1);
+        current_.pop_back();
+        L.P[v >> 6] &= ~(std::uint64_t(1) << (v & 63));
       }
+      if (descend) {
+        ++depth;
+        continue;
+      }
+      if (depth == 0) return;
+      Level& parent = levels_[--depth];
+      const auto v = parent.vertex[parent.next];  // the candidate whose subtree is done
       current_.pop_back();
-      L.P[v >> 6] &= ~(std::uint64_t(1) << (v & 63));
+      parent.P[v >> 6] &= ~(std::uint64_t(1) << (v & 63));
     }
   }
   // Greedy sequential colouring, one colour class per sweep of the candidate bits; only vertices
@@ -189,9 +218,7 @@ inline std::vector<std::uint32_t> greedy_clique(const BitMatrix& adj, std::size_
   return best;
 }
 
-/// A maximum clique of g (vertex ids, ascending).
-/// `bit_limit`: largest n searched with global bit rows (tests lower it to exercise the other path).
-inline std::vector<std::uint32_t> maximum_clique(const NetworkGraph& g, std::size_t bit_limit = BitMatrix::max_vertices) {
+inline std::vector<std::uint32_t> maximum_clique_kernel(const NetworkGraph& g, std::size_t bit_limit) {
   const std::size_t n = g.vertex_count();
   if (n == 0) return {};
   if (g.edge_count() == 0) return {0};
@@ -296,6 +323,12 @@ inline std::vector<std::uint32_t> maximum_clique(const NetworkGraph& g, std::siz
   }
   std::sort(best_clique.begin(), best_clique.end());
   return best_clique;
+}
+
+/// A maximum clique of g (vertex ids, ascending).
+/// `bit_limit`: largest n searched with global bit rows (tests lower it to exercise the other path).
+inline std::vector<std::uint32_t> maximum_clique(const NetworkGraph& g, std::size_t bit_limit = BitMatrix::max_vertices) {
+  return with_fast_popcount([&] { return maximum_clique_kernel(g, bit_limit); });
 }
 }  // namespace detail
 
