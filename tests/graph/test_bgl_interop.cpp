@@ -2,12 +2,14 @@
 // NetworkGraph models the BGL concepts (BGL's own algorithms run on it).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/betweenness_centrality.hpp>
 #include <boost/graph/breadth_first_search.hpp>
+#include <boost/graph/bron_kerbosch_all_cliques.hpp>
 #include <boost/graph/graph_concepts.hpp>
 
 #include "acto/graph.hpp"
@@ -74,4 +76,44 @@ TEST_CASE("Brandes agrees with BGL's brandes_betweenness_centrality", "[graph]")
                                acto::BetweennessScale::unnormalized);
   // BGL halves its ordered-pair sums on undirected graphs too: unordered pairs, SI Eq. 7
   for (int v = 0; v < 80; ++v) CHECK(ours[std::size_t(v)] == Approx(bgl[std::size_t(v)]).margin(1e-9));
+}
+
+namespace {
+// BGL's Bron–Kerbosch enumerates every maximal clique: the largest one's size, 1 if edgeless.
+struct LargestClique {
+  std::size_t& size;
+  template <class Clique, class Graph>
+  void clique(const Clique& c, const Graph&) const { size = std::max(size, std::size_t(c.size())); }
+};
+// acto's clique is a clique of g of the expected size, by both search paths.
+void check_clique(const acto::NetworkGraph& g, std::size_t expected) {
+  for (std::size_t bit_limit : {acto::detail::BitMatrix::max_vertices, std::size_t(0)}) {
+    const auto clique = acto::detail::maximum_clique(g, bit_limit);
+    CHECK(clique.size() == expected);
+    for (auto u : clique)
+      for (auto w : clique)
+        if (u < w) CHECK(std::binary_search(g.neighbors(u).begin(), g.neighbors(u).end(), w));
+  }
+}
+}  // namespace
+
+TEST_CASE("maximum clique equals BGL's Bron-Kerbosch on random graphs, and a planted clique is found", "[graph]") {
+  unsigned seed = 11;
+  for (int n : {12, 25, 40})
+    for (double p : {0.2, 0.5, 0.8}) {
+      if (n == 40 && p > 0.6) continue;  // BGL's enumeration of every maximal clique: too many
+      const auto edges = random_edges(n, p, seed++);
+      List list{static_cast<std::size_t>(n)};
+      for (auto [a, b] : edges) add_edge(std::size_t(a), std::size_t(b), list);
+      std::size_t reference = 1;
+      boost::bron_kerbosch_all_cliques(list, LargestClique{reference});
+      INFO("n " << n << " p " << p);
+      check_clique(acto::NetworkGraph(std::size_t(n), edges), reference);
+    }
+  // A sparse G(300, 0.05) holds cliques of 4 or so; 14 planted vertices make a clique of exactly
+  // 14 (a 15th would need an outside vertex joined to all 14: probability ~ 300 × 0.05^14).
+  auto edges = random_edges(300, 0.05, 5);
+  for (int i = 0; i < 14; ++i)
+    for (int j = i + 1; j < 14; ++j) edges.push_back({7 + 20 * i, 7 + 20 * j});
+  check_clique(acto::NetworkGraph(300, edges), 14);
 }
