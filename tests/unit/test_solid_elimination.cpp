@@ -19,10 +19,11 @@ using StericScene = Scene<3, Bending, Confinement<Box<3>>, Brownian, ML, Steric>
 
 // Twenty fibers; multilinkers bound to two or three of them, and spheres overlapping in a pair
 // and in a chain of three (contact at 12 nm, 500 pN/µm: cτk/ξ ≈ 35), some of them bound too.
-void populate(StericScene& scene) {
+template <class AnyStericScene>
+void populate(AnyStericScene& scene) {
   auto& o = scene.objects();
   place_fibers(o, 20, FiberParameters{}, Box<3>(0.8), 9);
-  auto& ml = scene.effect<ML>();
+  auto& ml = scene.template effect<ML>();
   for (std::size_t m = 0; m < 6; ++m) {
     ml.add(o, o.fiber(m).position(0.2) + Vec3(0, 0.004, 0));
     ml.attach(o, m, 0, m, 0.2, 1.0);
@@ -108,6 +109,37 @@ TEST_CASE("eliminating the solids with steric fibers: contacts between fibers an
   const auto eliminated = one_step(Solver::conjugate_gradient, Elimination::always, steric);
   CHECK(eliminated.report.eliminated);
   CHECK((reference.x - eliminated.x).lpNorm<Eigen::Infinity>() < 20 * reference.report.threshold);
+}
+
+namespace {
+// An effect that may join solids to fibers (it does not say otherwise) and adds nothing: with it
+// the eliminated product carries the multilinkers' springs through the solids' points.
+struct SilentCoupling {
+  static constexpr std::string_view name = "SilentCoupling";
+  void add_stiffness(const Objects<3>&, const Coordinates&, Coordinates&) const {}
+  void add_preconditioner(const Objects<3>&, BlockStiffness<3>&) const {}
+  void add_solid_couplings(const Objects<3>&, SolidCouplings<3>&) const {}
+};
+}  // namespace
+
+TEST_CASE("the multilinkers' springs in rigid coordinates give the product through the solids' points, bit for bit", "[unit][solver]") {
+  const IntegratorParameters parameters{.dt = 0.004, .tolerance = 1e-6, .solver = Solver::conjugate_gradient,
+                                             .eliminate_solids = Elimination::always};
+  const ML multilinkers({}, {.binding_rate = 0, .binding_range = 0.006, .unbinding = {.rate = 0}});
+  StericScene rigid({.medium = {}, .seed = 9}, Bending{}, Confinement<Box<3>>(Box<3>(0.8), 500.0), Brownian{}, multilinkers,
+                    Steric{});
+  Scene<3, Bending, Confinement<Box<3>>, Brownian, ML, Steric, SilentCoupling> points(
+      {.medium = {}, .seed = 9}, Bending{}, Confinement<Box<3>>(Box<3>(0.8), 500.0), Brownian{}, multilinkers, Steric{},
+      SilentCoupling{});
+  populate(rigid);
+  populate(points);
+  for (int step = 0; step < 3; ++step) {
+    const StepReport a = ImplicitEuler(parameters).step(rigid), b = ImplicitEuler(parameters).step(points);
+    CHECK(a.eliminated);
+    CHECK(b.eliminated);
+    CHECK(a.iterations == b.iterations);
+    CHECK(rigid.objects().positions() == points.objects().positions());
+  }
 }
 
 TEST_CASE("block-preconditioned CG solves the same step as BiCGStab, in fewer iterations than the mobility alone", "[unit][solver]") {

@@ -35,12 +35,24 @@
 //                                          lacks it, or any stiffness without add_preconditioner
 //                                          (the solids' own blocks must be whole), keeps the
 //                                          solids in the iteration
+//   std::span<const LinkSpring> anchored_links() const
+//                                          when its whole stiffness is isotropic springs from
+//                                          a solid's point (end a) to a fiber (end b): the
+//                                          eliminated solve then applies them in the solids'
+//                                          rigid coordinates (AnchoredLinks) instead of calling
+//                                          add_stiffness and add_stiffness_on_fibers
+//   bool couples_solids_to_fibers() const  false when, at this step, its stiffness has no term
+//                                          between a solid and a fiber (solids to solids only):
+//                                          the eliminated solve then need not carry its product
+//                                          through the solids' points. Absent: it may
+#include <span>
 #include <string_view>
 
 #include "acto/core/vector.hpp"
 #include "acto/integrate/block_stiffness.hpp"
 #include "acto/integrate/solid_elimination.hpp"
 #include "acto/integrate/step_context.hpp"
+#include "acto/link/link_spring.hpp"
 #include "acto/object/objects.hpp"
 
 namespace acto {
@@ -82,6 +94,15 @@ template <class E, int Dim>
 concept has_stiffness_on_fibers = requires(const E& e, const Objects<Dim>& o, const Coordinates& v, Coordinates& out) {
   e.add_stiffness_on_fibers(o, v, out);
 };
+template <class E>
+concept has_anchored_links = requires(const E& e) { { e.anchored_links() } -> std::convertible_to<std::span<const LinkSpring>>; };
+/// Whether an effect's stiffness may, at this step, join a solid to a fiber (unless it says not).
+template <class E>
+bool couples_solids_to_fibers(const E& e) {
+  if constexpr (!couples_solids<E>()) return false;
+  else if constexpr (requires { { e.couples_solids_to_fibers() } -> std::convertible_to<bool>; }) return e.couples_solids_to_fibers();
+  else return true;
+}
 template <class E, int Dim>
 concept has_energy = requires(const E& e, const Objects<Dim>& o) { { e.energy(o) } -> std::convertible_to<double>; };
 

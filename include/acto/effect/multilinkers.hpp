@@ -225,6 +225,8 @@ class Multilinkers {
   void add_stiffness(const Objects<Dim>&, const Coordinates& v, Coordinates& out) const {
     for (const auto& l : links_) l.template add_stiffness<Dim>(v, out);
   }
+  /// Its whole stiffness: each bound hand's spring, end a its anchor, end b its fiber.
+  std::span<const LinkSpring> anchored_links() const { return links_; }
   /// The fibers' part of K v for v zero on the fibers (the eliminated solids' motion): each
   /// hand's pull on its fiber, without the anchors' half (one pass of the eliminated CG's two).
   template <int Dim>

@@ -116,6 +116,8 @@ class Steric {
         for (std::size_t n = 0; n < 4; ++n)
           if (k.c[m] != 0 && k.c[n] != 0) blocks.add(k.point[m], k.point[n], (k.c[m] * k.c[n]) * k.jacobian);
   }
+  /// Without steric fibers its contacts join spheres (solid points) alone.
+  bool couples_solids_to_fibers() const { return p_.fibers; }
   /// The contacts' terms between two different solids (SolidCouplings keeps only those).
   template <int Dim>
   void add_solid_couplings(const Objects<Dim>&, SolidCouplings<Dim>& couplings) const {

@@ -459,11 +459,37 @@ class ImplicitEuler {
     // S p = M_y⁺p − c K_eff p, K_eff p = K_yy p + K_ys J y with y = c A_ss⁻¹ Jᵀ K_sy p: one full
     // product on the fibers' part (its solids' entries are K_sy p), one of the coupling effects
     // on the solids' response.
+    // When every effect that joins solids to fibers gives its springs (anchored_links), the
+    // solids' loads and motions are taken in rigid coordinates, spring by spring, without a
+    // pass over the solids' points (AnchoredLinks): the same product.
+    auto& anchored = std::get<AnchoredLinks<Dim>>(anchored_);
+    anchored.clear();
+    bool rigid = true;
+    scene.for_each_effect([&](const auto& e, std::uint32_t) {
+      using E = std::decay_t<decltype(e)>;
+      if constexpr (has_anchored_links<E>) anchored.add(objects, e.anchored_links());
+      else if constexpr (has_stiffness<E, Dim>) rigid = rigid && !couples_solids_to_fibers(e);
+    });
+    constexpr int R = Objects<Dim>::rigid_dofs;
+    const auto loads_size = static_cast<Eigen::Index>(R * objects.num_solids());
     auto schur = [&](const Eigen::VectorXd& p, Eigen::VectorXd& out) {
       elimination.scatter(p, fibers_only_);
-      stiffness(fibers_only_, work_);
-      elimination.solve_solids(objects, nullptr, &work_, c, solids_only_);
-      add_coupling_to_fibers(solids_only_, work_);
+      if (rigid) {
+        work_.setZero(n);
+        scene.for_each_effect([&](const auto& e, std::uint32_t) {
+          using E = std::decay_t<decltype(e)>;
+          if constexpr (has_stiffness<E, Dim> && !has_anchored_links<E>) e.add_stiffness(objects, fibers_only_, work_);
+        });
+        loads_.setZero(loads_size);
+        anchored.add_stiffness(fibers_only_, work_, loads_);
+        loads_ *= c;
+        elimination.solve_rigid(loads_, motions_);
+        anchored.add_pull(motions_, work_);
+      } else {
+        stiffness(fibers_only_, work_);
+        elimination.solve_solids(objects, nullptr, &work_, c, solids_only_);
+        add_coupling_to_fibers(solids_only_, work_);
+      }
       elimination.gather(work_, out);
     };
     auto mobility = [&](const Eigen::VectorXd& f, Eigen::VectorXd& out) { elimination.apply_mobility(objects, f, out); };
@@ -619,6 +645,8 @@ class ImplicitEuler {
   std::tuple<SolidCouplings<2>, SolidCouplings<3>> couplings_;
   bool fiber_blocks_ = false;                // the eliminated path has the fibers' blocks
   Eigen::VectorXd fibers_only_, solids_only_, reduced_preimage_, reduced_rhs_, reduced_x_;
+  std::tuple<AnchoredLinks<2>, AnchoredLinks<3>> anchored_;  // the eliminated product's springs to solids
+  Eigen::VectorXd loads_, motions_;          // the solids' rigid loads and motions in that product
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   std::vector<int> pivots_;                  // scratch of invert_in_place
   std::vector<double> inverses_;             // B⁻¹ of every body, row-major, back to back

@@ -19,12 +19,16 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <span>
+#include <string>
 #include <vector>
 
 #include <Eigen/Dense>
 
+#include "acto/core/error.hpp"
 #include "acto/integrate/block_sparse_ldlt.hpp"
 #include "acto/integrate/block_stiffness.hpp"
+#include "acto/link/link_spring.hpp"
 #include "acto/object/objects.hpp"
 
 namespace acto {
@@ -53,6 +57,56 @@ class SolidCouplings {
  private:
   const Objects<Dim>* objects_ = nullptr;
   std::vector<Term> terms_;
+};
+
+/// Isotropic springs from a solid's point (end a) to a fiber (end b), the effects' anchored_links
+/// (effect/effect.hpp), applied in the solids' rigid coordinates: the eliminated product's
+/// K_yy v and Jᵀ K_sy v in one pass over the springs, and K_ys J w in another, without passing
+/// over the solids' points (which the loads Jᵀ and motions J would read and write whole: with
+/// them, the paper scene's steps took 5–7% more after 1–200 s, for the same trajectory bit for
+/// bit). Moments and motions by cross products: through Objects::arm_jacobian's comma-initialised
+/// matrix, built per spring, the steps took 16–20% more instead.
+template <int Dim>
+class AnchoredLinks {
+ public:
+  static constexpr int R = Objects<Dim>::rigid_dofs;
+  void clear() { springs_.clear(); }
+  void add(const Objects<Dim>& objects, std::span<const LinkSpring> links) {
+    for (const LinkSpring& l : links) {
+      const BodyRef& body = objects.bodies()[objects.body_index_of(l.a.point)];
+      if (body.kind != BodyRef::Kind::solid || l.a.weight != 0 || l.rest_length != 0)
+        throw error("anchored_links: the spring from " + objects.describe_point(l.a.point) +
+                    " must start on a solid's point (weight 0) and have rest length 0 (it has " + detail::to_text(l.rest_length) + " µm)");
+      springs_.push_back({l, body.index, objects.solid_arm(body.index, l.a.point - body.first_point)});
+    }
+  }
+  /// out's fibers' entries += K_yy v and loads += Jᵀ K_sy v, for these springs and v zero on
+  /// the solids (loads: R per solid).
+  void add_stiffness(const Eigen::VectorXd& v, Eigen::VectorXd& out, Eigen::VectorXd& loads) const {
+    for (const Spring& s : springs_) {
+      Vec<Dim> f;
+      s.link.template add_stiffness_from_b<Dim>(v.data(), out.data(), f.data());
+      auto q = loads.template segment<R>(static_cast<Eigen::Index>(R * s.solid));
+      q.template head<Dim>() += f;
+      q.template tail<Objects<Dim>::rotations>() += Objects<Dim>::moment(s.arm, f);
+    }
+  }
+  /// out's fibers' entries += K_ys J w, w the solids' rigid motions.
+  void add_pull(const Eigen::VectorXd& w, Eigen::VectorXd& out) const {
+    for (const Spring& s : springs_) {
+      const auto ws = w.template segment<R>(static_cast<Eigen::Index>(R * s.solid));
+      const Vec<Dim> motion = ws.template head<Dim>() + Objects<Dim>::cross(ws.template tail<Objects<Dim>::rotations>(), s.arm);
+      s.link.template add_pull_onto_b<Dim>(motion.data(), out.data());
+    }
+  }
+
+ private:
+  struct Spring {
+    LinkSpring link;
+    std::size_t solid;
+    Vec<Dim> arm;  // of end a, at the step's start
+  };
+  std::vector<Spring> springs_;
 };
 
 template <int Dim>
@@ -124,6 +178,8 @@ class SolidElimination {
     for (std::size_t b = 0; b < bodies.size(); ++b)
       if (bodies[b].kind == BodyRef::Kind::fiber) objects.apply_body_mobility(b, f.data() + compact_[b], out.data() + compact_[b]);
   }
+  /// motion = A_ss⁻¹ h, both in rigid coordinates (R per solid, by solid).
+  void solve_rigid(const Eigen::VectorXd& h, Eigen::VectorXd& motion) const { factor_.solve(h, motion); }
   /// Writes, on the solids' entries only, their motion J A_ss⁻¹ (h + c Jᵀ load): h = Jᵀ preimage
   /// their part of M⁺b in rigid coordinates, load a force vector (either null: 0).
   void solve_solids(const Objects<Dim>& objects, const Eigen::VectorXd* preimage, const Eigen::VectorXd* load, double c,

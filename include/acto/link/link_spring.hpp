@@ -91,10 +91,24 @@ struct LinkSpring {
   /// arithmetic as add_stiffness, less end a's half.
   template <int Dim>
   void add_stiffness_onto_b(const Coordinates& v, Coordinates& out) const {
+    double motion[Dim];
+    a.position<Dim>(v.data(), motion);
+    add_pull_onto_b<Dim>(motion, out.data());
+  }
+  /// The same, given end a's motion itself (Dim values; a solid's rigid motion at its anchor).
+  template <int Dim>
+  void add_pull_onto_b(const double* motion_a, double* out) const {
     double fa[Dim];
-    a.position<Dim>(v.data(), fa);
-    for (int k = 0; k < Dim; ++k) fa[k] = stiffness * (0.0 - fa[k]);
-    add_spread<Dim>(b, 1, fa, out.data());
+    for (int k = 0; k < Dim; ++k) fa[k] = stiffness * (0.0 - motion_a[k]);
+    add_spread<Dim>(b, 1, fa, out);
+  }
+  /// add_stiffness for v zero at end a (isotropic), end b's half only: out's end-b points +=
+  /// (∂f/∂x) v; load_a = the force that product puts on end a (an eliminated solid's anchor).
+  template <int Dim>
+  void add_stiffness_from_b(const double* v, double* out, double* load_a) const {
+    b.position<Dim>(v, load_a);
+    for (int k = 0; k < Dim; ++k) load_a[k] *= stiffness;
+    add_spread<Dim>(b, 1, load_a, out);
   }
   /// out += (∂f/∂x) v with the tangent G from tangent().
   template <int Dim>

@@ -190,6 +190,16 @@ class Objects {
   using RigidJacobian = Eigen::Matrix<double, Dim, rigid_dofs>;
   /// Point i of a solid less its centre, at the last prepare(): the arm of its rigid motions.
   const Vec<Dim>& solid_arm(std::size_t solid, std::size_t i) const { return arms_[solids_[solid].first_arm + i]; }
+  /// ω × r: the rotation ω's motion at arm r.
+  static Vec<Dim> cross(const Eigen::Matrix<double, rotations, 1>& w, const Vec<Dim>& r) {
+    if constexpr (Dim == 3) return w.cross(r);
+    else return Vec<Dim>(-w[0] * r[1], w[0] * r[0]);
+  }
+  /// r × f: the torque of force f at arm r.
+  static Eigen::Matrix<double, rotations, 1> moment(const Vec<Dim>& r, const Vec<Dim>& f) {
+    if constexpr (Dim == 3) return r.cross(f);
+    else return Eigen::Matrix<double, 1, 1>(r[0] * f[1] - r[1] * f[0]);
+  }
   using ArmJacobian = Eigen::Matrix<double, Dim, rotations>;
   /// The rotation part A of a point's rigid Jacobian [I  A] at arm r (ω × r = A ω): [r]×ᵀ in 3D,
   /// the column (−r_y, r_x) in 2D.
@@ -392,10 +402,6 @@ class Objects {
     confined_.insert(confined_.end(), points.size(), confined ? 1 : 0);
     point_body_.insert(point_body_.end(), points.size(), bodies_.size());
   }
-  static Vec<Dim> cross(const Eigen::Matrix<double, Dim == 3 ? 3 : 1, 1>& w, const Vec<Dim>& r) {
-    if constexpr (Dim == 3) return w.cross(r);
-    else return Vec<Dim>(-w[0] * r[1], w[0] * r[0]);
-  }
 
   void prepare_fiber(detail::FiberRecord& f) const {
     const int n = f.segments;
@@ -525,8 +531,7 @@ class Objects {
       const Eigen::Map<const Vec<Dim>> fi(force + Dim * i);
       const Vec<Dim>& r = arm[i];
       total += fi;
-      if constexpr (Dim == 3) torque += r.cross(fi);
-      else torque[0] += r[0] * fi[1] - r[1] * fi[0];
+      torque += moment(r, fi);
     }
     RigidVector w;
     w << total, torque;
