@@ -40,7 +40,8 @@
 //                                          a solid's point (end a) to a fiber (end b): the
 //                                          eliminated solve then applies them in the solids'
 //                                          rigid coordinates (AnchoredLinks) instead of calling
-//                                          add_stiffness and add_stiffness_on_fibers
+//                                          add_stiffness and add_stiffness_on_fibers, which the
+//                                          effect still needs for the other paths
 //   bool couples_solids_to_fibers() const  false when, at this step, its stiffness has no term
 //                                          between a solid and a fiber (solids to solids only):
 //                                          the eliminated solve then need not carry its product
