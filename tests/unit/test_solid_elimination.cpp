@@ -1,7 +1,8 @@
 // Conjugate gradients with the solids eliminated (integrate/solid_elimination.hpp): the same step
 // as BiCGStab's, steric clusters of spheres included (a pair, a chain, a packed lattice whose
 // cycles make the factor fill in), in fewer iterations than CG over every body; an effect that does not say what its stiffness couples keeps the solids in the
-// iteration, and the answer stays right.
+// iteration, and the answer stays right; the multilinkers' springs taken in rigid coordinates
+// give the product through the solids' points bit for bit.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
