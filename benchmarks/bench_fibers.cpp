@@ -7,6 +7,7 @@
 
 #include <acto/integrate/block_stiffness.hpp>
 #include <acto/integrate/body_block_preconditioner.hpp>
+#include <acto/integrate/scene_blocks.hpp>
 #include <acto/mechanics.hpp>
 
 #include "step_loop.hpp"
@@ -47,11 +48,7 @@ void fiber_blocks_apply(benchmark::State& state) {
   place_fibers(scene.objects(), n, FiberParameters{}, paper_density_box(n), 1);
   auto& objects = scene.objects();
   objects.prepare();
-  BlockStiffness<3> blocks;
-  blocks.reset(objects, [](const BodyRef&) { return BlockForm::per_axis; });
-  scene.for_each_effect([&](const auto& e, std::uint32_t) {
-    if constexpr (has_preconditioner<std::decay_t<decltype(e)>, 3>) e.add_preconditioner(objects, blocks);
-  });
+  auto blocks = preconditioner_blocks(scene, [](const BodyRef&) { return BlockForm::per_axis; });
   BodyBlockPreconditioner<3> preconditioner;
   if (!preconditioner.factor(objects, blocks, 0.004)) state.SkipWithError("blocks not positive definite");
   const Eigen::VectorXd r = Eigen::VectorXd::Ones(objects.positions().size());

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <acto/integrate/scene_blocks.hpp>
+
 #include "paper_state.hpp"
 using namespace experiments;
 
@@ -72,11 +74,8 @@ int run(const std::string& ckpt, std::size_t multilinkers, int repetitions, doub
     copy.for_each_effect([&](const auto& e, std::uint32_t) {
       if constexpr (has_solid_couplings<std::decay_t<decltype(e)>, 3>) e.add_solid_couplings(objects, couplings);
     });
-    BlockStiffness<3> blocks;
-    blocks.reset(objects, [](const BodyRef& b) { return b.kind == BodyRef::Kind::solid ? BlockForm::rigid : BlockForm::per_axis; });
-    copy.for_each_effect([&](const auto& e, std::uint32_t) {
-      if constexpr (has_preconditioner<std::decay_t<decltype(e)>, 3>) e.add_preconditioner(objects, blocks);
-    });
+    auto blocks =
+        preconditioner_blocks(copy, [](const BodyRef& b) { return b.kind == BodyRef::Kind::solid ? BlockForm::rigid : BlockForm::per_axis; });
     SolidElimination<3> elimination;
     if (elimination.prepare(objects, blocks, couplings, 0.004)) fill = elimination.fill();
   }

@@ -5,8 +5,12 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
+#include <acto/core/cpu_dispatch.hpp>
+#include <acto/integrate/body_block_preconditioner.hpp>
+#include <acto/integrate/scene_blocks.hpp>
 #include <acto/mechanics.hpp>
 
 using namespace acto;
@@ -77,4 +81,65 @@ TEST_CASE("CG takes the preconditioners none and block only", "[unit][solver]") 
     CHECK_THROWS_WITH(ImplicitEuler({.preconditioner = p, .solver = Solver::conjugate_gradient}),
                       Contains("preconditioner with the conjugate-gradient solver") && Contains("none (0) or block (1)"));
   }
+}
+
+namespace {
+// z, u of the fibers' blocks, c = θτ of the paper's step, for r_i = sin(0.7 (i + shift) + 0.2).
+template <class Scene>
+std::pair<Eigen::VectorXd, Eigen::VectorXd> fiber_block_response(Scene& scene, Eigen::Index shift) {
+  auto& objects = scene.objects();
+  objects.prepare();
+  auto blocks = preconditioner_blocks(scene, [](const BodyRef&) { return BlockForm::per_axis; });
+  BodyBlockPreconditioner<3> preconditioner;
+  REQUIRE(preconditioner.factor(objects, blocks, 0.004));
+  Eigen::VectorXd r(objects.positions().size()), z, u;
+  for (Eigen::Index i = 0; i < r.size(); ++i) r[i] = std::sin(0.7 * static_cast<double>(i + shift) + 0.2);
+  preconditioner.apply(objects, r, z, u);
+  return {z, u};
+}
+// Fiber i of the lane test: 0.48-0.55 µm (6 points; its own drag) on an arc of its own radius and
+// rigidity, or 0.3 µm (4 points).
+void add_arc(Objects<3>& objects, int i, bool short_one) {
+  const FiberParameters p{.length = short_one ? 0.3 : 0.48 + 0.006 * i, .rigidity = 0.05 + 0.01 * i};
+  const double radius = 0.3 + 0.05 * i, angle = 2 * std::asin(p.length / p.segments() / (2 * radius));
+  std::vector<Vec<3>> points;
+  for (int k = 0; k <= p.segments(); ++k)
+    points.push_back(Vec<3>(radius * std::cos(angle * k + i), radius * std::sin(angle * k + i), 0.01 * k * (i % 3)));
+  objects.add_fiber(p, points);
+}
+}  // namespace
+
+TEST_CASE("fibers applied in lanes, four at a time, give each fiber's own block bit for bit", "[unit][solver]") {
+  // Twelve fibers, the sixth of 4 points, the others of 6: lanes for fibers 0-3 and 6-9, one at
+  // a time for 4, 5 and 10-11; each checked against a scene of that fiber alone (no lanes).
+  using S = Scene<3, Bending, Brownian>;
+  for (const bool dispatch : {true, false}) {
+    CAPTURE(dispatch);
+    detail::cpu_dispatch = dispatch;
+    S all({.medium = {}, .seed = 1}, Bending{}, Brownian{});
+    for (int i = 0; i < 12; ++i) add_arc(all.objects(), i, i == 5);
+    const auto [z, u] = fiber_block_response(all, 0);
+    Eigen::Index at = 0;
+    for (int i = 0; i < 12; ++i) {
+      CAPTURE(i);
+      S alone({.medium = {}, .seed = 1}, Bending{}, Brownian{});
+      add_arc(alone.objects(), i, i == 5);
+      const auto [z1, u1] = fiber_block_response(alone, at);
+      const Eigen::Index m = z1.size();
+      CHECK(m == (i == 5 ? 12 : 18));
+      REQUIRE(at + m <= z.size());
+      CHECK(z1.norm() > 0.1);
+#ifdef __FMA__
+      // Contracted multiply-adds may differ between the two loops' codes: equal to rounding.
+      CHECK((z.segment(at, m) - z1).norm() <= 1e-13 * z1.norm());
+      CHECK((u.segment(at, m) - u1).norm() <= 1e-13 * u1.norm());
+#else
+      CHECK(z.segment(at, m) == z1);
+      CHECK(u.segment(at, m) == u1);
+#endif
+      at += m;
+    }
+    CHECK(at == z.size());
+  }
+  detail::cpu_dispatch = true;
 }

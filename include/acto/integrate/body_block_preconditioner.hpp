@@ -20,6 +20,7 @@
 
 #include <Eigen/Dense>
 
+#include "acto/core/cpu_dispatch.hpp"
 #include "acto/integrate/block_stiffness.hpp"
 #include "acto/integrate/small_inverse.hpp"
 #include "acto/object/objects.hpp"
@@ -54,7 +55,7 @@ class BodyBlockPreconditioner {
       const Entry& e = entries_[b];
       const double* in = r.data() + e.first;
       if (bodies[b].kind == BodyRef::Kind::fiber) {
-        apply_fiber(e, in, z.data() + e.first, u.data() + e.first);
+        if (!e.in_group) apply_fiber(e, in, z.data() + e.first, u.data() + e.first);
         continue;
       }
       if (!with_solids_) continue;
@@ -63,6 +64,7 @@ class BodyBlockPreconditioner {
       objects.solid_motion(bodies[b].index, Square(values_.data() + e.offset) * q, z.data() + e.first);
       objects.solid_motion(bodies[b].index, Square(values_.data() + e.offset + R * R) * q, u.data() + e.first);
     }
+    if (!groups_.empty()) detail::with_avx2([&] { apply_groups(r.data(), z.data(), u.data()); });
   }
 
  private:
@@ -71,18 +73,23 @@ class BodyBlockPreconditioner {
               bool with_solids) {
     const auto& bodies = objects.bodies();
     with_solids_ = with_solids;
-    entries_.resize(bodies.size());
+    entries_.assign(bodies.size(), Entry{});
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      if (bodies[b].kind == BodyRef::Kind::solid && !with_solids) continue;
+      entries_[b].first = first_coordinate(b);
+      entries_[b].points = bodies[b].num_points;
+    }
+    form_groups(bodies);
     values_.clear();
     for (std::size_t b = 0; b < bodies.size(); ++b) {
       const BodyRef& body = bodies[b];
       if (body.kind == BodyRef::Kind::solid && !with_solids) continue;
       Entry& e = entries_[b];
-      e.first = first_coordinate(b);
-      e.points = body.num_points;
       e.offset = values_.size();
       const auto k = blocks.block(b);
       if (body.kind == BodyRef::Kind::fiber) {
         if (blocks.form(b) != BlockForm::per_axis || !factor_fiber(objects, body, k, c, e)) return false;
+        if (e.in_group) to_lanes(e);
       } else {
         if (blocks.form(b) != BlockForm::rigid || !factor_solid(objects, body.index, k, c)) return false;
       }
@@ -92,7 +99,55 @@ class BodyBlockPreconditioner {
   struct Entry {
     std::size_t first = 0, points = 0, offset = 0;  // first coordinate, point count, in values_
     double mobility = 0;                             // a fiber's μ per point
+    bool in_group = false;                           // factored into a group's lanes (below)
+    std::size_t group = 0, lane = 0;
   };
+  // Groups of `lanes` fibers with the same fixed point count whose coordinates follow each other
+  // (consecutive bodies: every fiber of the paper scene): their blocks are stored interleaved,
+  // entry by entry, and applied together, each lane doing one fiber's arithmetic in the same
+  // order as apply_fiber (the same values bit for bit) — the blocks' kernel, 66 µs per 1000
+  // fibers alone, takes 43 µs in 2 SSE2 lanes, 30 in 4 AVX2 lanes (prototype, same machine).
+  static constexpr std::size_t lanes = 4;
+  struct Group {
+    std::size_t first = 0, points = 0, offset = 0;  // lane 0's first coordinate, points per fiber, in lane_values_
+  };
+  static constexpr std::size_t fiber_values(std::size_t n) { return n * n + (n - 1) * (n - 1) + Dim * (n - 1); }
+  void form_groups(const std::vector<BodyRef>& bodies) {
+    groups_.clear();
+    std::size_t size = 0;
+    auto joins = [&](std::size_t b, std::size_t w) {
+      const Entry &e = entries_[b], &lead = entries_[b - w];
+      return bodies[b].kind == BodyRef::Kind::fiber && e.points == lead.points && e.first == lead.first + w * Dim * lead.points;
+    };
+    for (std::size_t b = 0; b + lanes <= bodies.size();) {
+      std::size_t w = 0;
+      if (bodies[b].kind == BodyRef::Kind::fiber && entries_[b].points >= 2 && entries_[b].points <= 8)
+        while (w < lanes && joins(b + w, w)) ++w;
+      if (w < lanes) {
+        ++b;
+        continue;
+      }
+      groups_.push_back({entries_[b].first, entries_[b].points, size});
+      for (w = 0; w < lanes; ++w) {
+        Entry& e = entries_[b + w];
+        e.in_group = true;
+        e.group = groups_.size() - 1;
+        e.lane = w;
+      }
+      size += lanes * (fiber_values(entries_[b].points) + 1);  // the values, then each lane's drag
+      b += lanes;
+    }
+    lane_values_.resize(size);
+  }
+  // A grouped fiber's values, factored into values_, moved into its lane (values_ reused).
+  void to_lanes(const Entry& e) {
+    const Group& g = groups_[e.group];
+    const std::size_t count = fiber_values(e.points);
+    double* out = lane_values_.data() + g.offset + e.lane;
+    for (std::size_t i = 0; i < count; ++i) out[i * lanes] = values_[e.offset + i];
+    out[count * lanes] = 1 / e.mobility;
+    values_.resize(e.offset);
+  }
   // values_ per fiber: A⁻¹ (n², row-major), (J A⁻¹ Jᵀ)⁻¹ ((n−1)²), the unit segment directions
   // (Dim (n−1)); per solid: C = (Ξ − cJᵀKJ)⁻¹ and (JᵀJ)⁻¹ Ξ C (R² each, row-major).
   bool factor_fiber(const Objects<Dim>& objects, const BodyRef& body, const Eigen::Map<Eigen::MatrixXd>& kbar, double c,
@@ -118,7 +173,7 @@ class BodyBlockPreconditioner {
     const std::size_t n = body.num_points, s = n - 1;
     e.mobility = static_cast<double>(n) / fiber.drag();
     const std::size_t at = values_.size();
-    values_.resize(at + n * n + s * s + Dim * s);
+    values_.resize(at + fiber_values(n));
     double* inverse = values_.data() + at;
     double* schur = inverse + n * n;
     double* d = schur + s * s;
@@ -211,7 +266,70 @@ class BodyBlockPreconditioner {
     for (std::size_t i = 0; i < Dim * n; ++i) u[i] = z[i] * drag;
   }
 
+  void apply_groups(const double* r, double* z, double* u) const {
+    for (const Group& g : groups_) {
+      switch (g.points) {
+        case 2: apply_group<2>(g, r, z, u); break;
+        case 3: apply_group<3>(g, r, z, u); break;
+        case 4: apply_group<4>(g, r, z, u); break;
+        case 5: apply_group<5>(g, r, z, u); break;
+        case 6: apply_group<6>(g, r, z, u); break;
+        case 7: apply_group<7>(g, r, z, u); break;
+        default: apply_group<8>(g, r, z, u); break;
+      }
+    }
+  }
+  // apply_fiber on `lanes` fibers at once, every operation over the lanes innermost: the
+  // compiler's vectors are the lanes.
+  template <std::size_t n>
+  void apply_group(const Group& g, const double* r, double* z, double* u) const {
+    constexpr std::size_t s = n - 1, m = Dim * n, W = lanes;
+    const double* inverse = lane_values_.data() + g.offset;
+    const double* schur_inverse = inverse + n * n * W;
+    const double* d = schur_inverse + s * s * W;
+    const double* drag = d + Dim * s * W;
+    double in[m][W], y[m][W], t[s][W], lambda[s][W], q[m][W];
+    for (std::size_t w = 0; w < W; ++w)
+      for (std::size_t i = 0; i < m; ++i) in[i][w] = r[g.first + w * m + i];
+    // out = ±(A⁻¹ ⊗ I) v (+ out when accumulating), per lane.
+    auto per_axis = [&](const double (*v)[W], double (*out)[W], bool subtract) {
+      for (std::size_t i = 0; i < n; ++i)
+        for (int k = 0; k < Dim; ++k) {
+          double sum[W] = {};
+          for (std::size_t j = 0; j < n; ++j)
+            for (std::size_t w = 0; w < W; ++w) sum[w] += inverse[(i * n + j) * W + w] * v[Dim * j + k][w];
+          for (std::size_t w = 0; w < W; ++w) out[Dim * i + k][w] = subtract ? out[Dim * i + k][w] - sum[w] : sum[w];
+        }
+    };
+    per_axis(in, y, false);
+    for (std::size_t j = 0; j < s; ++j) {
+      double sum[W] = {};
+      for (int k = 0; k < Dim; ++k)
+        for (std::size_t w = 0; w < W; ++w) sum[w] += d[(Dim * j + k) * W + w] * (y[Dim * (j + 1) + k][w] - y[Dim * j + k][w]);
+      for (std::size_t w = 0; w < W; ++w) t[j][w] = sum[w];
+    }
+    for (std::size_t i = 0; i < s; ++i) {
+      double sum[W] = {};
+      for (std::size_t j = 0; j < s; ++j)
+        for (std::size_t w = 0; w < W; ++w) sum[w] += schur_inverse[(i * s + j) * W + w] * t[j][w];
+      for (std::size_t w = 0; w < W; ++w) lambda[i][w] = sum[w];
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      for (int k = 0; k < Dim; ++k)
+        for (std::size_t w = 0; w < W; ++w)
+          q[Dim * i + k][w] = (i > 0 ? lambda[i - 1][w] * d[(Dim * (i - 1) + k) * W + w] : 0.0) -
+                              (i < s ? lambda[i][w] * d[(Dim * i + k) * W + w] : 0.0);
+    per_axis(q, y, true);
+    for (std::size_t w = 0; w < W; ++w)
+      for (std::size_t i = 0; i < m; ++i) {
+        z[g.first + w * m + i] = y[i][w];
+        u[g.first + w * m + i] = y[i][w] * drag[w];
+      }
+  }
+
   std::vector<Entry> entries_;
+  std::vector<Group> groups_;
+  std::vector<double> lane_values_;
   bool with_solids_ = true;
   std::vector<double> values_;
   mutable std::vector<double> scratch_;

@@ -28,6 +28,7 @@
 #include "acto/integrate/block_stiffness.hpp"
 #include "acto/integrate/body_block_preconditioner.hpp"
 #include "acto/integrate/conjugate_gradient.hpp"
+#include "acto/integrate/scene_blocks.hpp"
 #include "acto/integrate/small_inverse.hpp"
 #include "acto/integrate/solid_elimination.hpp"
 #include "acto/integrate/solver_state.hpp"
@@ -320,13 +321,6 @@ class ImplicitEuler {
   }
 
  private:
-  // Every effect's part of K inside each body, in the forms `blocks` was reset with.
-  template <class Scene>
-  static void accumulate_blocks(Scene& scene, BlockStiffness<Scene::dimension>& blocks) {
-    scene.for_each_effect([&](const auto& e, std::uint32_t) {
-      if constexpr (has_preconditioner<std::decay_t<decltype(e)>, Scene::dimension>) e.add_preconditioner(scene.objects(), blocks);
-    });
-  }
   bool automatic_paths() const {
     return p_.eliminate_solids == Elimination::automatic && p_.preconditioner == Preconditioner::none;
   }
@@ -386,7 +380,7 @@ class ImplicitEuler {
     blocks.reset(scene.objects(), [&](const BodyRef& body) {
       return body.kind == BodyRef::Kind::solid ? BlockForm::rigid : BlockForm::per_axis;
     });
-    accumulate_blocks(scene, blocks);
+    accumulate_preconditioner_blocks(scene, blocks);
     return std::get<BodyBlockPreconditioner<Dim>>(body_blocks_).factor(scene.objects(), blocks, p_.theta * p_.dt);
   }
   // Every solid's block A_ss = Ξ − θτ JᵀKJ, factored; false when the solids cannot be eliminated
@@ -412,7 +406,7 @@ class ImplicitEuler {
     if (!known) return false;
     auto& blocks = std::get<BlockStiffness<Dim>>(blocks_);
     blocks.reset(objects, [&](const BodyRef& body) { return body.kind == BodyRef::Kind::solid ? BlockForm::rigid : BlockForm::per_axis; });
-    accumulate_blocks(scene, blocks);
+    accumulate_preconditioner_blocks(scene, blocks);
     auto& elimination = std::get<SolidElimination<Dim>>(elimination_);
     if (!elimination.prepare(objects, blocks, couplings, p_.theta * p_.dt)) return false;
     // The fibers' blocks precondition the reduced system (without them if one is not definite).
@@ -532,7 +526,7 @@ class ImplicitEuler {
         default: return Form::per_axis;
       }
     });
-    accumulate_blocks(scene, blocks);
+    accumulate_preconditioner_blocks(scene, blocks);
     constexpr auto rigid = static_cast<std::size_t>(Objects<Dim>::rigid_dofs);
     inverse_offset_.resize(blocks.size());
     block_form_.resize(blocks.size());

@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "acto/core/cpu_dispatch.hpp"
 #include "acto/graph/network_graph.hpp"
 
 namespace acto::detail {
@@ -46,26 +47,6 @@ inline std::unique_ptr<BitMatrix> bits_if_dense(const NetworkGraph& g) {
   const std::size_t n = g.vertex_count();
   if (n > BitMatrix::max_vertices || 4 * g.edge_count() < n * BitMatrix::words_for(n)) return nullptr;
   return std::make_unique<BitMatrix>(g);
-}
-
-// Portable builds (x86-64 baseline, no -mpopcnt) would compile std::popcount to a dozen-op
-// bit-twiddling sequence, 10-20x slower in the triangle and Brandes kernels. Kernels are therefore
-// run through with_fast_popcount: when the CPU has POPCNT, a copy of the kernel compiled for it
-// (target attribute, everything inlined into it by flatten) is called instead.
-#if (defined(__x86_64__) || defined(__i386__)) && !defined(__POPCNT__) && (defined(__GNUC__) || defined(__clang__))
-#define ACTO_DETAIL_POPCNT_DISPATCH 1
-template <class F>
-[[gnu::target("popcnt"), gnu::flatten]] inline decltype(auto) call_with_popcnt(F& f) {
-  return f();
-}
-#endif
-/// f(), on a POPCNT-enabled copy of its code when the build lacks it and the CPU has it.
-template <class F>
-decltype(auto) with_fast_popcount(F&& f) {
-#ifdef ACTO_DETAIL_POPCNT_DISPATCH
-  if (__builtin_cpu_supports("popcnt")) return call_with_popcnt(f);
-#endif
-  return f();
 }
 
 /// popcount(a & b) over `words` words.
