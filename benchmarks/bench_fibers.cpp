@@ -39,26 +39,46 @@ void fibers_confined(benchmark::State& state) {
   run(state, scene, static_cast<Preconditioner>(state.range(1)));
 }
 
-// One application of conjugate gradients' fiber blocks (BodyBlockPreconditioner::apply, the
-// KKT solve of each fiber: bending in the block), the paper's 6-point fibers: the kernel run once
-// per iteration of the eliminated and blocked paths.
-void fiber_blocks_apply(benchmark::State& state) {
-  const auto n = static_cast<std::size_t>(state.range(0));
-  Scene<3, Bending, Brownian> scene({.medium = {}, .seed = 1}, Bending{}, Brownian{});
-  place_fibers(scene.objects(), n, FiberParameters{}, paper_density_box(n), 1);
-  auto& objects = scene.objects();
-  objects.prepare();
-  auto blocks = preconditioner_blocks(scene, [](const BodyRef&) { return BlockForm::per_axis; });
+// The paper's 6-point fibers' preconditioner blocks (bending in the block), formed and ready to
+// factor, for the blocks' kernels alone.
+struct FiberBlocks {
+  explicit FiberBlocks(std::size_t n) : scene({.medium = {}, .seed = 1}, Bending{}, Brownian{}) {
+    place_fibers(scene.objects(), n, FiberParameters{}, paper_density_box(n), 1);
+    scene.objects().prepare();
+    blocks = preconditioner_blocks(scene, [](const BodyRef&) { return BlockForm::per_axis; });
+  }
+  Scene<3, Bending, Brownian> scene;
+  BlockStiffness<3> blocks;
   BodyBlockPreconditioner<3> preconditioner;
-  if (!preconditioner.factor(objects, blocks, 0.004)) state.SkipWithError("blocks not positive definite");
+};
+
+// One application of conjugate gradients' fiber blocks (BodyBlockPreconditioner::apply, the
+// KKT solve of each fiber): the kernel run once per iteration of the eliminated and blocked paths.
+void fiber_blocks_apply(benchmark::State& state) {
+  FiberBlocks f(static_cast<std::size_t>(state.range(0)));
+  const auto& objects = f.scene.objects();
+  if (!f.preconditioner.factor(objects, f.blocks, 0.004)) state.SkipWithError("blocks not positive definite");
   const Eigen::VectorXd r = Eigen::VectorXd::Ones(objects.positions().size());
   Eigen::VectorXd z, u;
   for (auto _ : state) {
-    preconditioner.apply(objects, r, z, u);
+    f.preconditioner.apply(objects, r, z, u);
     benchmark::DoNotOptimize(z.data());
     benchmark::ClobberMemory();
   }
   state.counters["points"] = static_cast<double>(objects.num_points());
+}
+
+// Factoring those blocks (BodyBlockPreconditioner::factor: each fiber's A⁻¹ and constraint
+// Schur complement inverted), once per step.
+void fiber_blocks_factor(benchmark::State& state) {
+  FiberBlocks f(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) {
+    const bool ok = f.preconditioner.factor(f.scene.objects(), f.blocks, 0.004);
+    if (!ok) state.SkipWithError("blocks not positive definite");
+    benchmark::DoNotOptimize(ok);
+    benchmark::ClobberMemory();
+  }
+  state.counters["points"] = static_cast<double>(f.scene.objects().num_points());
 }
 }  // namespace
 
@@ -66,4 +86,5 @@ void fiber_blocks_apply(benchmark::State& state) {
 BENCHMARK(fibers_alone)->ArgsProduct({{100, 1000, 10000}, {0, 1, 2}})->Unit(benchmark::kMicrosecond);
 BENCHMARK(fibers_confined)->ArgsProduct({{100, 1000, 10000}, {0, 1, 2}})->Unit(benchmark::kMicrosecond);
 BENCHMARK(fiber_blocks_apply)->Arg(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(fiber_blocks_factor)->Arg(1000)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();
