@@ -74,8 +74,11 @@ void fiber_blocks_factor(benchmark::State& state) {
   FiberBlocks f(static_cast<std::size_t>(state.range(0)));
   for (auto _ : state) {
     const bool ok = f.preconditioner.factor(f.scene.objects(), f.blocks, 0.004);
-    if (!ok) state.SkipWithError("blocks not positive definite");
     benchmark::DoNotOptimize(ok);
+    if (!ok) {
+      state.SkipWithError("blocks not positive definite");
+      break;
+    }
     benchmark::ClobberMemory();
   }
   state.counters["points"] = static_cast<double>(f.scene.objects().num_points());
