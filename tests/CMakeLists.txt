@@ -5,11 +5,17 @@ include(Catch)
 add_library(acto_catch_main STATIC catch_main.cpp)
 target_link_libraries(acto_catch_main PUBLIC Catch2::Catch2)
 
+# A test file that steps a scene costs g++ -O3 about 70 s on a 2 GHz core, nearly all of it the
+# integrator's and the objects' code that every scene shares (a second scene adds 3 s): so a
+# folder's files compile as one unit, each in its own namespace. OFF compiles them one by one.
+option(ACTO_UNITY_TESTS "Compile each test executable's files as one translation unit" ON)
+
 # acto_test(name LABEL label SOURCES file...): one Catch2 executable, each TEST_CASE its own CTest
 # test, labelled. Cases tagged [.] (hidden: long, full-size runs) are not registered.
 function(acto_test name)
   cmake_parse_arguments(T "" "LABEL" "SOURCES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ${ACTO_UNITY_TESTS} UNITY_BUILD_BATCH_SIZE 0)
   target_link_libraries(${name} PRIVATE acto::acto acto_catch_main)
   acto_warnings(${name})
   if(ACTO_ASAN)

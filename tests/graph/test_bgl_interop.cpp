@@ -14,6 +14,8 @@
 
 #include "acto/graph.hpp"
 
+namespace graph_bgl_interop {  // each file its own namespace: a folder's files compile as one unit
+
 namespace {
 using List = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS>;
 std::vector<std::pair<int, int>> random_edges(int n, double p, unsigned seed) {
@@ -117,3 +119,5 @@ TEST_CASE("maximum clique equals BGL's Bron-Kerbosch on random graphs, and a pla
     for (int j = i + 1; j < 14; ++j) edges.push_back({7 + 20 * i, 7 + 20 * j});
   check_clique(acto::NetworkGraph(300, edges), 14);
 }
+
+}  // namespace graph_bgl_interop

@@ -12,6 +12,8 @@
 #include "acto/graph.hpp"
 #include "acto/io/csv.hpp"
 
+namespace graph_fixtures {  // each file its own namespace: a folder's files compile as one unit
+
 namespace {
 using Values = std::map<std::string, double>;
 
@@ -116,3 +118,5 @@ TEST_CASE("NetworkX fixtures: filament snapshots (proximity graph, polymer, gela
     }
   }
 }
+
+}  // namespace graph_fixtures

@@ -7,6 +7,8 @@
 
 #include "acto/graph/proximity_graph.hpp"
 
+namespace graph_proximity_graph {  // each file its own namespace: a folder's files compile as one unit
+
 namespace {
 template <int Dim>
 acto::FilamentSnapshot<Dim> random_snapshot(int filaments, double side, unsigned seed, int segments = 5) {
@@ -89,3 +91,5 @@ TEST_CASE("proximity graph: distance between segment centres, strict cutoff, val
   s.points[1].x() = std::nan("");
   CHECK_THROWS_AS(acto::proximity_graph(s, 0.2), acto::error);
 }
+
+}  // namespace graph_proximity_graph

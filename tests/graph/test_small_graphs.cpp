@@ -7,6 +7,8 @@
 
 #include "acto/graph.hpp"
 
+namespace graph_small_graphs {  // each file its own namespace: a folder's files compile as one unit
+
 namespace {
 using Edges = std::vector<std::pair<int, int>>;
 acto::NetworkGraph make(std::size_t n, const Edges& e) { return acto::NetworkGraph(n, e); }
@@ -238,3 +240,5 @@ TEST_CASE("polymer: rod and sphere-like point sets", "[graph]") {
   CHECK(point.rg == 0.0);
   CHECK(std::isnan(point.asphericity));
 }
+
+}  // namespace graph_small_graphs

@@ -19,6 +19,8 @@
 
 #include "test_couples_support.hpp"
 
+namespace physics_couples {  // each file its own namespace: a folder's files compile as one unit
+
 using namespace acto;
 using acto::testing::add_straight_fiber;
 using acto::testing::kinetics_step;
@@ -365,3 +367,5 @@ TEST_CASE("fast diffusion binds at the rate of uniformly spread diffusing couple
   CHECK(std::abs(measured[1] - expected) < 5 * std::sqrt(expected));
   CHECK(std::abs(measured[0] - expected) < 5 * std::sqrt(expected) + 0.01 * expected);
 }
+
+}  // namespace physics_couples

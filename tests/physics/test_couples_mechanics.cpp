@@ -9,6 +9,8 @@
 
 #include "test_couples_support.hpp"
 
+namespace physics_couples_mechanics {  // each file its own namespace: a folder's files compile as one unit
+
 using namespace acto;
 using acto::testing::add_straight_fiber;
 using acto::testing::scale;
@@ -93,3 +95,5 @@ TEST_CASE("a doubly bound couple fluctuates with <x^2> = kT/k per dimension", "[
   for (int d = 0; d < 3; ++d) CHECK(variance[d] == Approx(kT / k).epsilon(tolerance));
   REQUIRE(xl.counts().bridging == static_cast<std::size_t>(pairs));
 }
+
+}  // namespace physics_couples_mechanics

@@ -7,6 +7,8 @@
 
 #include <acto/mechanics.hpp>
 
+namespace physics_fiber_dynamics {  // each file its own namespace: a folder's files compile as one unit
+
 using namespace acto;
 
 TEMPLATE_TEST_CASE_SIG("fiber centre of mass diffuses with D = kT/Î¾", "[physics][diffusion]", ((int D), D), 2, 3) {
@@ -132,3 +134,5 @@ TEST_CASE("a fiber started outside the box comes inside, thermal penetration ~ â
   CHECK(rms < 2.0 * scale);
   CHECK(worst < 8 * scale);
 }
+
+}  // namespace physics_fiber_dynamics

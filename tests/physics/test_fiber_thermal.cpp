@@ -27,6 +27,8 @@
 
 #include <acto/mechanics.hpp>
 
+namespace physics_fiber_thermal {  // each file its own namespace: a folder's files compile as one unit
+
 using namespace acto;
 
 namespace {
@@ -218,3 +220,5 @@ TEST_CASE("thermal shape of a soft fiber in 3D: tangent correlation and ⟨R²�
 TEST_CASE("thermal shape of a soft fiber in 2D: tangent correlation and ⟨R²⟩", "[physics][thermal]") {
   check_thermal_shape<2>();
 }
+
+}  // namespace physics_fiber_thermal

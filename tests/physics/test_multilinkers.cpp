@@ -16,6 +16,8 @@
 
 #include "../support/finite_difference.hpp"
 
+namespace physics_multilinkers {  // each file its own namespace: a folder's files compile as one unit
+
 using acto::Vec3;
 
 namespace {
@@ -169,3 +171,5 @@ TEST_CASE("Multilinkers reject invalid parameters, naming them", "[physics][mult
   CHECK_THROWS_WITH(ml.attach(o, 0, 0, 0, 0.7, 1.0), Catch::Contains("abscissa"));
   CHECK_THROWS_WITH(ml.attach(o, 0, 0, 0, 0.1, -1.0), Catch::Contains("counter"));
 }
+
+}  // namespace physics_multilinkers

@@ -10,6 +10,8 @@
 #include "acto/object/multilinker_solid.hpp"
 #include "acto/scene.hpp"
 
+namespace physics_solid_diffusion {  // each file its own namespace: a folder's files compile as one unit
+
 using acto::Vec3;
 
 namespace {
@@ -116,3 +118,5 @@ TEST_CASE("Solid rotational diffusion matches Stokes (small per-step angle)", "[
   INFO("orientation autocorrelation at 2 D_r t = " << 2 * Dr * dt * lag << ": " << corr / n_corr << " vs " << expect);
   CHECK(corr / n_corr == Approx(expect).margin(4 * std::sqrt(0.114 / windows)));
 }
+
+}  // namespace physics_solid_diffusion

@@ -14,6 +14,8 @@
 
 #include "../support/finite_difference.hpp"
 
+namespace physics_steric {  // each file its own namespace: a folder's files compile as one unit
+
 using acto::Vec3;
 
 namespace {
@@ -134,3 +136,5 @@ TEST_CASE("Steric rejects invalid parameters, naming them", "[physics][steric]")
   CHECK_THROWS_WITH(acto::Steric({.fiber_radius = 0}), Catch::Contains("fiber_radius"));
   CHECK_THROWS_AS(acto::NeighbourGrid<3>().rebuild({}, -1.0), acto::error);
 }
+
+}  // namespace physics_steric

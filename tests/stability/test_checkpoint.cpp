@@ -11,6 +11,8 @@
 #include <acto/io/checkpoint.hpp>
 #include <acto/mechanics.hpp>
 
+namespace stability_checkpoint {  // each file its own namespace: a folder's files compile as one unit
+
 using namespace acto;
 using Catch::Matchers::Contains;
 
@@ -160,3 +162,5 @@ TEST_CASE("a version-2 checkpoint (unweighed trial iterations) loads them as cos
   CHECK(target.solver_state() == scene.solver_state());
   CHECK(target.objects().positions() == scene.objects().positions());
 }
+
+}  // namespace stability_checkpoint

@@ -11,6 +11,8 @@
 
 #include "../physics/test_couples_support.hpp"
 
+namespace stability_couples {  // each file its own namespace: a folder's files compile as one unit
+
 using namespace acto;
 using acto::testing::add_straight_fiber;
 using acto::testing::scale;
@@ -190,3 +192,5 @@ TEST_CASE("every invalid couple or hand parameter throws acto::error naming it",
   ImplicitEuler integrator;
   CHECK_THROWS_WITH(integrator.step(scene), Catch::Contains("dimension"));
 }
+
+}  // namespace stability_couples

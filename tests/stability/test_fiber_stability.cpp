@@ -7,6 +7,8 @@
 
 #include <acto/mechanics.hpp>
 
+namespace stability_fiber_stability {  // each file its own namespace: a folder's files compile as one unit
+
 using namespace acto;
 using Catch::Matchers::Contains;
 
@@ -96,3 +98,5 @@ TEST_CASE("a non-finite position set by the user is reported before it spreads",
   scene.objects().positions()[3 * 8 + 1] = std::numeric_limits<double>::infinity();
   CHECK_THROWS_WITH(integrator.step(scene), Contains("step 1") && Contains("non-finite position") && Contains("fiber 1 (point 2)"));
 }
+
+}  // namespace stability_fiber_stability

@@ -6,6 +6,8 @@
 #include <acto/abp.hpp>
 #include <acto/mechanics.hpp>
 
+namespace stability_hard_cases {  // each file its own namespace: a folder's files compile as one unit
+
 using namespace acto;
 using Catch::Matchers::Contains;
 
@@ -110,3 +112,5 @@ TEST_CASE("a tolerance too tight to reach gives a clear error, not a hang", "[st
   ImplicitEuler integrate({.dt = 0.004, .tolerance = 1e-300, .max_iterations = 200});
   CHECK_THROWS_WITH(integrate.step(scene), Contains("did not converge") && Contains("step 0") && Contains("threshold"));
 }
+
+}  // namespace stability_hard_cases

@@ -14,6 +14,8 @@
 #include "acto/scene.hpp"
 #include "acto/space/box.hpp"
 
+namespace stability_multilinker_stability {  // each file its own namespace: a folder's files compile as one unit
+
 using acto::Vec3;
 
 namespace {
@@ -110,3 +112,5 @@ TEST_CASE("Paper multilinkers among filaments: bound hands stay near their ancho
   CHECK(longest_link(scene) < 0.04);
   CHECK(o.max_shape_error() < 1e-9 * 0.012);
 }
+
+}  // namespace stability_multilinker_stability

@@ -7,6 +7,8 @@
 #include "acto/stats/correlation.hpp"
 #include "stats_fixture.hpp"
 
+namespace stats_correlation {  // each file its own namespace: a folder's files compile as one unit
+
 using Catch::Matchers::Contains;
 
 namespace {
@@ -84,3 +86,5 @@ TEST_CASE("stats/correlation: bad input throws naming the parameter") {
                                                 std::vector<double>{1, 2}),
                       Contains("y size = 2") && Contains("size of x, 3"));
 }
+
+}  // namespace stats_correlation

@@ -7,6 +7,8 @@
 #include "acto/stats/ecdf.hpp"
 #include "stats_fixture.hpp"
 
+namespace stats_ecdf {  // each file its own namespace: a folder's files compile as one unit
+
 using Catch::Matchers::Contains;
 
 TEST_CASE("stats/ecdf: sorted values and evaluation equal numpy with ties") {
@@ -63,3 +65,5 @@ TEST_CASE("stats/ecdf: bad input throws naming the parameter") {
   const acto::Ecdf F(std::vector<double>{1.0});
   REQUIRE_THROWS_WITH(F.quantile(1.5), Contains("probability = 1.5") && Contains("[0, 1]"));
 }
+
+}  // namespace stats_ecdf

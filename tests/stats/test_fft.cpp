@@ -10,6 +10,8 @@
 #include "acto/stats/fft.hpp"
 #include "stats_fixture.hpp"
 
+namespace stats_fft {  // each file its own namespace: a folder's files compile as one unit
+
 namespace {
 std::vector<std::complex<double>> complex_column(const Eigen::MatrixXd& m) {
   std::vector<std::complex<double>> z;
@@ -71,3 +73,5 @@ TEST_CASE("stats/fft: every length up to 70 equals a direct DFT") {
   REQUIRE_THROWS_WITH(acto::fft(std::vector<std::complex<double>>{}),
                       Catch::Matchers::Contains("fft length = 0"));
 }
+
+}  // namespace stats_fft

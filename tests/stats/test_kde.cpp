@@ -10,6 +10,8 @@
 #include "acto/stats/kde.hpp"
 #include "stats_fixture.hpp"
 
+namespace stats_kde {  // each file its own namespace: a folder's files compile as one unit
+
 using acto::BandwidthRule;
 using acto::GaussianKde;
 using Catch::Matchers::Contains;
@@ -110,3 +112,5 @@ TEST_CASE("stats/kde: bad input throws naming the parameter") {
                       Contains("effective sample size = 1"));
   REQUIRE_THROWS_WITH(GaussianKde(x).grid(1), Contains("grid points = 1"));
 }
+
+}  // namespace stats_kde

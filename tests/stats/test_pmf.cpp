@@ -9,6 +9,8 @@
 #include "acto/stats/pmf.hpp"
 #include "stats_fixture.hpp"
 
+namespace stats_pmf {  // each file its own namespace: a folder's files compile as one unit
+
 using Catch::Matchers::Contains;
 
 TEST_CASE("stats/pmf: minus log of the scipy density plain and shifted to a zero minimum") {
@@ -83,3 +85,5 @@ TEST_CASE("stats/pmf: bad density throws naming the value") {
                       Contains("grid size = 0"));
   REQUIRE_THROWS_WITH(acto::potential_of_mean_force(std::vector<double>{}), Contains("sample size = 0"));
 }
+
+}  // namespace stats_pmf

@@ -10,6 +10,8 @@
 #include "acto/stats/spectrum.hpp"
 #include "stats_fixture.hpp"
 
+namespace stats_spectrum {  // each file its own namespace: a folder's files compile as one unit
+
 using acto::WelchOptions;
 using Catch::Matchers::Contains;
 
@@ -128,3 +130,5 @@ TEST_CASE("stats/spectrum: bad input throws naming the parameter") {
   bad[7] = INFINITY;
   REQUIRE_THROWS_WITH(acto::welch(bad), Contains("signal[7] = inf") && Contains("finite"));
 }
+
+}  // namespace stats_spectrum

@@ -12,6 +12,8 @@
 
 #include <acto/integrate/block_sparse_ldlt.hpp>
 
+namespace unit_block_sparse_ldlt {  // each file its own namespace: a folder's files compile as one unit
+
 using namespace acto;
 
 namespace {
@@ -100,3 +102,5 @@ TEST_CASE("block-sparse LDLT reused on a new pattern solves it alone (nothing le
     CHECK((dense * x - h).lpNorm<Eigen::Infinity>() <= 1e-12 * h.lpNorm<Eigen::Infinity>() * 7);
   }
 }
+
+}  // namespace unit_block_sparse_ldlt

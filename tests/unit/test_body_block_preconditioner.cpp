@@ -13,6 +13,8 @@
 #include <acto/integrate/scene_blocks.hpp>
 #include <acto/mechanics.hpp>
 
+namespace unit_body_block_preconditioner {  // each file its own namespace: a folder's files compile as one unit
+
 using namespace acto;
 using Catch::Matchers::Contains;
 
@@ -143,3 +145,5 @@ TEST_CASE("fibers applied in lanes, four at a time, give each fiber's own block 
   }
   detail::cpu_dispatch = true;
 }
+
+}  // namespace unit_body_block_preconditioner

@@ -11,6 +11,8 @@
 #include <acto/integrate/conjugate_gradient.hpp>
 #include <acto/mechanics.hpp>
 
+namespace unit_conjugate_gradient {  // each file its own namespace: a folder's files compile as one unit
+
 using namespace acto;
 
 namespace {
@@ -226,3 +228,5 @@ TEST_CASE("a Jacobian CG cannot take makes the step fall back to BiCGStab, to th
   // An energy's Hessian (the default effects): CG keeps the step.
   CHECK_FALSE(one_step(Solver::conjugate_gradient, OddStiffness{}).second.fell_back);
 }
+
+}  // namespace unit_conjugate_gradient

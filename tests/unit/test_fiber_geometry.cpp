@@ -3,6 +3,8 @@
 
 #include <acto/mechanics.hpp>
 
+namespace unit_fiber_geometry {  // each file its own namespace: a folder's files compile as one unit
+
 using namespace acto;
 
 TEST_CASE("segment count is the one whose length is closest to the segmentation", "[unit][fiber]") {
@@ -92,3 +94,5 @@ TEST_CASE("restoration makes lengths exact after a large perturbation", "[unit][
   objects.restore_constraints(0);
   CHECK(objects.max_segment_error() < 1e-12);
 }
+
+}  // namespace unit_fiber_geometry

@@ -6,6 +6,8 @@
 
 #include "../support/finite_difference.hpp"
 
+namespace unit_gradients {  // each file its own namespace: a folder's files compile as one unit
+
 using namespace acto;
 
 namespace {
@@ -65,3 +67,5 @@ TEMPLATE_TEST_CASE_SIG("Box confinement force is −∇E and its stiffness the J
 TEMPLATE_TEST_CASE_SIG("Sphere confinement force is −∇E and its stiffness the Jacobian", "[unit][gradient]", ((int D), D), 2, 3) {
   check_confinement<D>(Sphere<D>(0.5), 250.0, 13);
 }
+
+}  // namespace unit_gradients

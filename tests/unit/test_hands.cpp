@@ -12,6 +12,8 @@
 
 #include "../physics/test_couples_support.hpp"
 
+namespace unit_hands {  // each file its own namespace: a folder's files compile as one unit
+
 using namespace acto;
 using acto::testing::add_straight_fiber;
 using acto::testing::kinetics_step;
@@ -402,3 +404,5 @@ TEST_CASE("couples: a restart from saved states continues the same trajectory", 
   CHECK_THROWS_WITH(b.effect<Myosins>().set_states(b.objects(), std::vector<CoupleState>(3)),
                     Catch::Contains("number of couple states"));
 }
+
+}  // namespace unit_hands

@@ -3,6 +3,8 @@
 
 #include <acto/mechanics.hpp>
 
+namespace unit_parameters {  // each file its own namespace: a folder's files compile as one unit
+
 using namespace acto;
 using Catch::Matchers::Contains;
 
@@ -54,3 +56,5 @@ TEST_CASE("solids with no drag or mismatched radii are refused", "[unit][error]"
   CHECK_THROWS_WITH(objects.add_solid({Vec3::Zero(), Vec3::UnitX()}, {0.1}), Contains("solid points / radii"));
   CHECK_THROWS_WITH(objects.add_solid({Vec3::Zero()}, {-0.1}), Contains("solid point radius"));
 }
+
+}  // namespace unit_parameters

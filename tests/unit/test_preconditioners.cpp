@@ -11,6 +11,8 @@
 #include <acto/integrate/small_inverse.hpp>
 #include <acto/mechanics.hpp>
 
+namespace unit_preconditioners {  // each file its own namespace: a folder's files compile as one unit
+
 using namespace acto;
 using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
@@ -219,3 +221,5 @@ TEST_CASE("in 2D too, every preconditioner solves the same step (solids in 3 rig
   CHECK((none - cg).lpNorm<Eigen::Infinity>() < 20 * threshold);
   CHECK((none - cg).lpNorm<Eigen::Infinity>() > 0);
 }
+
+}  // namespace unit_preconditioners

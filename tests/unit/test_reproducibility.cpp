@@ -8,6 +8,8 @@
 
 #include <acto/mechanics.hpp>
 
+namespace unit_reproducibility {  // each file its own namespace: a folder's files compile as one unit
+
 using namespace acto;
 
 namespace {
@@ -96,3 +98,5 @@ TEST_CASE("gaussian deviates follow the normal law, tails included", "[unit][ran
   }
   CHECK(d < 1.95 / std::sqrt(static_cast<double>(n)));
 }
+
+}  // namespace unit_reproducibility

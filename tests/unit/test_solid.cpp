@@ -10,6 +10,8 @@
 #include "acto/scene.hpp"
 #include "acto/space/box.hpp"
 
+namespace unit_solid {  // each file its own namespace: a folder's files compile as one unit
+
 using acto::Vec3;
 
 TEST_CASE("Solid: invalid construction throws acto::error naming the parameter", "[solid]") {
@@ -98,3 +100,5 @@ void check_shape_preserved() {
 
 TEST_CASE("Solid shape is preserved to 1e-9 after every step (3D)", "[solid]") { check_shape_preserved<3>(); }
 TEST_CASE("Solid shape is preserved to 1e-9 after every step (2D)", "[solid]") { check_shape_preserved<2>(); }
+
+}  // namespace unit_solid

@@ -12,6 +12,8 @@
 
 #include <acto/mechanics.hpp>
 
+namespace unit_solid_elimination {  // each file its own namespace: a folder's files compile as one unit
+
 using namespace acto;
 
 namespace {
@@ -322,3 +324,5 @@ TEST_CASE("solids without fibers: the eliminated system is empty and the solids'
   CHECK(eliminated.iterations == 0);  // no fiber: the solve is the clusters' factorisation
   CHECK((never - always).lpNorm<Eigen::Infinity>() < 20 * plain.threshold);
 }
+
+}  // namespace unit_solid_elimination

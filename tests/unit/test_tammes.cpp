@@ -6,6 +6,8 @@
 
 #include "acto/object/tammes.hpp"
 
+namespace unit_tammes {  // each file its own namespace: a folder's files compile as one unit
+
 namespace {
 double min_angle_degrees(const std::vector<acto::Vec3>& p) {
   const double d = acto::min_pairwise_distance<3>(p);
@@ -54,3 +56,5 @@ TEST_CASE("Tammes rejects an invalid valency, naming it", "[tammes]") {
   CHECK_THROWS_AS(acto::tammes_points<3>(-3), acto::error);
   CHECK_THROWS_AS(acto::tammes_points<3>(65), acto::error);
 }
+
+}  // namespace unit_tammes

@@ -1,1 +1,0 @@
-acto_test(test_multilinker_stability LABEL stability SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_multilinker_stability.cpp)
