@@ -205,7 +205,7 @@ class BodyBlockPreconditioner {
     if (!invert_positive_definite_in_place<R>(inverse.data())) return false;
     // (JᵀJ)⁻¹ Ξ C column by column, a collinear solid's motionless rotation made to count as the
     // preimage has it (Objects::GramSolver).
-    const typename Objects<Dim>::GramSolver gram(objects, solid);
+    const auto& gram = objects.gram(solid);
     for (int k = 0; k < R; ++k) preimage.col(k) = gram.solve(drag.cwiseProduct(inverse.col(k)));
     return true;
   }

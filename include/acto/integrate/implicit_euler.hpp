@@ -593,7 +593,7 @@ class ImplicitEuler {
     Eigen::Map<Eigen::Matrix<double, R, R, Eigen::RowMajor>> c(out), coupling(out + R * R);
     // JᵀJ with a collinear solid's motionless rotation made to count: on loads Jᵀr, which have
     // no part along it, its inverse is the pseudo-inverse.
-    const Square gram = typename Objects<Dim>::GramSolver(objects, body.index).matrix();
+    const Square gram = objects.gram(body.index).matrix();
     c = (gram * block).partialPivLu().inverse();
     coupling = (p_.theta * p_.dt) * c * gram * mobility.asDiagonal();
   }

@@ -126,7 +126,8 @@ class Objects {
     bodies_.push_back({BodyRef::Kind::solid, solids_.size() - 1, first, points.size()});
     solids_.back().first_arm = arms_.size();
     arms_.resize(arms_.size() + points.size());
-    prepare_solid(solids_.back());
+    grams_.emplace_back();
+    prepare_solid(solids_.size() - 1);
     return solids_.size() - 1;
   }
 
@@ -159,7 +160,7 @@ class Objects {
   /// solid centres and rotational drag). Called once per step before any projection.
   void prepare() {
     for (auto& f : fibers_) prepare_fiber(f);
-    for (auto& s : solids_) prepare_solid(s);
+    for (std::size_t s = 0; s < solids_.size(); ++s) prepare_solid(s);
   }
   /// v = μ P f for every body (v may not alias f).
   void apply_mobility(const Coordinates& f, Coordinates& v) const {
@@ -190,6 +191,9 @@ class Objects {
   using RigidJacobian = Eigen::Matrix<double, Dim, rigid_dofs>;
   /// Point i of a solid less its centre, at the last prepare(): the arm of its rigid motions.
   const Vec<Dim>& solid_arm(std::size_t solid, std::size_t i) const { return arms_[solids_[solid].first_arm + i]; }
+  std::span<const Vec<Dim>> solid_arms(std::size_t solid) const {
+    return {arms_.data() + solids_[solid].first_arm, solids_[solid].num_points()};
+  }
   /// ω × r: the rotation ω's motion at arm r.
   static Vec<Dim> cross(const Eigen::Matrix<double, rotations, 1>& w, const Vec<Dim>& r) {
     if constexpr (Dim == 3) return w.cross(r);
@@ -225,9 +229,9 @@ class Objects {
   /// projector gives the pseudo-inverse's answer for the loads Jᵀf, which have no such part.
   class GramSolver {
    public:
-    GramSolver(const Objects& objects, std::size_t solid) {
-      const detail::SolidRecord<Dim>& record = objects.solids_[solid];
-      const std::span<const Vec<Dim>> arms(objects.arms_.data() + record.first_arm, record.num_points());
+    GramSolver() = default;
+    GramSolver(const Objects& objects, std::size_t solid) : GramSolver(objects.solid_arms(solid)) {}
+    explicit GramSolver(std::span<const Vec<Dim>> arms) {
       n_ = static_cast<double>(arms.size());
       s_.setZero();
       for (const auto& r : arms) s_ += r;
@@ -287,9 +291,12 @@ class Objects {
    private:
     using Rotation = Eigen::Matrix<double, rotations, rotations>;
     double n_ = 1;
-    Vec<Dim> s_;
-    Rotation inertia_, inverse_;
+    Vec<Dim> s_ = Vec<Dim>::Zero();
+    Rotation inertia_ = Rotation::Identity(), inverse_ = Rotation::Identity();
   };
+  /// A solid's GramSolver at the last prepare(): the preimage and both solid preconditioners use
+  /// it, so it is built once per step, not once per use.
+  const GramSolver& gram(std::size_t solid) const { return grams_[solid]; }
   /// A force f whose mobility is v (μPf = v) for a v the bodies can take: a fiber motion along
   /// its constraints, a solid's rigid motion. f = M⁺v: P v/μ on a fiber, J (JᵀJ)⁺ Ξ (JᵀJ)⁺ Jᵀ v
   /// on a solid. The conjugate-gradient solve starts from it.
@@ -304,7 +311,7 @@ class Objects {
         f.segment(static_cast<Eigen::Index>(first), static_cast<Eigen::Index>(Dim * b.num_points)) /= mu * mu;
       } else {
         const auto& s = solids_[b.index];
-        const GramSolver gram(*this, b.index);
+        const GramSolver& gram = grams_[b.index];
         RigidVector w = gram.solve(load(s, v.data() + first));
         w.array() *= solid_drag(b.index).array();
         rigid_motion(s, gram.solve(w), f.data() + first);
@@ -496,7 +503,8 @@ class Objects {
     return worst;
   }
 
-  void prepare_solid(detail::SolidRecord<Dim>& s) {
+  void prepare_solid(std::size_t index) {
+    detail::SolidRecord<Dim>& s = solids_[index];
     Vec<Dim> c = Vec<Dim>::Zero();
     double w = 0;
     for (std::size_t i = 0; i < s.num_points(); ++i) {
@@ -513,6 +521,7 @@ class Objects {
       rot += 8 * units::pi * medium_.viscosity * r * r * r + 6 * units::pi * medium_.viscosity * r * arm[i].squaredNorm();
     }
     s.drag_rotation = rot;
+    grams_[index] = GramSolver(solid_arms(index));
   }
   // Rigid motion from the total force and torque: v = F/ξₜ, ω = T/ξᵣ, vᵢ = v + ω × (xᵢ − c).
   template <class Store = detail::AssignStore>
@@ -570,6 +579,7 @@ class Objects {
   // Each solid's points less its centre at the last prepare(), solid after solid (SolidRecord::
   // first_arm): flat, so that the solids' loads and motions read them in order.
   std::vector<Vec<Dim>> arms_;
+  std::vector<GramSolver> grams_;  // one per solid, at arms_
   std::vector<Vec<Dim>> restore_scratch_;
 };
 
