@@ -1,3 +1,1 @@
-# Every physics test file in one executable (label physics), compiled as one unit: see acto_test.
-file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-acto_test(test_physics LABEL physics SOURCES ${_sources})
+acto_test_folder(physics)

@@ -1,3 +1,1 @@
-# Every stability test file in one executable (label stability), compiled as one unit: see acto_test.
-file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-acto_test(test_stability LABEL stability SOURCES ${_sources})
+acto_test_folder(stability)
