@@ -466,10 +466,13 @@ class ImplicitEuler {
     });
     constexpr int R = Objects<Dim>::rigid_dofs;
     const auto loads_size = static_cast<Eigen::Index>(R * objects.num_solids());
+    // On the rigid path the effects that remain join no solid to a fiber and see zero on the
+    // solids, so they leave work_'s solids' entries at zero: only the fibers' are cleared.
+    if (rigid) work_.setZero(n);
     auto schur = [&](const Eigen::VectorXd& p, Eigen::VectorXd& out) {
       elimination.scatter(p, fibers_only_);
       if (rigid) {
-        work_.setZero(n);
+        elimination.clear_fibers(work_);
         scene.for_each_effect([&](const auto& e, std::uint32_t) {
           using E = std::decay_t<decltype(e)>;
           if constexpr (has_stiffness<E, Dim> && !has_anchored_links<E>) e.add_stiffness(objects, fibers_only_, work_);

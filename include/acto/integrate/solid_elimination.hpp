@@ -77,33 +77,62 @@ class AnchoredLinks {
       if (body.kind != BodyRef::Kind::solid || l.a.weight != 0 || l.rest_length != 0)
         throw error("anchored_links: the spring from " + objects.describe_point(l.a.point) +
                     " must start on a solid's point (weight 0) and have rest length 0 (it has " + detail::to_text(l.rest_length) + " µm)");
-      springs_.push_back({l, body.index, objects.solid_arm(body.index, l.a.point - body.first_point)});
+      springs_.push_back({static_cast<std::uint32_t>(l.b.point), static_cast<std::uint32_t>(body.index), 1 - l.b.weight,
+                          l.b.weight, l.stiffness, objects.solid_arm(body.index, l.a.point - body.first_point)});
     }
   }
   /// out's fibers' entries += K_yy v and loads += Jᵀ K_sy v, for these springs and v zero on
-  /// the solids (loads: R per solid).
+  /// the solids (loads: R per solid). A run of springs on one solid sums its load before adding it.
   void add_stiffness(const Eigen::VectorXd& v, Eigen::VectorXd& out, Eigen::VectorXd& loads) const {
-    for (const Spring& s : springs_) {
-      Vec<Dim> f;
-      s.link.template add_stiffness_from_b<Dim>(v.data(), out.data(), f.data());
-      auto q = loads.template segment<R>(static_cast<Eigen::Index>(R * s.solid));
-      q.template head<Dim>() += f;
-      q.template tail<Objects<Dim>::rotations>() += Objects<Dim>::moment(s.arm, f);
+    const double* x = v.data();
+    double* o = out.data();
+    for (std::size_t i = 0; i < springs_.size();) {
+      const std::uint32_t solid = springs_[i].solid;
+      Vec<Dim> force = Vec<Dim>::Zero();
+      Eigen::Matrix<double, Objects<Dim>::rotations, 1> torque;
+      torque.setZero();
+      for (; i < springs_.size() && springs_[i].solid == solid; ++i) {
+        const Spring& s = springs_[i];
+        const double* b = x + Dim * s.point;
+        double* p = o + Dim * s.point;
+        Vec<Dim> f;
+        // As LinkSpring::add_stiffness_from_b, on the packed spring: the same values.
+        for (int k = 0; k < Dim; ++k) f[k] = s.stiffness * (s.w1 == 0 ? b[k] : s.w0 * b[k] + s.w1 * b[Dim + k]);
+        for (int k = 0; k < Dim; ++k) p[k] -= s.w0 * f[k];
+        if (s.w1 != 0)
+          for (int k = 0; k < Dim; ++k) p[Dim + k] -= s.w1 * f[k];
+        force += f;
+        torque += Objects<Dim>::moment(s.arm, f);
+      }
+      auto q = loads.template segment<R>(static_cast<Eigen::Index>(R * solid));
+      q.template head<Dim>() += force;
+      q.template tail<Objects<Dim>::rotations>() += torque;
     }
   }
   /// out's fibers' entries += K_ys J w, w the solids' rigid motions.
   void add_pull(const Eigen::VectorXd& w, Eigen::VectorXd& out) const {
+    double* o = out.data();
     for (const Spring& s : springs_) {
       const auto ws = w.template segment<R>(static_cast<Eigen::Index>(R * s.solid));
       const Vec<Dim> motion = ws.template head<Dim>() + Objects<Dim>::cross(ws.template tail<Objects<Dim>::rotations>(), s.arm);
-      s.link.template add_pull_onto_b<Dim>(motion.data(), out.data());
+      // As LinkSpring::add_pull_onto_b.
+      double* p = o + Dim * s.point;
+      double f[Dim];
+      for (int k = 0; k < Dim; ++k) f[k] = s.stiffness * (0.0 - motion[k]);
+      for (int k = 0; k < Dim; ++k) p[k] -= s.w0 * f[k];
+      if (s.w1 != 0)
+        for (int k = 0; k < Dim; ++k) p[Dim + k] -= s.w1 * f[k];
     }
   }
 
  private:
+  // A spring packed for the two passes of each iteration (56 bytes where the LinkSpring, its
+  // solid and arm took 80): end b's first point and weights, the solid, its anchor's arm.
   struct Spring {
-    LinkSpring link;
-    std::size_t solid;
+    std::uint32_t point;
+    std::uint32_t solid;
+    double w0, w1;  // 1 − w and w of end b
+    double stiffness;
     Vec<Dim> arm;  // of end a, at the step's start
   };
   std::vector<Spring> springs_;
@@ -170,6 +199,10 @@ class SolidElimination {
   /// The fibers' entries of full = compact (the solids' are left as they are).
   void scatter(const Eigen::VectorXd& compact, Eigen::VectorXd& full) const {
     for (const auto& r : runs_) std::copy_n(compact.data() + r.compact, r.length, full.data() + r.full);
+  }
+  /// The fibers' entries of full = 0 (the solids' are left as they are).
+  void clear_fibers(Eigen::VectorXd& full) const {
+    for (const auto& r : runs_) std::fill_n(full.data() + r.full, r.length, 0.0);
   }
   /// out = M f on the fibers, both packed.
   void apply_mobility(const Objects<Dim>& objects, const Eigen::VectorXd& f, Eigen::VectorXd& out) const {
