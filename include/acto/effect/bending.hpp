@@ -28,10 +28,8 @@ struct Bending {
     for (std::size_t i = 0; i < objects.num_fibers(); ++i) {
       const auto fiber = objects.fiber(i);
       const double k = fiber.bending_stiffness();
-      for (int c = 1; c < fiber.num_segments(); ++c)
-        for (int a = 0; a < 3; ++a)
-          for (int b = 0; b < 3; ++b)
-            blocks.add_isotropic(fiber.first_point() + c - 1 + a, fiber.first_point() + c - 1 + b, -k * w[a] * w[b]);
+      const std::size_t body = blocks.body_of(fiber.first_point());
+      for (int c = 1; c < fiber.num_segments(); ++c) blocks.add_isotropic_outer(body, fiber.first_point() + c - 1, w, 3, -k);
     }
   }
   template <int Dim>

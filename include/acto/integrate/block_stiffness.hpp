@@ -55,16 +55,44 @@ class BlockStiffness {
 
   /// K(i, j) += k·I (isotropic coupling of points i and j); ignored across bodies.
   void add_isotropic(std::size_t i, std::size_t j, double k) {
-    add_term(
-        i, j, k, [k](auto block) { block.diagonal().array() += k; },
-        [&](std::size_t solid, std::size_t li, std::size_t lj, double* values) { add_rigid_isotropic(solid, li, lj, k, values); });
+    const std::size_t b = body_of(i);
+    if (body_of(j) == b) add_isotropic_in(b, i, j, k);
   }
   /// K(i, j) += m; ignored across bodies.
   void add(std::size_t i, std::size_t j, const Eigen::Matrix<double, Dim, Dim>& k) {
+    const std::size_t b = body_of(i);
+    if (body_of(j) == b) add_in(b, i, j, k);
+  }
+  /// add_isotropic for points i and j of body b, which the caller knows (no look-up: the
+  /// effects' inner loops, a fiber's bending terms or a link's flanking points).
+  void add_isotropic_in(std::size_t b, std::size_t i, std::size_t j, double k) {
     add_term(
-        i, j, k.trace() / Dim, [&k](auto block) { block += k; },
+        b, i, j, k, [k](auto block) { block.diagonal().array() += k; },
+        [&](std::size_t solid, std::size_t li, std::size_t lj, double* values) { add_rigid_isotropic(solid, li, lj, k, values); });
+  }
+  /// add for points i and j of body b.
+  void add_in(std::size_t b, std::size_t i, std::size_t j, const Eigen::Matrix<double, Dim, Dim>& k) {
+    add_term(
+        b, i, j, k.trace() / Dim, [&k](auto block) { block += k; },
         [&](std::size_t solid, std::size_t li, std::size_t lj, double* values) { add_rigid(solid, li, lj, k, values); });
   }
+  /// K(first + m, first + n) += c_m c_n k·I for m, n < count, points of body b, skipping a zero
+  /// c_m (a point that may not exist): a link's end or a fiber's bending stencil, in one call.
+  void add_isotropic_outer(std::size_t b, std::size_t first, const double* c, int count, double k) {
+    if (forms_[b] != Form::per_axis) {
+      for (int m = 0; m < count; ++m)
+        for (int n = 0; n < count; ++n)
+          if (c[m] != 0 && c[n] != 0) add_isotropic_in(b, first + m, first + n, c[m] * c[n] * k);
+      return;
+    }
+    const BodyRef& body = objects_->bodies()[b];
+    double* values = values_.data() + offsets_[b] + (first - body.first_point) * (body.num_points + 1);
+    for (int m = 0; m < count; ++m)
+      for (int n = 0; n < count; ++n)
+        if (c[m] != 0 && c[n] != 0) values[static_cast<std::size_t>(n) * body.num_points + static_cast<std::size_t>(m)] += c[m] * c[n] * k;
+  }
+  /// The body that holds point i.
+  std::size_t body_of(std::size_t i) const { return objects_->body_index_of(i); }
   /// The block of a body, in its form (empty for none).
   Block block(std::size_t body) {
     const Eigen::Index n = side(body);
@@ -72,17 +100,16 @@ class BlockStiffness {
   }
   Form form(std::size_t body) const { return forms_[body]; }
   /// Whether points i and j belong to one body (terms across bodies are dropped).
-  bool same_body(std::size_t i, std::size_t j) const { return objects_->body_index_of(i) == objects_->body_index_of(j); }
+  bool same_body(std::size_t i, std::size_t j) const { return body_of(i) == body_of(j); }
   std::size_t size() const { return forms_.size(); }
 
  private:
   static Eigen::Index index(std::size_t local_point) { return static_cast<Eigen::Index>(Dim * local_point); }
-  // The term K(i, j) in the form of the body holding both points: dense(its Dim × Dim block),
+  // The term K(i, j) in the form of body b, which holds both points: dense(its Dim × Dim block),
   // per_axis += mean of its diagonal, rigid(solid, local i, local j, the block's values).
   template <class DenseTerm, class RigidTerm>
-  void add_term(std::size_t i, std::size_t j, double per_axis, DenseTerm&& dense, RigidTerm&& rigid) {
-    const std::size_t b = objects_->body_index_of(i);
-    if (forms_[b] == Form::none || objects_->body_index_of(j) != b) return;
+  void add_term(std::size_t b, std::size_t i, std::size_t j, double per_axis, DenseTerm&& dense, RigidTerm&& rigid) {
+    if (forms_[b] == Form::none) return;
     const BodyRef& body = objects_->bodies()[b];
     const std::size_t li = i - body.first_point, lj = j - body.first_point;
     double* values = values_.data() + offsets_[b];  // column-major, as block() maps it

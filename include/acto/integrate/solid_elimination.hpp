@@ -92,17 +92,23 @@ class AnchoredLinks {
       Eigen::Matrix<double, Objects<Dim>::rotations, 1> torque;
       torque.setZero();
       for (; i < springs_.size() && springs_[i].solid == solid; ++i) {
+        // As LinkSpring::add_stiffness_from_b, on the packed spring: the same values. Its fields
+        // are read once (the stores through p could otherwise alias them).
         const Spring& s = springs_[i];
+        const double w0 = s.w0, w1 = s.w1, stiffness = s.stiffness;
         const double* b = x + Dim * s.point;
         double* p = o + Dim * s.point;
         Vec<Dim> f;
-        // As LinkSpring::add_stiffness_from_b, on the packed spring: the same values.
-        for (int k = 0; k < Dim; ++k) f[k] = s.stiffness * (s.w1 == 0 ? b[k] : s.w0 * b[k] + s.w1 * b[Dim + k]);
-        for (int k = 0; k < Dim; ++k) p[k] -= s.w0 * f[k];
-        if (s.w1 != 0)
-          for (int k = 0; k < Dim; ++k) p[Dim + k] -= s.w1 * f[k];
+        if (w1 == 0)
+          for (int k = 0; k < Dim; ++k) f[k] = stiffness * b[k];
+        else
+          for (int k = 0; k < Dim; ++k) f[k] = stiffness * (w0 * b[k] + w1 * b[Dim + k]);
+        const auto moment = Objects<Dim>::moment(s.arm, f);
+        for (int k = 0; k < Dim; ++k) p[k] -= w0 * f[k];
+        if (w1 != 0)
+          for (int k = 0; k < Dim; ++k) p[Dim + k] -= w1 * f[k];
         force += f;
-        torque += Objects<Dim>::moment(s.arm, f);
+        torque += moment;
       }
       auto q = loads.template segment<R>(static_cast<Eigen::Index>(R * solid));
       q.template head<Dim>() += force;
@@ -116,12 +122,13 @@ class AnchoredLinks {
       const auto ws = w.template segment<R>(static_cast<Eigen::Index>(R * s.solid));
       const Vec<Dim> motion = ws.template head<Dim>() + Objects<Dim>::cross(ws.template tail<Objects<Dim>::rotations>(), s.arm);
       // As LinkSpring::add_pull_onto_b.
+      const double w0 = s.w0, w1 = s.w1, stiffness = s.stiffness;
       double* p = o + Dim * s.point;
       double f[Dim];
-      for (int k = 0; k < Dim; ++k) f[k] = s.stiffness * (0.0 - motion[k]);
-      for (int k = 0; k < Dim; ++k) p[k] -= s.w0 * f[k];
-      if (s.w1 != 0)
-        for (int k = 0; k < Dim; ++k) p[Dim + k] -= s.w1 * f[k];
+      for (int k = 0; k < Dim; ++k) f[k] = stiffness * (0.0 - motion[k]);
+      for (int k = 0; k < Dim; ++k) p[k] -= w0 * f[k];
+      if (w1 != 0)
+        for (int k = 0; k < Dim; ++k) p[Dim + k] -= w1 * f[k];
     }
   }
 

@@ -118,14 +118,24 @@ struct LinkSpring {
   /// K(m, n) += −c_m c_n k I into the blocks, for the pairs within one body (the blocks hold no others).
   template <int Dim>
   void add_preconditioner(BlockStiffness<Dim>& blocks) const {
-    for_each_term(blocks.same_body(a.point, b.point),
-                  [&](std::size_t i, std::size_t j, double cc) { blocks.add_isotropic(i, j, -cc * stiffness); });
+    const std::size_t body_a = blocks.body_of(a.point), body_b = blocks.body_of(b.point);
+    if (body_a == body_b) {
+      for_each_term(blocks, [&](std::size_t body, std::size_t i, std::size_t j, double cc) {
+        blocks.add_isotropic_in(body, i, j, -cc * stiffness);
+      });
+      return;
+    }
+    // Two bodies (most links): each end's 2 × 2 terms alone, −c_m c_n k as for_each_term gives them.
+    const auto c = coefficients();
+    const double ca[2] = {c[0].c, c[1].c}, cb[2] = {c[2].c, c[3].c};
+    blocks.add_isotropic_outer(body_a, a.point, ca, 2, -stiffness);
+    blocks.add_isotropic_outer(body_b, b.point, cb, 2, -stiffness);
   }
   /// K(m, n) += −c_m c_n G.
   template <int Dim>
   void add_preconditioner(const double* g, BlockStiffness<Dim>& blocks) const {
     const Eigen::Map<const Eigen::Matrix<double, Dim, Dim>> m(g);
-    for_each_term(blocks.same_body(a.point, b.point), [&](std::size_t i, std::size_t j, double cc) { blocks.add(i, j, (-cc) * m); });
+    for_each_term(blocks, [&](std::size_t body, std::size_t i, std::size_t j, double cc) { blocks.add_in(body, i, j, (-cc) * m); });
   }
 
  private:
@@ -138,16 +148,18 @@ struct LinkSpring {
     return {Term{a.point, -(1 - a.weight)}, Term{a.point + 1, -a.weight}, Term{b.point, 1 - b.weight},
             Term{b.point + 1, b.weight}};
   }
-  // term(i, j, c_i c_j) for every pair of flanking points on one body: an end's two points
-  // always are, the two ends only when `joined` (BlockStiffness would drop the pairs across
-  // bodies, after looking both up: most links join two bodies).
-  template <class Term2>
-  void for_each_term(bool joined, Term2&& term) const {
+  // term(body, i, j, c_i c_j) for every pair of flanking points on one body: an end's two
+  // points always are, the two ends only when they are on one body (BlockStiffness would drop
+  // the pairs across bodies, after looking both up: most links join two bodies).
+  template <int Dim, class Term2>
+  void for_each_term(const BlockStiffness<Dim>& blocks, Term2&& term) const {
+    const std::size_t body[2] = {blocks.body_of(a.point), blocks.body_of(b.point)};
+    const bool joined = body[0] == body[1];
     const auto ends = coefficients();
     for (std::size_t m = 0; m < ends.size(); ++m)
       for (std::size_t n = 0; n < ends.size(); ++n)
         if (ends[m].c != 0 && ends[n].c != 0 && (joined || (m < 2) == (n < 2)))
-          term(ends[m].point, ends[n].point, ends[m].c * ends[n].c);
+          term(body[m / 2], ends[m].point, ends[n].point, ends[m].c * ends[n].c);
   }
   // o −= sign · c · fa on the points flanking `end` (c = 1 − w, w), as spread() does.
   template <int Dim>
