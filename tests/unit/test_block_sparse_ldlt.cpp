@@ -76,6 +76,20 @@ TEST_CASE("block-sparse LDLT solves as a dense LDLT does, fill included", "[unit
   CHECK((dense * x - h).lpNorm<Eigen::Infinity>() <= 1e-12 * h.lpNorm<Eigen::Infinity>() * static_cast<double>(nodes));
 }
 
+TEST_CASE("block-sparse LDLT of nodes that no term joins solves each alone", "[unit][solver]") {
+  // Every solid apart, as in most steps' clusters: the solve's shortcut for lone nodes only.
+  std::mt19937 random(5);
+  BlockSparseLDLT<B> factor;
+  const Eigen::MatrixXd dense = build(4, {}, factor, random);
+  REQUIRE(factor.factor());
+  CHECK(factor.lower_blocks() == 0);
+  const Eigen::VectorXd h = Eigen::VectorXd::LinSpaced(dense.rows(), -1.0, 2.0);
+  Eigen::VectorXd x;
+  factor.solve(h, x);
+  REQUIRE(x.size() == h.size());
+  CHECK((dense * x - h).lpNorm<Eigen::Infinity>() <= 1e-12 * h.lpNorm<Eigen::Infinity>() * 4);
+}
+
 TEST_CASE("block-sparse LDLT refuses a matrix that is not positive definite", "[unit][solver]") {
   std::mt19937 random(3);
   BlockSparseLDLT<B> factor;

@@ -72,21 +72,25 @@ class BlockSparseLDLT {
   /// x = A⁻¹ h, both by node (B entries each); x may not alias h.
   void solve(const Eigen::VectorXd& h, Eigen::VectorXd& x) const {
     const std::size_t n = order_.size();
-    work_.resize(h.size());
-    auto at = [](Eigen::VectorXd& v, std::size_t k) { return v.template segment<B>(static_cast<Eigen::Index>(B * k)); };
-    for (std::size_t k = 0; k < n; ++k) at(work_, k) = h.template segment<B>(static_cast<Eigen::Index>(B * order_[k]));
-    for (std::size_t k = 0; k < n; ++k) {  // L w = h
-      const Segment wk = at(work_, k);
-      for (const auto& e : columns_[k]) at(work_, e.row).noalias() -= e.block * wk;
-    }
-    for (std::size_t k = 0; k < n; ++k) at(work_, k) = pivots_[k] * at(work_, k);  // D⁻¹
-    for (std::size_t k = n; k-- > 0;) {  // Lᵀ x = D⁻¹ w
-      Segment xk = at(work_, k);
-      for (const auto& e : columns_[k]) xk.noalias() -= e.block.transpose() * at(work_, e.row);
-      at(work_, k) = xk;
-    }
+    auto node = [](auto& v, std::size_t i) { return v.template segment<B>(static_cast<Eigen::Index>(B * i)); };
     x.resize(h.size());
-    for (std::size_t k = 0; k < n; ++k) x.template segment<B>(static_cast<Eigen::Index>(B * order_[k])) = at(work_, k);
+    // The isolated nodes (first in the order: no term of L touches them) at once: x = D⁻¹ h.
+    for (std::size_t k = 0; k < isolated_; ++k) node(x, order_[k]) = pivots_[k] * node(h, order_[k]);
+    if (isolated_ == n) return;
+    work_.resize(h.size());
+    auto at = [&](std::size_t k) { return node(work_, k); };
+    for (std::size_t k = isolated_; k < n; ++k) at(k) = node(h, order_[k]);
+    for (std::size_t k = isolated_; k < n; ++k) {  // L w = h
+      const Segment wk = at(k);
+      for (const auto& e : columns_[k]) at(e.row).noalias() -= e.block * wk;
+    }
+    for (std::size_t k = isolated_; k < n; ++k) at(k) = pivots_[k] * at(k);  // D⁻¹
+    for (std::size_t k = n; k-- > isolated_;) {  // Lᵀ x = D⁻¹ w
+      Segment xk = at(k);
+      for (const auto& e : columns_[k]) xk.noalias() -= e.block.transpose() * at(e.row);
+      at(k) = xk;
+    }
+    for (std::size_t k = isolated_; k < n; ++k) node(x, order_[k]) = at(k);
   }
   /// Off-diagonal blocks of L (fill included): the factor's size.
   std::size_t lower_blocks() const {
@@ -145,6 +149,7 @@ class BlockSparseLDLT {
       Eigen::AMDOrdering<int>()(graph, permutation);
       for (Eigen::Index k = 0; k < m; ++k) order_.push_back(joined_[static_cast<std::size_t>(permutation.indices()[k])]);
     }
+    isolated_ = n - joined_.size();
     rank_.resize(n);
     for (std::size_t k = 0; k < n; ++k) rank_[order_[k]] = k;
   }
@@ -153,6 +158,7 @@ class BlockSparseLDLT {
   std::vector<Block> schur_;                 // by node: A_kk updated by the eliminated nodes, D_k
   std::vector<Term> lower_;                  // the terms below the diagonal, by node
   std::vector<std::size_t> order_, rank_;    // elimination order and its inverse
+  std::size_t isolated_ = 0;                 // the first nodes of order_, which no term joins
   std::vector<std::vector<Entry>> columns_;  // by position: A_ik (i > k), then L_ik
   std::vector<Block> pivots_;                // by position: D_k⁻¹
   std::vector<Block> factors_;               // scratch: one column's L_ik
