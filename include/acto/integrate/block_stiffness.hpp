@@ -99,8 +99,6 @@ class BlockStiffness {
     return Block(values_.data() + offsets_[body], n, n);
   }
   Form form(std::size_t body) const { return forms_[body]; }
-  /// Whether points i and j belong to one body (terms across bodies are dropped).
-  bool same_body(std::size_t i, std::size_t j) const { return body_of(i) == body_of(j); }
   std::size_t size() const { return forms_.size(); }
 
  private:

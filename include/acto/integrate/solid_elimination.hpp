@@ -92,21 +92,17 @@ class AnchoredLinks {
       Eigen::Matrix<double, Objects<Dim>::rotations, 1> torque;
       torque.setZero();
       for (; i < springs_.size() && springs_[i].solid == solid; ++i) {
-        // As LinkSpring::add_stiffness_from_b, on the packed spring: the same values. Its fields
-        // are read once (the stores through p could otherwise alias them).
+        // f = k x_b(v), the force the spring puts on the anchor; −f on end b's points.
         const Spring& s = springs_[i];
-        const double w0 = s.w0, w1 = s.w1, stiffness = s.stiffness;
+        const double w0 = s.w0, w1 = s.w1, stiffness = s.stiffness;  // read once: see spread()
         const double* b = x + Dim * s.point;
-        double* p = o + Dim * s.point;
         Vec<Dim> f;
         if (w1 == 0)
           for (int k = 0; k < Dim; ++k) f[k] = stiffness * b[k];
         else
           for (int k = 0; k < Dim; ++k) f[k] = stiffness * (w0 * b[k] + w1 * b[Dim + k]);
         const auto moment = Objects<Dim>::moment(s.arm, f);
-        for (int k = 0; k < Dim; ++k) p[k] -= w0 * f[k];
-        if (w1 != 0)
-          for (int k = 0; k < Dim; ++k) p[Dim + k] -= w1 * f[k];
+        spread(s, f.data(), o);
         force += f;
         torque += moment;
       }
@@ -121,14 +117,11 @@ class AnchoredLinks {
     for (const Spring& s : springs_) {
       const auto ws = w.template segment<R>(static_cast<Eigen::Index>(R * s.solid));
       const Vec<Dim> motion = ws.template head<Dim>() + Objects<Dim>::cross(ws.template tail<Objects<Dim>::rotations>(), s.arm);
-      // As LinkSpring::add_pull_onto_b.
-      const double w0 = s.w0, w1 = s.w1, stiffness = s.stiffness;
-      double* p = o + Dim * s.point;
+      // As LinkSpring::add_pull_onto_b: the anchor's motion pulls end b by −k·motion.
+      const double stiffness = s.stiffness;
       double f[Dim];
       for (int k = 0; k < Dim; ++k) f[k] = stiffness * (0.0 - motion[k]);
-      for (int k = 0; k < Dim; ++k) p[k] -= w0 * f[k];
-      if (w1 != 0)
-        for (int k = 0; k < Dim; ++k) p[Dim + k] -= w1 * f[k];
+      spread(s, f, o);
     }
   }
 
@@ -142,6 +135,16 @@ class AnchoredLinks {
     double stiffness;
     Vec<Dim> arm;  // of end a, at the step's start
   };
+  // o −= f spread on end b's points (1 − w, w), as LinkSpring's add_spread. The weights are
+  // taken into locals first: stores through o could alias the spring's doubles, and the
+  // compiler would read them again after each store.
+  static void spread(const Spring& s, const double* f, double* o) {
+    const double w0 = s.w0, w1 = s.w1;
+    double* p = o + Dim * s.point;
+    for (int k = 0; k < Dim; ++k) p[k] -= w0 * f[k];
+    if (w1 == 0) return;
+    for (int k = 0; k < Dim; ++k) p[Dim + k] -= w1 * f[k];
+  }
   std::vector<Spring> springs_;
 };
 

@@ -102,14 +102,6 @@ struct LinkSpring {
     for (int k = 0; k < Dim; ++k) fa[k] = stiffness * (0.0 - motion_a[k]);
     add_spread<Dim>(b, 1, fa, out);
   }
-  /// add_stiffness for v zero at end a (isotropic), end b's half only: out's end-b points +=
-  /// (∂f/∂x) v; load_a = the force that product puts on end a (an eliminated solid's anchor).
-  template <int Dim>
-  void add_stiffness_from_b(const double* v, double* out, double* load_a) const {
-    b.position<Dim>(v, load_a);
-    for (int k = 0; k < Dim; ++k) load_a[k] *= stiffness;
-    add_spread<Dim>(b, 1, load_a, out);
-  }
   /// out += (∂f/∂x) v with the tangent G from tangent().
   template <int Dim>
   void add_stiffness(const double* g, const Coordinates& v, Coordinates& out) const {
@@ -120,7 +112,7 @@ struct LinkSpring {
   void add_preconditioner(BlockStiffness<Dim>& blocks) const {
     const std::size_t body_a = blocks.body_of(a.point), body_b = blocks.body_of(b.point);
     if (body_a == body_b) {
-      for_each_term(blocks, [&](std::size_t body, std::size_t i, std::size_t j, double cc) {
+      for_each_term(body_a, body_b, [&](std::size_t body, std::size_t i, std::size_t j, double cc) {
         blocks.add_isotropic_in(body, i, j, -cc * stiffness);
       });
       return;
@@ -135,7 +127,8 @@ struct LinkSpring {
   template <int Dim>
   void add_preconditioner(const double* g, BlockStiffness<Dim>& blocks) const {
     const Eigen::Map<const Eigen::Matrix<double, Dim, Dim>> m(g);
-    for_each_term(blocks, [&](std::size_t body, std::size_t i, std::size_t j, double cc) { blocks.add_in(body, i, j, (-cc) * m); });
+    for_each_term(blocks.body_of(a.point), blocks.body_of(b.point),
+                  [&](std::size_t body, std::size_t i, std::size_t j, double cc) { blocks.add_in(body, i, j, (-cc) * m); });
   }
 
  private:
@@ -148,13 +141,13 @@ struct LinkSpring {
     return {Term{a.point, -(1 - a.weight)}, Term{a.point + 1, -a.weight}, Term{b.point, 1 - b.weight},
             Term{b.point + 1, b.weight}};
   }
-  // term(body, i, j, c_i c_j) for every pair of flanking points on one body: an end's two
-  // points always are, the two ends only when they are on one body (BlockStiffness would drop
-  // the pairs across bodies, after looking both up: most links join two bodies).
-  template <int Dim, class Term2>
-  void for_each_term(const BlockStiffness<Dim>& blocks, Term2&& term) const {
-    const std::size_t body[2] = {blocks.body_of(a.point), blocks.body_of(b.point)};
-    const bool joined = body[0] == body[1];
+  // term(body, i, j, c_i c_j) for every pair of flanking points on one body, ends a and b on
+  // body_a and body_b: an end's two points always are, the two ends only when the bodies are
+  // one (BlockStiffness would drop the pairs across bodies, after looking both up).
+  template <class Term2>
+  void for_each_term(std::size_t body_a, std::size_t body_b, Term2&& term) const {
+    const std::size_t body[2] = {body_a, body_b};
+    const bool joined = body_a == body_b;
     const auto ends = coefficients();
     for (std::size_t m = 0; m < ends.size(); ++m)
       for (std::size_t n = 0; n < ends.size(); ++n)
