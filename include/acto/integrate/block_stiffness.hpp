@@ -79,17 +79,17 @@ class BlockStiffness {
   /// K(first + m, first + n) += c_m c_n k·I for m, n < count, points of body b, skipping a zero
   /// c_m (a point that may not exist): a link's end or a fiber's bending stencil, in one call.
   void add_isotropic_outer(std::size_t b, std::size_t first, const double* c, int count, double k) {
-    if (forms_[b] != Form::per_axis) {
-      for (int m = 0; m < count; ++m)
-        for (int n = 0; n < count; ++n)
-          if (c[m] != 0 && c[n] != 0) add_isotropic_in(b, first + m, first + n, c[m] * c[n] * k);
-      return;
-    }
+    // A per-axis block (every fiber) takes the terms straight; the other forms through add_term.
+    const bool per_axis = forms_[b] == Form::per_axis;
     const BodyRef& body = objects_->bodies()[b];
-    double* values = values_.data() + offsets_[b] + (first - body.first_point) * (body.num_points + 1);
+    double* values = per_axis ? values_.data() + offsets_[b] + (first - body.first_point) * (body.num_points + 1) : nullptr;
     for (int m = 0; m < count; ++m)
-      for (int n = 0; n < count; ++n)
-        if (c[m] != 0 && c[n] != 0) values[static_cast<std::size_t>(n) * body.num_points + static_cast<std::size_t>(m)] += c[m] * c[n] * k;
+      for (int n = 0; n < count; ++n) {
+        if (c[m] == 0 || c[n] == 0) continue;
+        const double term = c[m] * c[n] * k;
+        if (per_axis) values[static_cast<std::size_t>(n) * body.num_points + static_cast<std::size_t>(m)] += term;
+        else add_isotropic_in(b, first + m, first + n, term);
+      }
   }
   /// The body that holds point i.
   std::size_t body_of(std::size_t i) const { return objects_->body_index_of(i); }
