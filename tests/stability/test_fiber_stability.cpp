@@ -99,4 +99,18 @@ TEST_CASE("a non-finite position set by the user is reported before it spreads",
   CHECK_THROWS_WITH(integrator.step(scene), Contains("step 1") && Contains("non-finite position") && Contains("fiber 1 (point 2)"));
 }
 
+TEST_CASE("all_finite: NaN and either infinity anywhere are found, huge finite values are not", "[stability]") {
+  constexpr double inf = std::numeric_limits<double>::infinity(), big = std::numeric_limits<double>::max();
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(37, big);  // an odd size: the vectorised sum's tail too
+  x[5] = -big;
+  CHECK(all_finite(x));
+  CHECK(all_finite(Eigen::VectorXd()));
+  for (const double bad : {inf, -inf, std::numeric_limits<double>::quiet_NaN()})
+    for (const Eigen::Index at : {Eigen::Index{0}, Eigen::Index{17}, Eigen::Index{36}}) {
+      Eigen::VectorXd y = x;
+      y[at] = bad;
+      CHECK_FALSE(all_finite(y));
+    }
+}
+
 }  // namespace stability_fiber_stability

@@ -46,6 +46,10 @@
 //                                          between a solid and a fiber (solids to solids only):
 //                                          the eliminated solve then need not carry its product
 //                                          through the solids' points. Absent: it may
+//   bool stiffness_on_solids_only() const  true when, at this step, its stiffness has terms on
+//                                          solids' points alone (no fiber's point): the
+//                                          eliminated solve's product on the fibers then skips
+//                                          it (its terms are in the solids' factor). Absent: no
 #include <span>
 #include <string_view>
 
@@ -103,6 +107,12 @@ bool couples_solids_to_fibers(const E& e) {
   if constexpr (!couples_solids<E>()) return false;
   else if constexpr (requires { { e.couples_solids_to_fibers() } -> std::convertible_to<bool>; }) return e.couples_solids_to_fibers();
   else return true;
+}
+/// Whether an effect's stiffness has, at this step, terms on solids' points alone (if it says so).
+template <class E>
+bool stiffness_on_solids_only(const E& e) {
+  if constexpr (requires { { e.stiffness_on_solids_only() } -> std::convertible_to<bool>; }) return e.stiffness_on_solids_only();
+  else return false;
 }
 template <class E, int Dim>
 concept has_energy = requires(const E& e, const Objects<Dim>& o) { { e.energy(o) } -> std::convertible_to<double>; };

@@ -118,6 +118,7 @@ class Steric {
   }
   /// Without steric fibers its contacts join spheres (solid points) alone.
   bool couples_solids_to_fibers() const { return p_.fibers; }
+  bool stiffness_on_solids_only() const { return !p_.fibers; }
   /// The contacts' terms between two different solids (SolidCouplings keeps only those).
   template <int Dim>
   void add_solid_couplings(const Objects<Dim>&, SolidCouplings<Dim>& couplings) const {

@@ -23,6 +23,7 @@
 #include <Eigen/Dense>
 
 #include "acto/core/error.hpp"
+#include "acto/core/vector.hpp"
 #include "acto/effect/effect.hpp"
 #include "acto/integrate/bicgstab.hpp"
 #include "acto/integrate/block_stiffness.hpp"
@@ -155,7 +156,7 @@ class ImplicitEuler {
     scene.for_each_effect([&](const auto& e, std::uint32_t) {
       if constexpr (has_force<std::decay_t<decltype(e)>, Dim>) e.add_force(objects, force_);
     });
-    if (!force_.allFinite()) blame_force(scene, step);
+    if (!all_finite(force_)) blame_force(scene, step);
 
     rhs_.resize(n);
     objects.apply_mobility(force_, rhs_);
@@ -291,7 +292,7 @@ class ImplicitEuler {
       solve.iterations += spent;
     }
     if (!solve.converged) {
-      if (!std::isfinite(solve.residual) || !dx_.allFinite())
+      if (!std::isfinite(solve.residual) || !all_finite(dx_))
         throw error("step " + std::to_string(step) + ": the linear solve produced a non-finite residual after " +
                     std::to_string(solve.iterations) + " iterations (dt = " + detail::to_text(dt) +
                     " s may be too large for the stiffest term)");
@@ -467,7 +468,8 @@ class ImplicitEuler {
     constexpr int R = Objects<Dim>::rigid_dofs;
     const auto loads_size = static_cast<Eigen::Index>(R * objects.num_solids());
     // On the rigid path the effects that remain join no solid to a fiber and see zero on the
-    // solids, so they leave work_'s solids' entries at zero: only the fibers' are cleared.
+    // solids, so they leave work_'s solids' entries at zero: only the fibers' are cleared. Those
+    // whose terms are on solids alone (the paper's steric spheres) would add only zeros: skipped.
     if (rigid) work_.setZero(n);
     auto schur = [&](const Eigen::VectorXd& p, Eigen::VectorXd& out) {
       elimination.scatter(p, fibers_only_);
@@ -475,7 +477,8 @@ class ImplicitEuler {
         elimination.clear_fibers(work_);
         scene.for_each_effect([&](const auto& e, std::uint32_t) {
           using E = std::decay_t<decltype(e)>;
-          if constexpr (has_stiffness<E, Dim> && !has_anchored_links<E>) e.add_stiffness(objects, fibers_only_, work_);
+          if constexpr (has_stiffness<E, Dim> && !has_anchored_links<E>)
+            if (!stiffness_on_solids_only(e)) e.add_stiffness(objects, fibers_only_, work_);
         });
         loads_.setZero(loads_size);
         anchored.add_stiffness(fibers_only_, work_, loads_);
@@ -603,7 +606,7 @@ class ImplicitEuler {
   template <int Dim>
   static void check_finite_positions(const Objects<Dim>& objects, std::uint64_t step, const char* when) {
     const auto& x = objects.positions();
-    if (x.allFinite()) return;
+    if (all_finite(x)) return;
     for (Eigen::Index i = 0; i < x.size(); ++i)
       if (!std::isfinite(x[i]))
         throw error("step " + std::to_string(step) + ": non-finite position " + when + " at " +
