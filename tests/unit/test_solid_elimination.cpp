@@ -2,7 +2,7 @@
 // as BiCGStab's, steric clusters of spheres included (a pair, a chain, a packed lattice whose
 // cycles make the factor fill in), in fewer iterations than CG over every body; an effect that does not say what its stiffness couples keeps the solids in the
 // iteration, and the answer stays right; the multilinkers' springs taken in rigid coordinates
-// give the product through the solids' points bit for bit.
+// give the product through the solids' points to rounding.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -125,7 +125,7 @@ struct SilentCoupling {
 };
 }  // namespace
 
-TEST_CASE("the multilinkers' springs in rigid coordinates give the product through the solids' points, bit for bit", "[unit][solver]") {
+TEST_CASE("the multilinkers' springs in rigid coordinates give the product through the solids' points, to rounding", "[unit][solver]") {
   const IntegratorParameters parameters{.dt = 0.004, .tolerance = 1e-6, .solver = Solver::conjugate_gradient,
                                              .eliminate_solids = Elimination::always};
   const ML multilinkers({}, {.binding_rate = 0, .binding_range = 0.006, .unbinding = {.rate = 0}});
@@ -141,7 +141,11 @@ TEST_CASE("the multilinkers' springs in rigid coordinates give the product throu
     CHECK(a.eliminated);
     CHECK(b.eliminated);
     CHECK(a.iterations == b.iterations);
-    CHECK(rigid.objects().positions() == points.objects().positions());
+    // The rigid path spreads each spring's pull once, k (x_b − J w), where the points' path adds
+    // k x_b and −k J w apart: the same step but for rounding (positions ~1 µm, threshold ~10⁻⁸).
+    const double apart = (rigid.objects().positions() - points.objects().positions()).lpNorm<Eigen::Infinity>();
+    CHECK(apart < 1e-13);
+    CHECK(apart < 1e-5 * a.threshold);
   }
 }
 

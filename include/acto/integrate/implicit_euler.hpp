@@ -481,10 +481,10 @@ class ImplicitEuler {
             if (!stiffness_on_solids_only(e)) e.add_stiffness(objects, fibers_only_, work_);
         });
         loads_.setZero(loads_size);
-        anchored.add_stiffness(fibers_only_, work_, loads_);
+        anchored.take_loads(fibers_only_, loads_);
         loads_ *= c;
         elimination.solve_rigid(loads_, motions_);
-        anchored.add_pull(motions_, work_);
+        anchored.add_product(motions_, work_);
       } else {
         stiffness(fibers_only_, work_);
         elimination.solve_solids(objects, nullptr, &work_, c, solids_only_);

@@ -61,10 +61,12 @@ class SolidCouplings {
 
 /// Isotropic springs from a solid's point (end a) to a fiber (end b), the effects' anchored_links
 /// (effect/effect.hpp), applied in the solids' rigid coordinates: the eliminated product's
-/// K_yy v and Jᵀ K_sy v in one pass over the springs, and K_ys J w in another, without passing
-/// over the solids' points (which the loads Jᵀ and motions J would read and write whole: with
-/// them, the paper scene's steps took 5–7% more after 1–200 s, for the same trajectory bit for
-/// bit). Moments and motions by cross products: through Objects::arm_jacobian's comma-initialised
+/// Jᵀ K_sy v in one pass over the springs (take_loads), then K_yy v + K_ys J w in another
+/// (add_product), without passing over the solids' points (which the loads Jᵀ and motions J would
+/// read and write whole: with them, the paper scene's steps took 5–7% more after 1–200 s). The
+/// first pass keeps each spring's force k x_b(v), so that the second spreads k (x_b(v) − J w) on
+/// end b once: spreading in both passes, the springs' products took 10% more instructions.
+/// Moments and motions by cross products: through Objects::arm_jacobian's comma-initialised
 /// matrix, built per spring, the steps took 16–20% more instead.
 template <int Dim>
 class AnchoredLinks {
@@ -80,48 +82,54 @@ class AnchoredLinks {
       springs_.push_back({static_cast<std::uint32_t>(l.b.point), static_cast<std::uint32_t>(body.index), 1 - l.b.weight,
                           l.b.weight, l.stiffness, objects.solid_arm(body.index, l.a.point - body.first_point)});
     }
+    forces_.resize(Dim * springs_.size());
   }
-  /// out's fibers' entries += K_yy v and loads += Jᵀ K_sy v, for these springs and v zero on
-  /// the solids (loads: R per solid). A run of springs on one solid sums its load before adding it.
-  void add_stiffness(const Eigen::VectorXd& v, Eigen::VectorXd& out, Eigen::VectorXd& loads) const {
+  /// loads += Jᵀ K_sy v for these springs, v zero on the solids (loads: R per solid); keeps
+  /// each spring's force for add_product. A run of springs on one solid sums its load first.
+  void take_loads(const Eigen::VectorXd& v, Eigen::VectorXd& loads) {
     const double* x = v.data();
-    double* o = out.data();
     for (std::size_t i = 0; i < springs_.size();) {
       const std::uint32_t solid = springs_[i].solid;
       Vec<Dim> force = Vec<Dim>::Zero();
       Eigen::Matrix<double, Objects<Dim>::rotations, 1> torque;
       torque.setZero();
       for (; i < springs_.size() && springs_[i].solid == solid; ++i) {
-        // f = k x_b(v), the force the spring puts on the anchor; −f on end b's points.
+        // f = k x_b(v), the force the spring puts on the anchor.
         const Spring& s = springs_[i];
-        const double w0 = s.w0, w1 = s.w1, stiffness = s.stiffness;  // read once: see spread()
+        const double w0 = s.w0, w1 = s.w1, stiffness = s.stiffness;  // read once: see add_product
         const double* b = x + Dim * s.point;
-        Vec<Dim> f;
+        double* f = forces_.data() + Dim * i;
         if (w1 == 0)
           for (int k = 0; k < Dim; ++k) f[k] = stiffness * b[k];
         else
           for (int k = 0; k < Dim; ++k) f[k] = stiffness * (w0 * b[k] + w1 * b[Dim + k]);
-        const auto moment = Objects<Dim>::moment(s.arm, f);
-        spread(s, f.data(), o);
-        force += f;
-        torque += moment;
+        const Eigen::Map<const Vec<Dim>> fv(f);
+        torque += Objects<Dim>::moment(s.arm, Vec<Dim>(fv));
+        force += fv;
       }
       auto q = loads.template segment<R>(static_cast<Eigen::Index>(R * solid));
       q.template head<Dim>() += force;
       q.template tail<Objects<Dim>::rotations>() += torque;
     }
   }
-  /// out's fibers' entries += K_ys J w, w the solids' rigid motions.
-  void add_pull(const Eigen::VectorXd& w, Eigen::VectorXd& out) const {
+  /// out's fibers' entries += K_yy v + K_ys J w: the spring's force on end b, −k (x_b(v) − J w),
+  /// with v the last take_loads' and w the solids' rigid motions.
+  void add_product(const Eigen::VectorXd& w, Eigen::VectorXd& out) const {
     double* o = out.data();
-    for (const Spring& s : springs_) {
+    for (std::size_t i = 0; i < springs_.size(); ++i) {
+      const Spring& s = springs_[i];
       const auto ws = w.template segment<R>(static_cast<Eigen::Index>(R * s.solid));
       const Vec<Dim> motion = ws.template head<Dim>() + Objects<Dim>::cross(ws.template tail<Objects<Dim>::rotations>(), s.arm);
-      // As LinkSpring::add_pull_onto_b: the anchor's motion pulls end b by −k·motion.
-      const double stiffness = s.stiffness;
-      double f[Dim];
-      for (int k = 0; k < Dim; ++k) f[k] = stiffness * (0.0 - motion[k]);
-      spread(s, f, o);
+      // The fields are read into locals first: stores through o could alias the spring's
+      // doubles, and the compiler would read them again after each store.
+      const double w0 = s.w0, w1 = s.w1, stiffness = s.stiffness;
+      const double* f = forces_.data() + Dim * i;
+      double g[Dim];
+      for (int k = 0; k < Dim; ++k) g[k] = f[k] - stiffness * motion[k];
+      double* p = o + Dim * s.point;  // o −= g on end b's points (1 − w, w), as LinkSpring's add_spread
+      for (int k = 0; k < Dim; ++k) p[k] -= w0 * g[k];
+      if (w1 == 0) continue;
+      for (int k = 0; k < Dim; ++k) p[Dim + k] -= w1 * g[k];
     }
   }
 
@@ -135,17 +143,8 @@ class AnchoredLinks {
     double stiffness;
     Vec<Dim> arm;  // of end a, at the step's start
   };
-  // o −= f spread on end b's points (1 − w, w), as LinkSpring's add_spread. The weights are
-  // taken into locals first: stores through o could alias the spring's doubles, and the
-  // compiler would read them again after each store.
-  static void spread(const Spring& s, const double* f, double* o) {
-    const double w0 = s.w0, w1 = s.w1;
-    double* p = o + Dim * s.point;
-    for (int k = 0; k < Dim; ++k) p[k] -= w0 * f[k];
-    if (w1 == 0) return;
-    for (int k = 0; k < Dim; ++k) p[Dim + k] -= w1 * f[k];
-  }
   std::vector<Spring> springs_;
+  std::vector<double> forces_;  // per spring, Dim each: k x_b(v) of the last take_loads
 };
 
 template <int Dim>
