@@ -65,7 +65,7 @@ class SolidCouplings {
 /// (add_product), without passing over the solids' points (which the loads Jᵀ and motions J would
 /// read and write whole: with them, the paper scene's steps took 5–7% more after 1–200 s). The
 /// first pass keeps each spring's force k x_b(v), so that the second spreads k (x_b(v) − J w) on
-/// end b once: spreading in both passes, the springs' products took 10% more instructions.
+/// end b once: spreading in both passes, the springs' products took 13% more instructions.
 /// Moments and motions by cross products: through Objects::arm_jacobian's comma-initialised
 /// matrix, built per spring, the steps took 16–20% more instead.
 template <int Dim>
