@@ -42,14 +42,12 @@
 //                                          rigid coordinates (AnchoredLinks) instead of calling
 //                                          add_stiffness and add_stiffness_on_fibers, which the
 //                                          effect still needs for the other paths
-//   bool couples_solids_to_fibers() const  false when, at this step, its stiffness has no term
-//                                          between a solid and a fiber (solids to solids only):
-//                                          the eliminated solve then need not carry its product
-//                                          through the solids' points. Absent: it may
 //   bool stiffness_on_solids_only() const  true when, at this step, its stiffness has terms on
-//                                          solids' points alone (no fiber's point): the
-//                                          eliminated solve's product on the fibers then skips
-//                                          it (its terms are in the solids' factor). Absent: no
+//                                          solids' points alone (no fiber's point; Steric
+//                                          without steric fibers): the eliminated solve then
+//                                          keeps the solids in rigid coordinates and its
+//                                          product on the fibers skips the effect, whose terms
+//                                          are in the solids' factor. Absent: it may touch fibers
 #include <span>
 #include <string_view>
 
@@ -101,18 +99,17 @@ concept has_stiffness_on_fibers = requires(const E& e, const Objects<Dim>& o, co
 };
 template <class E>
 concept has_anchored_links = requires(const E& e) { { e.anchored_links() } -> std::convertible_to<std::span<const LinkSpring>>; };
-/// Whether an effect's stiffness may, at this step, join a solid to a fiber (unless it says not).
-template <class E>
-bool couples_solids_to_fibers(const E& e) {
-  if constexpr (!couples_solids<E>()) return false;
-  else if constexpr (requires { { e.couples_solids_to_fibers() } -> std::convertible_to<bool>; }) return e.couples_solids_to_fibers();
-  else return true;
-}
 /// Whether an effect's stiffness has, at this step, terms on solids' points alone (if it says so).
 template <class E>
 bool stiffness_on_solids_only(const E& e) {
   if constexpr (requires { { e.stiffness_on_solids_only() } -> std::convertible_to<bool>; }) return e.stiffness_on_solids_only();
   else return false;
+}
+/// Whether an effect's stiffness may, at this step, join a solid to a fiber: not if it couples no
+/// solid (stiffness_couples_solids = false) or has terms on solids alone.
+template <class E>
+bool couples_solids_to_fibers(const E& e) {
+  return couples_solids<E>() && !stiffness_on_solids_only(e);
 }
 template <class E, int Dim>
 concept has_energy = requires(const E& e, const Objects<Dim>& o) { { e.energy(o) } -> std::convertible_to<double>; };

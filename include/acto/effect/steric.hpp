@@ -117,7 +117,6 @@ class Steric {
           if (k.c[m] != 0 && k.c[n] != 0) blocks.add(k.point[m], k.point[n], (k.c[m] * k.c[n]) * k.jacobian);
   }
   /// Without steric fibers its contacts join spheres (solid points) alone.
-  bool couples_solids_to_fibers() const { return p_.fibers; }
   bool stiffness_on_solids_only() const { return !p_.fibers; }
   /// The contacts' terms between two different solids (SolidCouplings keeps only those).
   template <int Dim>
