@@ -87,25 +87,29 @@ class AnchoredLinks {
   /// loads += Jᵀ K_sy v for these springs, v zero on the solids (loads: R per solid); keeps
   /// each spring's force for add_product. A run of springs on one solid sums its load first.
   void take_loads(const Eigen::VectorXd& v, Eigen::VectorXd& loads) {
+    // Two passes: the springs' forces f = k x_b(v), then each solid's load from them. In one
+    // pass, the compiler packed each f through the stack into vectors for the load's sums and the
+    // packing stalled on store forwarding (a third of the loop's time on this processor).
     const double* x = v.data();
+    double* f = forces_.data();
+    for (std::size_t i = 0; i < springs_.size(); ++i, f += Dim) {
+      const Spring& s = springs_[i];
+      const double w0 = s.w0, w1 = s.w1, stiffness = s.stiffness;  // read once: see add_product
+      const double* b = x + Dim * s.point;
+      if (w1 == 0)
+        for (int k = 0; k < Dim; ++k) f[k] = stiffness * b[k];
+      else
+        for (int k = 0; k < Dim; ++k) f[k] = stiffness * (w0 * b[k] + w1 * b[Dim + k]);
+    }
     for (std::size_t i = 0; i < springs_.size();) {
       const std::uint32_t solid = springs_[i].solid;
       Vec<Dim> force = Vec<Dim>::Zero();
       Eigen::Matrix<double, Objects<Dim>::rotations, 1> torque;
       torque.setZero();
       for (; i < springs_.size() && springs_[i].solid == solid; ++i) {
-        // f = k x_b(v), the force the spring puts on the anchor.
-        const Spring& s = springs_[i];
-        const double w0 = s.w0, w1 = s.w1, stiffness = s.stiffness;  // read once: see add_product
-        const double* b = x + Dim * s.point;
-        double* f = forces_.data() + Dim * i;
-        if (w1 == 0)
-          for (int k = 0; k < Dim; ++k) f[k] = stiffness * b[k];
-        else
-          for (int k = 0; k < Dim; ++k) f[k] = stiffness * (w0 * b[k] + w1 * b[Dim + k]);
-        const Eigen::Map<const Vec<Dim>> fv(f);
-        torque += Objects<Dim>::moment(s.arm, Vec<Dim>(fv));
-        force += fv;
+        const Eigen::Map<const Vec<Dim>> fi(forces_.data() + Dim * i);
+        torque += Objects<Dim>::moment(springs_[i].arm, Vec<Dim>(fi));
+        force += fi;
       }
       auto q = loads.template segment<R>(static_cast<Eigen::Index>(R * solid));
       q.template head<Dim>() += force;

@@ -237,15 +237,28 @@ class Objects {
       s_.setZero();
       for (const auto& r : arms) s_ += r;
       const Vec<Dim> centroid = s_ / n_;
-      Rotation inertia = Rotation::Zero();
+      // Σ |r|² I − r rᵀ, summed in scalars (the upper triangle, mirrored): summed as Eigen
+      // matrices, the compiler packed the entries through the stack, which stalled on store
+      // forwarding.
+      double sum[Dim][Dim] = {};
       double reach = 0;
       Vec<Dim> far = Vec<Dim>::Zero();
       for (const auto& arm : arms) {
         const Vec<Dim> r = arm - centroid;
-        if constexpr (Dim == 3) inertia += r.squaredNorm() * Rotation::Identity() - r * r.transpose();
-        else inertia(0, 0) += r.squaredNorm();
-        if (r.squaredNorm() > reach) reach = (far = r).squaredNorm();
+        const double squared = r.squaredNorm();
+        if constexpr (Dim == 3) {
+          for (int i = 0; i < Dim; ++i) {
+            sum[i][i] += squared - r[i] * r[i];
+            for (int j = i + 1; j < Dim; ++j) sum[i][j] += 0.0 - r[i] * r[j];
+          }
+        } else {
+          sum[0][0] += squared;
+        }
+        if (squared > reach) reach = (far = r).squaredNorm();
       }
+      Rotation inertia;
+      for (int i = 0; i < Rotation::RowsAtCompileTime; ++i)
+        for (int j = 0; j < Rotation::RowsAtCompileTime; ++j) inertia(i, j) = i <= j ? sum[i][j] : sum[j][i];
       if (reach == 0) inertia += Rotation::Identity();
       else if constexpr (Dim == 3) {
         const Vec<Dim> axis = far / std::sqrt(reach);

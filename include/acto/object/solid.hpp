@@ -33,8 +33,15 @@ template <int Dim>
 Eigen::Matrix<double, Dim, Dim> best_rotation(const std::vector<Vec<Dim>>& shape,
                                               const std::vector<Vec<Dim>>& current) {
   using Matrix = Eigen::Matrix<double, Dim, Dim>;
-  Matrix h = Matrix::Zero();
-  for (std::size_t i = 0; i < shape.size(); ++i) h += current[i] * shape[i].transpose();
+  // h = Σ current shapeᵀ, summed in scalars: summed as Eigen matrices, the compiler packed the
+  // entries through the stack and the packing stalled on store forwarding.
+  double sum[Dim][Dim] = {};
+  for (std::size_t k = 0; k < shape.size(); ++k)
+    for (int i = 0; i < Dim; ++i)
+      for (int j = 0; j < Dim; ++j) sum[i][j] += current[k][i] * shape[k][j];
+  Matrix h;
+  for (int i = 0; i < Dim; ++i)
+    for (int j = 0; j < Dim; ++j) h(i, j) = sum[i][j];
   // The rotation is the orthogonal polar factor of h. Newton's iteration X ← ½(ζX + (ζX)⁻ᵀ)
   // with the determinant scaling ζ = |det X|^(−1/Dim) (Higham, "Functions of Matrices", 2008,
   // §8.6) converges in a few steps when h is well conditioned with det h > 0, the case of a
