@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 #include <string_view>
 #include <tuple>
 #include <vector>
@@ -140,7 +141,8 @@ TEST_CASE("the multilinkers' springs in rigid coordinates give the product throu
     const StepReport a = ImplicitEuler(parameters).step(rigid), b = ImplicitEuler(parameters).step(points);
     CHECK(a.eliminated);
     CHECK(b.eliminated);
-    CHECK(a.iterations == b.iterations);
+    // The same iterations, or one more where the last residual sits at the threshold to rounding.
+    CHECK(std::abs(a.iterations - b.iterations) <= 1);
     // The rigid path spreads each spring's pull once, k (x_b − J w), where the points' path adds
     // k x_b and −k J w apart: the same step but for rounding (positions ~1 µm, threshold ~10⁻⁸).
     const double apart = (rigid.objects().positions() - points.objects().positions()).lpNorm<Eigen::Infinity>();

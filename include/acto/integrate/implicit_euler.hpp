@@ -95,20 +95,22 @@ struct IntegratorParameters {
   /// on a path costs its step cost plus its iterations, each weighed by its iteration cost.
   /// Measured with benchmarks/experiments/path_costs.cpp (one step from a saved state on each
   /// path at two tolerances, processor time = per step + iterations × per iteration; medians of
-  /// 21 interleaved repetitions) in ten states: the paper scene after 1, 20, 100 and 200 s, in the
+  /// 21 interleaved repetitions, 15 in the refit below) in ten states: the paper scene after 1, 20, 100 and 200 s, in the
   /// 1 µm box after 1 and 20 s, with V = 2 after 1 and 20 s, without multilinkers after 1 and 20 s.
-  /// An eliminated iteration costs 1.3–1.5 plain ones, more as the solids' factor fills
-  /// (SolidElimination::fill, 0–1.8 there), a blocked one 1.35–1.6; their steps cost 7–16 plain
-  /// iterations more than a plain step (building the blocks, factoring the solids, the
-  /// elimination's products on the right-hand side). Constant ratios without those per-step
-  /// costs (1.7 and 1.75, before 2026-12-16) took the blocks on crosslinkers and motors alone
-  /// after 1 s (14 iterations against 25: 4.73 ms per step against 4.22) and eliminated with
-  /// V = 2 after 20 s (11.2 ms against 10.5); the values below choose the fastest path in all ten.
-  double elimination_cost_ratio = 1.35;
-  double elimination_fill_ratio = 0.2;
-  double block_cost_ratio = 1.5;
-  double elimination_step_cost = 12;
-  double block_step_cost = 9;
+  /// Refitted on 2026-12-20 (AMD EPYC, after the rigid path's kernels got cheaper; least squares
+  /// over both tolerances, then checked to pick the fastest measured path in all ten states): an
+  /// eliminated iteration costs 0.78–0.97 plain ones (the reduced vectors hold the fibers alone),
+  /// a little more as the solids' factor fills (SolidElimination::fill, 0–1.7 there), a blocked
+  /// one about 1.05; the eliminated step costs ~6 plain iterations more than a plain step (factoring
+  /// the solids, the elimination's products on the right-hand side), the blocked one ~11 (building
+  /// and factoring the blocks). The previous values (1.35 + 0.2 per block of fill, 12; 1.5, 9),
+  /// fitted when an eliminated iteration cost more than a plain one, took the body blocks after
+  /// 200 s of the paper scene: 8.1–8.6 ms per step against 6.8–7.0 eliminating, same run.
+  double elimination_cost_ratio = 0.8;
+  double elimination_fill_ratio = 0.08;
+  double block_cost_ratio = 1.05;
+  double elimination_step_cost = 6;
+  double block_step_cost = 11;
   double theta = 1.0;             ///< implicitness: 1 backward Euler (Cytosim), ½ trapezoidal
   /// Without noise there is no Brownian scale: the threshold is tolerance × ‖rhs‖∞, floored here.
   double deterministic_floor = 1e-15;
