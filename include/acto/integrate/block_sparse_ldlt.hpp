@@ -58,22 +58,24 @@ class BlockSparseLDLT {
       // Eigen's LDLT and a solve per column, the solids' factor took 2.4× longer on the paper scene).
       pivots_[k] = schur_[node];
       if (!invert_positive_definite_in_place<B>(pivots_[k].data())) return false;
-      auto& column = columns_[k];
-      factors_.resize(column.size());
-      for (std::size_t a = 0; a < column.size(); ++a) factors_[a] = column[a].block * pivots_[k];  // L_ik
+      // Column k of L, L_ik = A_ik D_k⁻¹, straight into the flat storage that the solves stream
+      // through (through a scratch column and copies, block copies were 17% of the factor's time
+      // after 200 s of the paper scene).
+      const auto& column = columns_[k];
+      const std::size_t first = lower_rows_.size();
+      for (const Entry& e : column) {
+        lower_rows_.push_back(e.row);
+        lower_values_.emplace_back().noalias() = e.block * pivots_[k];
+      }
+      lower_start_.push_back(lower_rows_.size());
       // Schur update of the trailing blocks: A_ij −= L_ik A_jkᵀ for i ≥ j below k.
       for (std::size_t a = 0; a < column.size(); ++a)
         for (std::size_t b = 0; b < column.size(); ++b) {
           const std::size_t i = column[a].row, j = column[b].row;
-          if (i == j) schur_[order_[i]] -= factors_[a] * column[b].block.transpose();
-          else if (i > j) add_to(columns_[j], i, -factors_[a] * column[b].block.transpose());
+          const Block& l = lower_values_[first + a];
+          if (i == j) schur_[order_[i]].noalias() -= l * column[b].block.transpose();
+          else if (i > j) subtract_product(columns_[j], i, l, column[b].block);
         }
-      // Column k is final: L_ik to the flat storage that the solves stream through.
-      for (std::size_t a = 0; a < column.size(); ++a) {
-        lower_rows_.push_back(column[a].row);
-        lower_values_.push_back(factors_[a]);
-      }
-      lower_start_.push_back(lower_rows_.size());
     }
     return true;
   }
@@ -113,6 +115,17 @@ class BlockSparseLDLT {
     std::size_t row;  // in elimination order
     Block block;
   };
+  // column's block at row −= l aᵀ (a new block if there is none).
+  static void subtract_product(std::vector<Entry>& column, std::size_t row, const Block& l, const Block& a) {
+    for (auto& e : column)
+      if (e.row == row) {
+        e.block.noalias() -= l * a.transpose();
+        return;
+      }
+    Entry& e = column.emplace_back();
+    e.row = row;
+    e.block.noalias() = -l * a.transpose();
+  }
   static void add_to(std::vector<Entry>& column, std::size_t row, const Block& a) {
     for (auto& e : column)
       if (e.row == row) {
@@ -169,7 +182,6 @@ class BlockSparseLDLT {
   std::vector<std::size_t> lower_rows_;      // L's blocks below the diagonal in column order: row i
   std::vector<Block> lower_values_;          // and L_ik
   std::vector<Block> pivots_;                // by position: D_k⁻¹
-  std::vector<Block> factors_;               // scratch: one column's L_ik
   std::vector<std::size_t> compact_, joined_;  // scratch of order_nodes: the nodes with terms
   std::vector<Eigen::Triplet<double>> pattern_;
   mutable Eigen::VectorXd work_;

@@ -15,11 +15,14 @@ namespace detail {
 // One Gauss–Jordan step on the pivot (c, c) of value `pivot`: row c scaled, column c cleared from
 // the other rows. Column c becomes column c of the inverse as the row operations act on the
 // identity. n is N when fixed, so that the loops unroll.
+// Row c is scaled by the pivot's reciprocal: one division per step instead of n (divisions were
+// most of the time of the ~3000 small inversions of a paper-scene step, 4% of the step).
 template <int N = 0>
-void gauss_jordan_step(double* a, int n, int c, double pivot) {
+[[gnu::always_inline]] inline void gauss_jordan_step(double* a, int n, int c, double pivot) {
   if constexpr (N > 0) n = N;
   a[c * n + c] = 1;
-  for (int j = 0; j < n; ++j) a[c * n + j] /= pivot;
+  const double scale = 1 / pivot;
+  for (int j = 0; j < n; ++j) a[c * n + j] *= scale;
   for (int r = 0; r < n; ++r) {
     if (r == c) continue;
     const double factor = a[r * n + c];

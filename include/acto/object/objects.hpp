@@ -440,7 +440,7 @@ class Objects {
     for (int i = 0; i + 1 < n; ++i) {
       const double b = -Eigen::Map<const Vec<Dim>>(f.direction.data() + Dim * i)
                             .dot(Eigen::Map<const Vec<Dim>>(f.direction.data() + Dim * (i + 1)));
-      f.tri_lower[i] = b / pivot;
+      f.tri_lower[i] = b * f.tri_inverse[i];  // b / pivot, without a division of its own
       pivot = 2 - f.tri_lower[i] * b;
       f.tri_inverse[i + 1] = 1 / pivot;
     }
@@ -491,7 +491,7 @@ class Objects {
         if (!(len > 0) || !std::isfinite(len))
           throw error("step " + std::to_string(step) + ": fiber segment of zero or non-finite length at " +
                       describe_point(f.first_point + i));
-        Eigen::Map<Vec<Dim>>(f.direction.data() + Dim * i) = d / len;
+        Eigen::Map<Vec<Dim>>(f.direction.data() + Dim * i) = d * (1 / len);  // one division, not Dim
         f.multipliers[i] = len - f.segment_length;
         worst = std::max(worst, std::abs(len - f.segment_length));
       }
