@@ -83,8 +83,15 @@ KrylovResult conjugate_gradient(Stiffness&& stiffness, Mobility&& mobility, doub
       return result;
     }
     const double alpha = gamma / curvature;
-    x += alpha * p;
-    r -= alpha * (u - c * k);
+    // x += αp and r −= α(u − ck) in one pass (p read once): the same operations as two.
+    {
+      double *xd = x.data(), *rd = r.data();
+      const double *pd = p.data(), *ud = u.data(), *kd = k.data();
+      for (Eigen::Index i = 0; i < n; ++i) {
+        xd[i] += alpha * pd[i];
+        rd[i] -= alpha * (ud[i] - c * kd[i]);
+      }
+    }
     double next;
     if constexpr (plain) {
       mobility(r, z);
@@ -114,9 +121,16 @@ KrylovResult conjugate_gradient(Stiffness&& stiffness, Mobility&& mobility, doub
     }
     const double beta = next / gamma;
     gamma = next;
-    if constexpr (plain) u = r + beta * u;
-    else u = v + beta * u;
-    p = z + beta * p;
+    // u = (r or v) + βu and p = z + βp in one pass.
+    {
+      const double* ad = plain ? r.data() : v.data();
+      const double* zd = z.data();
+      double *ud = u.data(), *pd = p.data();
+      for (Eigen::Index i = 0; i < n; ++i) {
+        ud[i] = ad[i] + beta * ud[i];
+        pd[i] = zd[i] + beta * pd[i];
+      }
+    }
   }
   if constexpr (!plain) {
     if (last_check != result.iterations) {
