@@ -243,14 +243,15 @@ TEST_CASE("automatic paths: trials of the three open each period, their weighed 
   using Path = PathTrials::Path;
   auto path_of = [](const StepReport& r) { return r.eliminated ? PathTrials::eliminated : r.body_blocks ? PathTrials::body_blocks : PathTrials::every_body; };
   auto run = [](double elimination_ratio, double block_ratio, Elimination mode = Elimination::automatic, double fill_ratio = 0,
-                double step_cost = 0) {
+                double step_cost = 0, double fill_step_cost = 0) {
     StericScene scene({.medium = {}, .seed = 9}, Bending{}, Confinement<Box<3>>(Box<3>(0.8), 500.0), Brownian{},
                       ML({}, {.binding_rate = 0, .binding_range = 0.006, .unbinding = {.rate = 0}}), Steric{});
     populate(scene);
     ImplicitEuler integrator({.dt = 0.004, .tolerance = 1e-4, .solver = Solver::conjugate_gradient, .eliminate_solids = mode,
                               .trial_period = 10, .trial_steps = 2, .elimination_cost_ratio = elimination_ratio,
                               .elimination_fill_ratio = fill_ratio, .block_cost_ratio = block_ratio,
-                              .elimination_step_cost = step_cost, .block_step_cost = step_cost});
+                              .elimination_step_cost = step_cost, .block_step_cost = step_cost,
+                              .elimination_fill_step_cost = fill_step_cost});
     std::vector<StepReport> reports;
     std::vector<Coordinates> states;
     for (int i = 0; i < 14; ++i) {
@@ -289,6 +290,11 @@ TEST_CASE("automatic paths: trials of the three open each period, their weighed 
     const auto [reports, states] = run(1.0, 10.0, Elimination::automatic, 1e6);
     for (int i = 6; i < 10; ++i) CHECK(path_of(reports[i]) == PathTrials::every_body);
   }
+  // And so does the eliminated step's own cost per block of fill (the factor's work).
+  {
+    const auto [reports, states] = run(1.0, 10.0, Elimination::automatic, 0, 0, 1e6);
+    for (int i = 6; i < 10; ++i) CHECK(path_of(reports[i]) == PathTrials::every_body);
+  }
   // A cost per step on the eliminated and blocked paths: with equal iteration costs the fewest
   // iterations win (the eliminated path), until a step's own cost outweighs the iterations it
   // saves over every body (45 − 27 here; the trials' iterations do not depend on the costs).
@@ -309,6 +315,7 @@ TEST_CASE("automatic paths: trials of the three open each period, their weighed 
   CHECK_THROWS_WITH(ImplicitEuler({.elimination_fill_ratio = -1}), Catch::Matchers::Contains("elimination_fill_ratio"));
   CHECK_THROWS_WITH(ImplicitEuler({.elimination_step_cost = -1}), Catch::Matchers::Contains("elimination_step_cost"));
   CHECK_THROWS_WITH(ImplicitEuler({.block_step_cost = -2}), Catch::Matchers::Contains("block_step_cost") && Catch::Matchers::Contains("-2"));
+  CHECK_THROWS_WITH(ImplicitEuler({.elimination_fill_step_cost = -1}), Catch::Matchers::Contains("elimination_fill_step_cost"));
 }
 
 TEST_CASE("solids without fibers: the eliminated system is empty and the solids' step exact", "[unit][solver]") {

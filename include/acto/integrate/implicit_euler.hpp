@@ -106,11 +106,17 @@ struct IntegratorParameters {
   /// and factoring the blocks). The previous values (1.35 + 0.2 per block of fill, 12; 1.5, 9),
   /// fitted when an eliminated iteration cost more than a plain one, took the body blocks after
   /// 200 s of the paper scene: 8.1–8.6 ms per step against 6.8–7.0 eliminating, same run.
+  /// After 300 s (fill 4.1: the multilinkers' condensates) the solids' factor itself grows
+  /// dear (its Schur updates go as the square of a column's blocks): eliminating took 12.3 ms
+  /// per step there against 10.6 with the body blocks, at 30 iterations each, so the eliminated
+  /// step also costs elimination_fill_step_cost plain iterations per block of fill (between the
+  /// 200 s and 300 s states' crossover).
   double elimination_cost_ratio = 0.8;
   double elimination_fill_ratio = 0.08;
   double block_cost_ratio = 1.05;
   double elimination_step_cost = 6;
   double block_step_cost = 11;
+  double elimination_fill_step_cost = 3;
   double theta = 1.0;             ///< implicitness: 1 backward Euler (Cytosim), ½ trapezoidal
   /// Without noise there is no Brownian scale: the threshold is tolerance × ‖rhs‖∞, floored here.
   double deterministic_floor = 1e-15;
@@ -128,6 +134,7 @@ struct IntegratorParameters {
     require_non_negative("elimination_fill_ratio", elimination_fill_ratio);
     require_non_negative("elimination_step_cost", elimination_step_cost);
     require_non_negative("block_step_cost", block_step_cost);
+    require_non_negative("elimination_fill_step_cost", elimination_fill_step_cost);
     if (solver == Solver::conjugate_gradient && preconditioner != Preconditioner::none && preconditioner != Preconditioner::block)
       throw_parameter("preconditioner with the conjugate-gradient solver", static_cast<int>(preconditioner), "none (0) or block (1)");
   }
@@ -337,11 +344,12 @@ class ImplicitEuler {
     return trials.choice;
   }
   // The cost of a step on `taken` with `iterations`, in plain iterations (the cost model above):
-  // the eliminated path's iterations grow dearer with its factor's fill (SolidElimination::fill).
+  // the eliminated path's step and iterations grow dearer with its factor's fill (SolidElimination::fill).
   double step_cost(PathTrials::Path taken, int iterations, double fill) const {
     switch (taken) {
       case PathTrials::eliminated:
-        return p_.elimination_step_cost + (p_.elimination_cost_ratio + p_.elimination_fill_ratio * fill) * iterations;
+        return p_.elimination_step_cost + p_.elimination_fill_step_cost * fill +
+               (p_.elimination_cost_ratio + p_.elimination_fill_ratio * fill) * iterations;
       case PathTrials::body_blocks: return p_.block_step_cost + p_.block_cost_ratio * iterations;
       default: return iterations;
     }
