@@ -89,7 +89,10 @@ struct IntegratorParameters {
   /// on timing, so a seed still gives one trajectory; Scene::solver_state() carries it through
   /// checkpoints.
   Elimination eliminate_solids = Elimination::automatic;
-  std::uint32_t trial_period = 250;  ///< steps between automatic trials (1 s at 4 ms)
+  /// Steps between automatic trials (4 s at 4 ms). Every 250 steps, the trials (4 steps each of
+  /// the two paths not taken, 2–2.5× dearer) cost 6% of the paper scene's step after 20 s
+  /// against the eliminated path forced; its states change over tens of seconds.
+  std::uint32_t trial_period = 1000;
   std::uint32_t trial_steps = 4;     ///< trial steps of each path per period
   /// The trials' cost model, in plain iterations (CG over every body) of the same scene: a step
   /// on a path costs its step cost plus its iterations, each weighed by its iteration cost.
