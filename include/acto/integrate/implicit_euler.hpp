@@ -98,8 +98,9 @@ struct IntegratorParameters {
   /// on a path costs its step cost plus its iterations, each weighed by its iteration cost.
   /// Measured with benchmarks/experiments/path_costs.cpp (one step from a saved state on each
   /// path at two tolerances, processor time = per step + iterations × per iteration; medians of
-  /// 21 interleaved repetitions, 15 in the refit below) in ten states: the paper scene after 1, 20, 100 and 200 s, in the
-  /// 1 µm box after 1 and 20 s, with V = 2 after 1 and 20 s, without multilinkers after 1 and 20 s.
+  /// 21 interleaved repetitions, 15 in the refit below) in ten states: the paper scene after 1,
+  /// 20, 100 and 200 s, in the 1 µm box after 1 and 20 s, with V = 2 after 1 and 20 s, without
+  /// multilinkers after 1 and 20 s.
   /// Refitted on 2026-12-20 (AMD EPYC, after the rigid path's kernels got cheaper; least squares
   /// over both tolerances, then checked to pick the fastest measured path in all ten states): an
   /// eliminated iteration costs 0.78–0.97 plain ones (the reduced vectors hold the fibers alone),

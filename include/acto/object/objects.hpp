@@ -249,7 +249,7 @@ class Objects {
         if constexpr (Dim == 3) {
           for (int i = 0; i < Dim; ++i) {
             sum[i][i] += squared - r[i] * r[i];
-            for (int j = i + 1; j < Dim; ++j) sum[i][j] += 0.0 - r[i] * r[j];
+            for (int j = i + 1; j < Dim; ++j) sum[i][j] += 0.0 - r[i] * r[j];  // 0 − rᵢrⱼ: as |r|² I − r rᵀ had it
           }
         } else {
           sum[0][0] += squared;

@@ -42,12 +42,13 @@ Eigen::Matrix<double, Dim, Dim> best_rotation(const std::vector<Vec<Dim>>& shape
   Matrix h;
   for (int i = 0; i < Dim; ++i)
     for (int j = 0; j < Dim; ++j) h(i, j) = sum[i][j];
-  // The rotation is the orthogonal polar factor of h. Newton's iteration X ← ½(ζX + (ζX)⁻ᵀ)
-  // with the Frobenius scaling ζ = (‖X⁻¹‖_F / ‖X‖_F)^½ (Higham, "Functions of Matrices", 2008,
-  // §8.6, Eq. 8.25) on its first step converges in a few steps when h is well conditioned with det h > 0, the case
-  // of a solid that spans Dim dimensions (profiled on the paper scene: 7.3% of a step with the
-  // Jacobi SVD, 3.6% with this; the determinant scaling |det X|^(−1/Dim) cost a cube root per
-  // iteration, 2.4% of the step); collinear or planar solids (h singular) and failures take the SVD.
+  // The rotation is the orthogonal polar factor of h. Newton's iteration X ← ½(ζX + (ζX)⁻ᵀ),
+  // scaled on its first step by ζ = (‖X⁻¹‖_F / ‖X‖_F)^½ (Higham, "Functions of Matrices", 2008,
+  // §8.6, Eq. 8.25), converges in a few steps when h is well conditioned with det h > 0, the
+  // case of a solid that spans Dim dimensions (profiled on the paper scene: 7.3% of a step with
+  // the Jacobi SVD, 3.6% with this; the determinant scaling |det X|^(−1/Dim) on every step cost
+  // a cube root each, 2.4% of the step); collinear or planar solids (h singular) and failures
+  // take the SVD.
   // Well conditioned: det h not small against the Dim-th power of its RMS singular value.
   static_assert(Dim == 2 || Dim == 3);
   const double mean_square = h.squaredNorm() / Dim;
