@@ -1,8 +1,9 @@
 // Conjugate gradients with the solids eliminated (integrate/solid_elimination.hpp): the same step
 // as BiCGStab's, steric clusters of spheres included (a pair, a chain, a packed lattice whose
 // cycles make the factor fill in), in fewer iterations than CG over every body; an effect that does not say what its stiffness couples keeps the solids in the
-// iteration, and the answer stays right; the multilinkers' springs taken in rigid coordinates
-// give the product through the solids' points to rounding.
+// iteration, and the answer stays right; spheres off their solids' centres, one or two a solid;
+// the multilinkers' springs taken in rigid coordinates give the product through the solids'
+// points to rounding.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -215,6 +216,45 @@ TEST_CASE("a packed cluster of 27 spheres, whose contacts close cycles, is elimi
   CHECK((reference - eliminated).lpNorm<Eigen::Infinity>() < 20 * report.threshold);
   CHECK((whole - eliminated).lpNorm<Eigen::Infinity>() < 20 * report.threshold);
   CHECK(eliminated_report.iterations < whole_report.iterations);
+}
+
+TEST_CASE("solids whose spheres sit off their centres, one or two a solid, are eliminated exactly", "[unit][solver]") {
+  // A chain of four L-shaped solids touching at their corners' spheres, each with a smaller
+  // sphere on one arm that touches nothing, so that the drag-weighted centre is off the contact
+  // point: the factor by contact points, the rotations in its reduction. Then the second solid's
+  // arm sphere grows and touches a fifth solid's: whole rigid blocks (solid_elimination.hpp).
+  auto step = [](Solver solver, Elimination mode, bool two_spheres) {
+    Scene<3, Bending, Confinement<Box<3>>, Brownian, Steric> scene({.medium = {}, .seed = 6}, Bending{},
+                                                                   Confinement<Box<3>>(Box<3>(0.8), 500.0), Brownian{}, Steric{});
+    auto& o = scene.objects();
+    place_fibers(o, 8, FiberParameters{}, Box<3>(0.8), 6);
+    for (int i = 0; i < 4; ++i) {
+      const Vec3 corner(0.3 + 0.010 * i, -0.2, 0.1);
+      o.add_solid({corner, corner + Vec3(0, 0, 0.02), corner + Vec3(0, 0.02, 0)}, {0.006, two_spheres && i == 1 ? 0.006 : 0.003, 0});
+    }
+    if (two_spheres) {
+      const Vec3 corner(0.31, -0.19, 0.12);  // 10 nm from the second solid's arm sphere
+      o.add_solid({corner, corner + Vec3(0.02, 0, 0), corner + Vec3(0, 0.02, 0)}, {0.006, 0, 0});
+    }
+    o.prepare();
+    scene.effect<Steric>().prepare(o, scene.context(0.004, 0));
+    REQUIRE(scene.effect<Steric>().contacts<3>().size() == (two_spheres ? 4u : 3u));
+    ImplicitEuler integrator({.dt = 0.004, .tolerance = 1e-6, .solver = solver, .eliminate_solids = mode});
+    const StepReport report = integrator.step(scene);
+    CHECK(report.residual <= report.threshold);
+    CHECK_FALSE(report.fell_back);
+    CHECK(report.eliminated == (mode == Elimination::always));
+    CHECK(o.max_shape_error() < 1e-9);
+    return std::pair{Coordinates(o.positions()), report.threshold};
+  };
+  for (const bool two_spheres : {false, true}) {
+    INFO((two_spheres ? "a solid touching at two spheres" : "each solid touching at one sphere"));
+    const auto [reference, threshold] = step(Solver::bicgstab, Elimination::never, two_spheres);
+    const auto eliminated = step(Solver::conjugate_gradient, Elimination::always, two_spheres).first;
+    // (With the arms left out of the reduction its factor is not positive definite here and the
+    // step is not eliminated: the check on report.eliminated above catches it.)
+    CHECK((reference - eliminated).lpNorm<Eigen::Infinity>() < 20 * threshold);
+  }
 }
 
 TEST_CASE("a stiffness between solids that is not reported keeps them in the iteration, and right", "[unit][solver]") {

@@ -49,6 +49,7 @@ class BlockSparseLDLT {
       else add_to(columns_[i], j, t.block.transpose());
     }
     pivots_.resize(n);
+    slot_.assign(n, unmarked);
     lower_start_.assign(1, 0);
     lower_rows_.clear();
     lower_values_.clear();
@@ -68,14 +69,30 @@ class BlockSparseLDLT {
         lower_values_.emplace_back().noalias() = e.block * pivots_[k];
       }
       lower_start_.push_back(lower_rows_.size());
-      // Schur update of the trailing blocks: A_ij −= L_ik A_jkᵀ for i ≥ j below k.
-      for (std::size_t a = 0; a < column.size(); ++a)
-        for (std::size_t b = 0; b < column.size(); ++b) {
-          const std::size_t i = column[a].row, j = column[b].row;
+      // Schur update of the trailing blocks: A_ij −= L_ik A_jkᵀ for i ≥ j below k. Each target
+      // column's rows are marked in slot_ first, so that finding a block costs one read (a
+      // linear search per update made the updates go as the cube of a column's length).
+      for (std::size_t b = 0; b < column.size(); ++b) {
+        const std::size_t j = column[b].row;
+        auto& target = columns_[j];
+        for (std::size_t e = 0; e < target.size(); ++e) slot_[target[e].row] = e;
+        for (std::size_t a = 0; a < column.size(); ++a) {
+          const std::size_t i = column[a].row;
           const Block& l = lower_values_[first + a];
           if (i == j) schur_[order_[i]].noalias() -= l * column[b].block.transpose();
-          else if (i > j) subtract_product(columns_[j], i, l, column[b].block);
+          else if (i > j) {
+            if (slot_[i] == unmarked) {
+              slot_[i] = target.size();
+              Entry& fill = target.emplace_back();
+              fill.row = i;
+              fill.block.noalias() = -l * column[b].block.transpose();
+            } else {
+              target[slot_[i]].block.noalias() -= l * column[b].block.transpose();
+            }
+          }
         }
+        for (const Entry& e : target) slot_[e.row] = unmarked;
+      }
     }
     return true;
   }
@@ -115,17 +132,6 @@ class BlockSparseLDLT {
     std::size_t row;  // in elimination order
     Block block;
   };
-  // column's block at row −= l aᵀ (a new block if there is none).
-  static void subtract_product(std::vector<Entry>& column, std::size_t row, const Block& l, const Block& a) {
-    for (auto& e : column)
-      if (e.row == row) {
-        e.block.noalias() -= l * a.transpose();
-        return;
-      }
-    Entry& e = column.emplace_back();
-    e.row = row;
-    e.block.noalias() = -l * a.transpose();
-  }
   static void add_to(std::vector<Entry>& column, std::size_t row, const Block& a) {
     for (auto& e : column)
       if (e.row == row) {
@@ -182,6 +188,8 @@ class BlockSparseLDLT {
   std::vector<std::size_t> lower_rows_;      // L's blocks below the diagonal in column order: row i
   std::vector<Block> lower_values_;          // and L_ik
   std::vector<Block> pivots_;                // by position: D_k⁻¹
+  static constexpr std::size_t unmarked = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> slot_;            // by position, while factoring: a row's entry in the column updated
   std::vector<std::size_t> compact_, joined_;  // scratch of order_nodes: the nodes with terms
   std::vector<Eigen::Triplet<double>> pattern_;
   mutable Eigen::VectorXd work_;

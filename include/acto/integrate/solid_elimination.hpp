@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -28,6 +29,7 @@
 #include "acto/core/error.hpp"
 #include "acto/integrate/block_sparse_ldlt.hpp"
 #include "acto/integrate/block_stiffness.hpp"
+#include "acto/integrate/solid_contact_factor.hpp"
 #include "acto/link/link_spring.hpp"
 #include "acto/object/objects.hpp"
 
@@ -166,19 +168,39 @@ class SolidElimination {
     std::vector<std::size_t> body_of(solids);
     for (std::size_t b = 0; b < objects.bodies().size(); ++b)
       if (objects.bodies()[b].kind == BodyRef::Kind::solid) body_of[objects.bodies()[b].index] = b;
-    factor_.reset(solids);
-    for (std::size_t s = 0; s < solids; ++s) {
+    // Where every joining term of a solid acts at one of its points (the steric spheres' centres),
+    // the factor works on those points' motions (solid_contact_factor.hpp); otherwise on whole
+    // rigid blocks. Block-sparse, minimum-degree order either way. Paper scene, ms per step at
+    // 40 s (clusters of 74–86 spheres), same run, whole blocks: 18.3; a dense factor per cluster
+    // 56.5 (426 at 100 s); Eigen's scalar SimplicialLDLT 20.4.
+    contact_point_.assign(solids, unjoined);
+    by_contacts_ = true;
+    for (const auto& t : couplings.terms())
+      for (const auto& [solid, point] : {std::pair{t.solid_i, t.point_i}, std::pair{t.solid_j, t.point_j}}) {
+        if (contact_point_[solid] == unjoined) contact_point_[solid] = point;
+        else if (contact_point_[solid] != point) by_contacts_ = false;
+      }
+    auto solid_block = [&](std::size_t s) {
       Square a = -c * blocks.block(body_of[s]);
       a.diagonal() += objects.solid_drag(s);
-      factor_.add(s, s, a);
+      return a;
+    };
+    if (by_contacts_) {
+      contacts_.reset(solids);
+      for (std::size_t s = 0; s < solids; ++s) {
+        contacts_.add_diagonal(s, solid_block(s));
+        if (contact_point_[s] != unjoined) contacts_.join(s, Objects<Dim>::arm_jacobian(objects.solid_arm(s, contact_point_[s])));
+      }
+      for (const auto& t : couplings.terms()) contacts_.add_coupling(t.solid_i, t.solid_j, -c * t.k);
+      if (!contacts_.factor()) return false;
+    } else {
+      factor_.reset(solids);
+      for (std::size_t s = 0; s < solids; ++s) factor_.add(s, s, solid_block(s));
+      for (const auto& t : couplings.terms())
+        factor_.add(t.solid_i, t.solid_j,
+                    -c * objects.solid_jacobian(t.solid_i, t.point_i).transpose() * t.k * objects.solid_jacobian(t.solid_j, t.point_j));
+      if (!factor_.factor()) return false;
     }
-    for (const auto& t : couplings.terms())
-      factor_.add(t.solid_i, t.solid_j,
-                  -c * objects.solid_jacobian(t.solid_i, t.point_i).transpose() * t.k * objects.solid_jacobian(t.solid_j, t.point_j));
-    // Block-sparse, minimum-degree order. Paper scene, ms per step at 40 s (clusters of 74–86
-    // spheres), same run: 18.3; a dense factor per cluster 56.5 (426 at 100 s); Eigen's scalar
-    // SimplicialLDLT 20.4.
-    if (!factor_.factor()) return false;
     solid_body_ = std::move(body_of);
     // The fibers' coordinates, packed: the reduced system's vectors.
     runs_.clear();
@@ -195,10 +217,16 @@ class SolidElimination {
     }
     return true;
   }
-  /// The factor's off-diagonal blocks per solid (BlockSparseLDLT::lower_blocks): 0 for solids
-  /// that touch none; in the paper scene 0.1 after 20 s, 1.3 after 100 s, 3.3 after 200 s. It sets a solve's cost.
+  /// The factor's off-diagonal blocks per solid (BlockSparseLDLT::lower_blocks), counted in
+  /// whole rigid blocks (R × R; the contact points' Dim × Dim blocks weigh (Dim/R)² of one): 0
+  /// for solids that touch none; in the paper scene 0.1 after 20 s, 1.3 after 100 s, 3.3 after
+  /// 200 s, by contact points a quarter of that. It sets a solve's cost.
   double fill() const {
-    return solid_body_.empty() ? 0.0 : static_cast<double>(factor_.lower_blocks()) / static_cast<double>(solid_body_.size());
+    if (solid_body_.empty()) return 0.0;
+    constexpr double contact_block = static_cast<double>(Dim * Dim) / static_cast<double>(R * R);
+    const double blocks = by_contacts_ ? contact_block * static_cast<double>(contacts_.lower_blocks())
+                                       : static_cast<double>(factor_.lower_blocks());
+    return blocks / static_cast<double>(solid_body_.size());
   }
   /// Where fiber body b's coordinates start in the reduced vectors.
   std::size_t reduced_first(std::size_t body) const { return compact_[body]; }
@@ -225,7 +253,10 @@ class SolidElimination {
       if (bodies[b].kind == BodyRef::Kind::fiber) objects.apply_body_mobility(b, f.data() + compact_[b], out.data() + compact_[b]);
   }
   /// motion = A_ss⁻¹ h, both in rigid coordinates (R per solid, by solid).
-  void solve_rigid(const Eigen::VectorXd& h, Eigen::VectorXd& motion) const { factor_.solve(h, motion); }
+  void solve_rigid(const Eigen::VectorXd& h, Eigen::VectorXd& motion) const {
+    if (by_contacts_) contacts_.solve(h, motion);
+    else factor_.solve(h, motion);
+  }
   /// Writes, on the solids' entries only, their motion J A_ss⁻¹ (h + c Jᵀ load): h = Jᵀ preimage
   /// their part of M⁺b in rigid coordinates, load a force vector (either null: 0).
   void solve_solids(const Objects<Dim>& objects, const Eigen::VectorXd* preimage, const Eigen::VectorXd* load, double c,
@@ -240,13 +271,17 @@ class SolidElimination {
     };
     h_.resize(static_cast<Eigen::Index>(R * solid_body_.size()));
     for (std::size_t s = 0; s < solid_body_.size(); ++s) h_.template segment<R>(static_cast<Eigen::Index>(R * s)) = rigid(s);
-    factor_.solve(h_, y_);
+    solve_rigid(h_, y_);
     for (std::size_t s = 0; s < solid_body_.size(); ++s)
       objects.solid_motion(s, y_.template segment<R>(static_cast<Eigen::Index>(R * s)), out.data() + offset(s));
   }
 
  private:
-  BlockSparseLDLT<R> factor_;              // of A_ss, by solid
+  static constexpr std::size_t unjoined = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> contact_point_;  // per solid: the point its joining terms act at
+  bool by_contacts_ = false;                // factored by contact points (contacts_), or whole (factor_)
+  SolidContactFactor<Dim> contacts_;        // of A_ss, by contact points
+  BlockSparseLDLT<R> factor_;               // of A_ss, by solid
   std::vector<std::size_t> solid_body_;     // per solid: its body
   struct Run {
     std::size_t full, compact, length;
