@@ -76,7 +76,17 @@ KrylovResult conjugate_gradient(Stiffness&& stiffness, Mobility&& mobility, doub
   while (result.iterations < max_iterations) {
     ++result.iterations;
     stiffness(p, k);
-    const double curvature = p.dot(u) - c * p.dot(k);
+    // pᵀ(u − ck) in one pass over p, u and k (two dot products read p twice).
+    double curvature = 0;
+    {
+      const double *pd = p.data(), *ud = u.data(), *kd = k.data();
+      double sums[4] = {};
+      Eigen::Index i = 0;
+      for (; i + 4 <= n; i += 4)
+        for (int l = 0; l < 4; ++l) sums[l] += pd[i + l] * (ud[i + l] - c * kd[i + l]);
+      for (; i < n; ++i) sums[0] += pd[i] * (ud[i] - c * kd[i]);
+      curvature = (sums[0] + sums[1]) + (sums[2] + sums[3]);
+    }
     if (!(curvature > 0) || !std::isfinite(gamma)) {
       result.breakdown = std::isfinite(curvature) && std::isfinite(gamma);
       if (!result.breakdown) result.residual = curvature + gamma;  // non-finite: reported as such

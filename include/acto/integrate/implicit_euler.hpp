@@ -115,6 +115,12 @@ struct IntegratorParameters {
   /// per step there against 10.6 with the body blocks, at 30 iterations each, so the eliminated
   /// step also costs elimination_fill_step_cost plain iterations per block of fill (between the
   /// 200 s and 300 s states' crossover).
+  /// Since 2026-12-21 the solids' factor works on the steric spheres' centres where it can
+  /// (integrate/solid_contact_factor.hpp: 3×3 blocks, a quarter of the storage and an eighth of a
+  /// Schur update), and the fill counts whole-block equivalents (a quarter per contact block), so
+  /// the weights above price it about as before. The weights were kept: a new trajectory's states
+  /// after 200 and 300 s (fill 0.50 and 0.93), path_costs, eliminated 7.8 / 10.4 ms per step (17 /
+  /// 32 iterations) against 9.3 / 12.5 with the body blocks (24 / 38), which they choose.
   double elimination_cost_ratio = 0.8;
   double elimination_fill_ratio = 0.08;
   double block_cost_ratio = 1.05;

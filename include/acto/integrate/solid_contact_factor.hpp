@@ -34,6 +34,7 @@ class SolidContactFactor {
     diagonal_.assign(solids, Square::Zero());
     contact_.assign(solids, unjoined);
     arms_.clear();
+    joined_solid_.clear();
     terms_.clear();
   }
   /// Adds a to solid s's block (rigid coordinates: translation, then rotation).
@@ -43,6 +44,7 @@ class SolidContactFactor {
     if (contact_[s] == unjoined) {
       contact_[s] = arms_.size();
       arms_.push_back(arm);
+      joined_solid_.push_back(s);
     }
   }
   /// Adds k to block (i, j) between solids i ≠ j, both joined: the term of their contact points'
@@ -52,19 +54,26 @@ class SolidContactFactor {
   /// Factors; false when a block is not positive definite (A_ss is not) or not finite.
   bool factor() {
     const std::size_t joined = arms_.size();
-    inverses_.resize(diagonal_.size());
+    lone_.clear();
+    inverses_.clear();
     reduced_.resize(joined);
     contacts_.reset(joined);
+    centred_ = true;
     for (std::size_t s = 0; s < diagonal_.size(); ++s) {
       const Square& d = diagonal_[s];
       if (contact_[s] == unjoined) {
-        inverses_[s] = d;
-        if (!invert_positive_definite_in_place<R>(inverses_[s].data())) return false;
+        lone_.push_back(s);
+        inverses_.push_back(d);
+        if (!invert_positive_definite_in_place<R>(inverses_.back().data())) return false;
         continue;
       }
       // T⁻ᵀ D T⁻¹ = [P  Q; Qᵀ  W]: Q = Q₀ − P A, W = W₀ − Q₀ᵀA − AᵀQ₀ + AᵀP A.
       Reduced& r = reduced_[contact_[s]];
+      // An arm below 10⁻¹² µm is rounding (a sphere's centre less the drag-weighted centre it
+      // defines): taken as zero, in the factor and the solves alike.
       r.arm = arms_[contact_[s]];
+      if (r.arm.isZero(1e-12)) r.arm.setZero();
+      else centred_ = false;
       const Block p = d.template topLeftCorner<Dim, Dim>();
       const ArmJacobian q0 = d.template topRightCorner<Dim, rotations>();
       const ArmJacobian q = q0 - p * r.arm;
@@ -81,41 +90,47 @@ class SolidContactFactor {
   void solve(const Eigen::VectorXd& h, Eigen::VectorXd& x) const {
     x.resize(h.size());
     auto solid = [](auto& v, std::size_t s) { return v.template segment<R>(static_cast<Eigen::Index>(R * s)); };
+    // Each kind of solid in a loop of its own: branching per solid on its kind cost more.
+    for (std::size_t i = 0; i < lone_.size(); ++i) solid(x, lone_[i]).noalias() = inverses_[i] * solid(h, lone_[i]);
     const std::size_t joined = reduced_.size();
+    if (joined == 0) return;
     contact_rhs_.resize(static_cast<Eigen::Index>(Dim * joined));
     turn_rhs_.resize(static_cast<Eigen::Index>(rotations * joined));
-    for (std::size_t s = 0; s < diagonal_.size(); ++s) {
-      const std::size_t k = contact_[s];
-      if (k == unjoined) {
-        solid(x, s).noalias() = inverses_[s] * solid(h, s);
-        continue;
-      }
-      // h' = T⁻ᵀ h, then the rotations' part taken into the contact point's: h_u − G h'_ω.
-      const Reduced& r = reduced_[k];
-      const auto hs = solid(h, s);
-      auto turn = turn_rhs_.template segment<rotations>(static_cast<Eigen::Index>(rotations * k));
-      turn.noalias() = hs.template tail<rotations>() - r.arm.transpose() * hs.template head<Dim>();
-      contact_rhs_.template segment<Dim>(static_cast<Eigen::Index>(Dim * k)).noalias() = hs.template head<Dim>() - r.gain * turn;
-    }
-    if (joined == 0) return;
-    contacts_.solve(contact_rhs_, contact_motion_);
-    for (std::size_t s = 0; s < diagonal_.size(); ++s) {
-      const std::size_t k = contact_[s];
-      if (k == unjoined) continue;
-      // ω = W⁻¹ h'_ω − Gᵀ u, then v = u − A ω (w = T⁻¹ w').
-      const Reduced& r = reduced_[k];
-      const Vec<Dim> u = contact_motion_.template segment<Dim>(static_cast<Eigen::Index>(Dim * k));
-      auto xs = solid(x, s);
-      const Eigen::Matrix<double, rotations, 1> omega =
-          r.turn_inverse * turn_rhs_.template segment<rotations>(static_cast<Eigen::Index>(rotations * k)) - r.gain.transpose() * u;
-      xs.template tail<rotations>() = omega;
-      xs.template head<Dim>() = u - r.arm * omega;
-    }
+    // Contact points at the solids' centres (A = 0: every multilinker's) skip the arms' products.
+    if (centred_) solve_joined<true>(h, x);
+    else solve_joined<false>(h, x);
   }
   /// Off-diagonal blocks of the contact points' factor (fill included), Dim × Dim each.
   std::size_t lower_blocks() const { return contacts_.lower_blocks(); }
 
  private:
+  template <bool centred>
+  void solve_joined(const Eigen::VectorXd& h, Eigen::VectorXd& x) const {
+    auto solid = [](auto& v, std::size_t s) { return v.template segment<R>(static_cast<Eigen::Index>(R * s)); };
+    const std::size_t joined = reduced_.size();
+    for (std::size_t k = 0; k < joined; ++k) {
+      // h' = T⁻ᵀ h, then the rotations' part taken into the contact point's: h_u − G h'_ω.
+      const Reduced& r = reduced_[k];
+      const auto hs = solid(h, joined_solid_[k]);
+      auto turn = turn_rhs_.template segment<rotations>(static_cast<Eigen::Index>(rotations * k));
+      if constexpr (centred) turn = hs.template tail<rotations>();
+      else turn.noalias() = hs.template tail<rotations>() - r.arm.transpose() * hs.template head<Dim>();
+      contact_rhs_.template segment<Dim>(static_cast<Eigen::Index>(Dim * k)).noalias() = hs.template head<Dim>() - r.gain * turn;
+    }
+    contacts_.solve(contact_rhs_, contact_motion_);
+    for (std::size_t k = 0; k < joined; ++k) {
+      // ω = W⁻¹ h'_ω − Gᵀ u, then v = u − A ω (w = T⁻¹ w').
+      const Reduced& r = reduced_[k];
+      const Vec<Dim> u = contact_motion_.template segment<Dim>(static_cast<Eigen::Index>(Dim * k));
+      auto xs = solid(x, joined_solid_[k]);
+      const Eigen::Matrix<double, rotations, 1> omega =
+          r.turn_inverse * turn_rhs_.template segment<rotations>(static_cast<Eigen::Index>(rotations * k)) - r.gain.transpose() * u;
+      xs.template tail<rotations>() = omega;
+      if constexpr (centred) xs.template head<Dim>() = u;
+      else xs.template head<Dim>() = u - r.arm * omega;
+    }
+  }
+
   using Turn = Eigen::Matrix<double, rotations, rotations>;
   static constexpr std::size_t unjoined = static_cast<std::size_t>(-1);
   struct Term {
@@ -130,10 +145,13 @@ class SolidContactFactor {
   std::vector<Square> diagonal_;       // by solid
   std::vector<std::size_t> contact_;   // by solid: its contact point's node, or unjoined
   std::vector<ArmJacobian> arms_;      // by node
+  std::vector<std::size_t> joined_solid_;  // by node: its solid
   std::vector<Term> terms_;
-  std::vector<Square> inverses_;       // by solid, those joined to none: the block's inverse
+  std::vector<std::size_t> lone_;      // the solids joined to none
+  std::vector<Square> inverses_;       // by lone solid: its block's inverse
   std::vector<Reduced> reduced_;       // by node
   BlockSparseLDLT<Dim> contacts_;      // of the contact points' reduced blocks
+  bool centred_ = true;                // every contact point at its solid's centre (A = 0)
   mutable Eigen::VectorXd contact_rhs_, turn_rhs_, contact_motion_;
 };
 
