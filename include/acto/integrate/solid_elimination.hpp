@@ -219,8 +219,8 @@ class SolidElimination {
   }
   /// The factor's off-diagonal blocks per solid (BlockSparseLDLT::lower_blocks), counted in
   /// whole rigid blocks (R × R; the contact points' Dim × Dim blocks weigh (Dim/R)² of one): 0
-  /// for solids that touch none; in the paper scene 0.1 after 20 s, 1.3 after 100 s, 3.3 after
-  /// 200 s, by contact points a quarter of that. It sets a solve's cost.
+  /// for solids that touch none; in the paper scene (by contact points) 0.04 after 20 s, 0.26
+  /// after 100 s, 0.50 after 200 s, 0.93 after 300 s. It sets a solve's cost.
   double fill() const {
     if (solid_body_.empty()) return 0.0;
     constexpr double contact_block = static_cast<double>(Dim * Dim) / static_cast<double>(R * R);
