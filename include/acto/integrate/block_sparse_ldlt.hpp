@@ -1,11 +1,13 @@
 #pragma once
 // BlockSparseLDLT<B>: A = L D Lᵀ for a symmetric positive definite matrix of B×B blocks on a
-// sparse pattern of nodes, L unit lower-triangular by blocks, D block-diagonal (right-looking
-// block Cholesky, George & Liu, "Computer Solution of Large Sparse Positive Definite Systems",
-// 1981, §5; nodes in minimum-degree order, Amestoy, Davis & Duff, SIAM J. Matrix Anal. Appl. 17,
-// 886, 1996). For the solids' elimination (integrate/solid_elimination.hpp): rigid 6×6 blocks
-// joined by steric contacts, where the fill is nearly nil and fixed-size block kernels solve
-// about 5× faster than a scalar sparse LDLᵀ of the same matrix.
+// sparse pattern of nodes, L unit lower-triangular by blocks, D block-diagonal: right-looking
+// block Cholesky on L's pattern, found first from the elimination tree (George & Liu, "Computer
+// Solution of Large Sparse Positive Definite Systems", 1981, §5), nodes in minimum-degree order
+// (Amestoy, Davis & Duff, SIAM J. Matrix Anal. Appl. 17, 886, 1996). For the solids' elimination
+// (integrate/solid_elimination.hpp, solid_contact_factor.hpp): solids joined by steric contacts,
+// where fixed-size block kernels solve about 5× faster than a scalar sparse LDLᵀ of the same
+// matrix.
+#include <algorithm>
 #include <cstddef>
 #include <utility>
 #include <vector>
@@ -40,58 +42,41 @@ class BlockSparseLDLT {
   bool factor() {
     const std::size_t n = diagonal_.size();
     order_nodes();
-    schur_ = diagonal_;
-    columns_.resize(n);
-    for (auto& column : columns_) column.clear();  // capacities kept: no allocation per step
+    find_structure();
+    // A's terms into L's places (its blocks below the diagonal, fill zero).
+    lower_values_.assign(lower_rows_.size(), Block::Zero());
     for (const auto& t : lower_) {
       const std::size_t i = rank_[t.row], j = rank_[t.column];
-      if (i > j) add_to(columns_[j], i, t.block);
-      else add_to(columns_[i], j, t.block.transpose());
+      if (i > j) lower_values_[position(j, i)] += t.block;
+      else lower_values_[position(i, j)] += t.block.transpose();
     }
+    schur_ = diagonal_;
     pivots_.resize(n);
-    slot_.assign(n, unmarked);
-    lower_start_.assign(1, 0);
-    lower_rows_.clear();
-    lower_values_.clear();
     for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t node = order_[k];
       // Gauss–Jordan without pivots: a pivot ≤ 0 says the block is not positive definite (with
       // Eigen's LDLT and a solve per column, the solids' factor took 2.4× longer on the paper scene).
-      pivots_[k] = schur_[node];
+      pivots_[k] = schur_[order_[k]];
       if (!invert_positive_definite_in_place<B>(pivots_[k].data())) return false;
-      // Column k of L, L_ik = A_ik D_k⁻¹, straight into the flat storage that the solves stream
-      // through (through a scratch column and copies, block copies were 17% of the factor's time
-      // after 200 s of the paper scene).
-      const auto& column = columns_[k];
-      const std::size_t first = lower_rows_.size();
-      for (const Entry& e : column) {
-        lower_rows_.push_back(e.row);
-        lower_values_.emplace_back().noalias() = e.block * pivots_[k];
-      }
-      lower_start_.push_back(lower_rows_.size());
-      // Schur update of the trailing blocks: A_ij −= L_ik A_jkᵀ for i ≥ j below k. Each target
-      // column's rows are marked in slot_ first, so that finding a block costs one read (a
-      // linear search per update made the updates go as the cube of a column's length).
-      for (std::size_t b = 0; b < column.size(); ++b) {
-        const std::size_t j = column[b].row;
-        auto& target = columns_[j];
-        for (std::size_t e = 0; e < target.size(); ++e) slot_[target[e].row] = e;
-        for (std::size_t a = 0; a < column.size(); ++a) {
-          const std::size_t i = column[a].row;
-          const Block& l = lower_values_[first + a];
-          if (i == j) schur_[order_[i]].noalias() -= l * column[b].block.transpose();
-          else if (i > j) {
-            if (slot_[i] == unmarked) {
-              slot_[i] = target.size();
-              Entry& fill = target.emplace_back();
-              fill.row = i;
-              fill.block.noalias() = -l * column[b].block.transpose();
-            } else {
-              target[slot_[i]].block.noalias() -= l * column[b].block.transpose();
-            }
-          }
+      // Column k of L in place, L_ik = A_ik D_k⁻¹, its A_ik kept for the updates.
+      const std::size_t first = lower_start_[k], count = lower_start_[k + 1] - first;
+      column_.assign(lower_values_.begin() + static_cast<std::ptrdiff_t>(first),
+                     lower_values_.begin() + static_cast<std::ptrdiff_t>(first + count));
+      for (std::size_t a = 0; a < count; ++a) lower_values_[first + a] = column_[a] * pivots_[k];
+      // Schur update of the trailing blocks, A_ij −= L_ik A_jkᵀ for i ≥ j below k. Rows are in
+      // order in every column and column j's hold column k's below j (the elimination tree's
+      // structure), so each target is found by walking column j once: the updates had searched
+      // unsorted columns through a row marker, half of them for i < j, and took twice as long
+      // (after 450 s of the paper scene, 16.4% of the step against 8.8%).
+      for (std::size_t b = 0; b < count; ++b) {
+        const std::size_t j = lower_rows_[first + b];
+        const Block& ajk = column_[b];
+        schur_[order_[j]].noalias() -= lower_values_[first + b] * ajk.transpose();
+        std::size_t at = lower_start_[j];
+        for (std::size_t a = b + 1; a < count; ++a) {
+          const std::size_t i = lower_rows_[first + a];
+          while (lower_rows_[at] != i) ++at;
+          lower_values_[at].noalias() -= lower_values_[first + a] * ajk.transpose();
         }
-        for (const Entry& e : target) slot_[e.row] = unmarked;
       }
     }
     return true;
@@ -128,17 +113,52 @@ class BlockSparseLDLT {
     std::size_t row, column;
     Block block;
   };
-  struct Entry {
-    std::size_t row;  // in elimination order
-    Block block;
-  };
-  static void add_to(std::vector<Entry>& column, std::size_t row, const Block& a) {
-    for (auto& e : column)
-      if (e.row == row) {
-        e.block += a;
-        return;
+  // L's pattern in elimination order (George & Liu 1981, §5.4: the rows of column k are those
+  // of A's column k below k and those of its children in the elimination tree, less k), into
+  // lower_start_ and lower_rows_, each column's rows in ascending order.
+  void find_structure() {
+    const std::size_t n = diagonal_.size();
+    constexpr std::size_t none = static_cast<std::size_t>(-1);
+    // A's pattern by column (the lower position of each term), by a counting sort.
+    term_start_.assign(n + 1, 0);
+    for (const auto& t : lower_) ++term_start_[std::min(rank_[t.row], rank_[t.column]) + 1];
+    for (std::size_t k = 0; k < n; ++k) term_start_[k + 1] += term_start_[k];
+    term_rows_.resize(lower_.size());
+    cursor_.assign(term_start_.begin(), term_start_.end() - 1);
+    for (const auto& t : lower_) {
+      const std::size_t i = rank_[t.row], j = rank_[t.column];
+      term_rows_[cursor_[std::min(i, j)]++] = std::max(i, j);
+    }
+    first_child_.assign(n, none);
+    next_sibling_.resize(n);
+    slot_.assign(n, none);  // slot_[r] == k: row r already in column k
+    lower_start_.assign(1, 0);
+    lower_rows_.clear();
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t first = lower_rows_.size();
+      auto take = [&](std::size_t r) {
+        if (r != k && slot_[r] != k) {
+          slot_[r] = k;
+          lower_rows_.push_back(r);
+        }
+      };
+      for (std::size_t e = term_start_[k]; e < term_start_[k + 1]; ++e) take(term_rows_[e]);
+      for (std::size_t c = first_child_[k]; c != none; c = next_sibling_[c])
+        for (std::size_t e = lower_start_[c]; e < lower_start_[c + 1]; ++e) take(lower_rows_[e]);
+      std::sort(lower_rows_.begin() + static_cast<std::ptrdiff_t>(first), lower_rows_.end());
+      lower_start_.push_back(lower_rows_.size());
+      if (lower_rows_.size() > first) {  // the parent: the first row below the diagonal
+        const std::size_t parent = lower_rows_[first];
+        next_sibling_[k] = first_child_[parent];
+        first_child_[parent] = k;
       }
-    column.push_back({row, a});
+    }
+  }
+  // Where row i of column k (i > k, in the pattern) is stored.
+  std::size_t position(std::size_t k, std::size_t i) const {
+    const auto begin = lower_rows_.begin() + static_cast<std::ptrdiff_t>(lower_start_[k]);
+    const auto end = lower_rows_.begin() + static_cast<std::ptrdiff_t>(lower_start_[k + 1]);
+    return static_cast<std::size_t>(std::lower_bound(begin, end, i) - lower_rows_.begin());
   }
   // Minimum-degree order of the nodes' graph: order_[k] is the k-th node eliminated. Nodes
   // without an off-diagonal term make no fill wherever they go: they come first, in index order,
@@ -183,13 +203,13 @@ class BlockSparseLDLT {
   std::vector<Term> lower_;                  // the terms below the diagonal, by node
   std::vector<std::size_t> order_, rank_;    // elimination order and its inverse
   std::size_t isolated_ = 0;                 // the first nodes of order_, which no term joins
-  std::vector<std::vector<Entry>> columns_;  // by position: A_ik (i > k) and fill, while factoring
   std::vector<std::size_t> lower_start_;     // by position, and one past: where column k of L starts
   std::vector<std::size_t> lower_rows_;      // L's blocks below the diagonal in column order: row i
   std::vector<Block> lower_values_;          // and L_ik
   std::vector<Block> pivots_;                // by position: D_k⁻¹
-  static constexpr std::size_t unmarked = static_cast<std::size_t>(-1);
-  std::vector<std::size_t> slot_;            // by position, while factoring: a row's entry in the column updated
+  std::vector<Block> column_;                // scratch of factor: A_ik of the column being eliminated
+  // Scratch of find_structure: A's pattern by column, the elimination tree, the rows taken.
+  std::vector<std::size_t> term_start_, term_rows_, cursor_, first_child_, next_sibling_, slot_;
   std::vector<std::size_t> compact_, joined_;  // scratch of order_nodes: the nodes with terms
   std::vector<Eigen::Triplet<double>> pattern_;
   mutable Eigen::VectorXd work_;
