@@ -123,10 +123,16 @@ class BlockStiffness {
   // Jᵢ = [I  Aᵢ] (Objects::arm_jacobian): Jᵢᵀ K Jⱼ = [K, K Aⱼ; Aᵢᵀ K, Aᵢᵀ K Aⱼ], blockwise.
   static auto arm_block(const Vec<Dim>& r) { return Objects<Dim>::arm_jacobian(r); }
   void add_rigid(std::size_t solid, std::size_t i, std::size_t j, const Eigen::Matrix<double, Dim, Dim>& k, double* values) const {
-    const auto ai = arm_block(objects_->solid_arm(solid, i)), aj = arm_block(objects_->solid_arm(solid, j));
+    const Vec<Dim>& ri = objects_->solid_arm(solid, i);
+    const Vec<Dim>& rj = objects_->solid_arm(solid, j);
     Rigid m(values);
-    const Eigen::Matrix<double, Dim, R - Dim> kaj = k * aj;
     m.template topLeftCorner<Dim, Dim>() += k;
+    // Points at their solid's centre (a multilinker's steric sphere: arms of rounding, below
+    // 10⁻¹² µm, which SolidContactFactor takes as zero too) add to the translations alone: the
+    // steric contacts' terms had been 2.2% of the step after 450 s of the paper scene.
+    if (ri.isZero(1e-12) && rj.isZero(1e-12)) return;
+    const auto ai = arm_block(ri), aj = arm_block(rj);
+    const Eigen::Matrix<double, Dim, R - Dim> kaj = k * aj;
     m.template topRightCorner<Dim, R - Dim>() += kaj;
     m.template bottomLeftCorner<R - Dim, Dim>().noalias() += ai.transpose() * k;
     m.template bottomRightCorner<R - Dim, R - Dim>().noalias() += ai.transpose() * kaj;
