@@ -2,8 +2,10 @@
 // spheres and crossing segments, finite forces on degenerate geometry, parameter checks.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <vector>
 
 #include "acto/effect/bending.hpp"
 #include "acto/effect/brownian.hpp"
@@ -11,6 +13,7 @@
 #include "acto/integrate/implicit_euler.hpp"
 #include "acto/object/multilinker_solid.hpp"
 #include "acto/scene.hpp"
+#include "acto/space/neighbour_grid.hpp"
 
 #include "../support/finite_difference.hpp"
 
@@ -30,6 +33,32 @@ void fill_random(Scene& scene, int spheres, int fibers, double side, std::uint64
     scene.objects().add_fiber(short_fiber(), point(), Vec3(random.gaussian(), random.gaussian(), random.gaussian()));
 }
 }  // namespace
+
+// The grid's own contract, in 2D and 3D, about the origin (negative cells): every pair closer
+// than the cutoff exactly once, as (i, j) with i < j, and none farther.
+template <int Dim>
+void check_neighbour_grid(int points, double side, double cutoff) {
+  acto::RandomStream random(11, Dim, 0, 0);
+  std::vector<acto::Vec<Dim>> x(static_cast<std::size_t>(points));
+  for (auto& p : x)
+    for (int d = 0; d < Dim; ++d) p[d] = side * (random.uniform() - 0.5);
+  acto::NeighbourGrid<Dim> grid;
+  grid.rebuild(x, cutoff);
+  std::vector<std::pair<std::size_t, std::size_t>> found, expected;
+  grid.for_each_pair([&](std::size_t i, std::size_t j) { found.emplace_back(i, j); });
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (std::size_t j = i + 1; j < x.size(); ++j)
+      if ((x[i] - x[j]).squaredNorm() <= cutoff * cutoff) expected.emplace_back(i, j);
+  std::sort(found.begin(), found.end());
+  INFO("Dim " << Dim << ": " << expected.size() << " pairs");
+  CHECK(expected.size() > 100);
+  CHECK(found == expected);
+}
+
+TEST_CASE("Neighbour grid visits every pair within the cutoff once, and no other", "[physics][steric]") {
+  check_neighbour_grid<2>(2000, 1.0, 0.02);
+  check_neighbour_grid<3>(2000, 0.3, 0.02);
+}
 
 TEST_CASE("Steric grid finds the same candidate pairs as brute force", "[physics][steric]") {
   for (bool fibers : {false, true}) {
