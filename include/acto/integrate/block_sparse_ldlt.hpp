@@ -1,8 +1,8 @@
 #pragma once
 // BlockSparseLDLT<B>: A = L D Lᵀ for a symmetric positive definite matrix of B×B blocks on a
 // sparse pattern of nodes, L unit lower-triangular by blocks, D block-diagonal: right-looking
-// block Cholesky on L's pattern, found first from the elimination tree (George & Liu, "Computer
-// Solution of Large Sparse Positive Definite Systems", 1981, §5), nodes in minimum-degree order
+// block Cholesky (George & Liu, "Computer Solution of Large Sparse Positive Definite Systems",
+// 1981, §5) on L's pattern, found first from the elimination tree, nodes in minimum-degree order
 // (Amestoy, Davis & Duff, SIAM J. Matrix Anal. Appl. 17, 886, 1996). For the solids' elimination
 // (integrate/solid_elimination.hpp, solid_contact_factor.hpp): solids joined by steric contacts,
 // where fixed-size block kernels solve about 5× faster than a scalar sparse LDLᵀ of the same
@@ -113,8 +113,9 @@ class BlockSparseLDLT {
     std::size_t row, column;
     Block block;
   };
-  // L's pattern in elimination order (George & Liu 1981, §5.4: the rows of column k are those
-  // of A's column k below k and those of its children in the elimination tree, less k), into
+  // L's pattern in elimination order (the rows of column k are those of A's column k below k
+  // and those of its children in the elimination tree, less k: J. W. H. Liu, SIAM J. Matrix
+  // Anal. Appl. 11, 134, 1990, §3), into
   // lower_start_ and lower_rows_, each column's rows in ascending order.
   void find_structure() {
     const std::size_t n = diagonal_.size();

@@ -7,10 +7,11 @@
 // Allen & Tildesley, "Computer Simulation of Liquids", 2nd ed., 2017, §5.3), so each pair is
 // met once. Cells twice the cutoff wide and 2^Dim of them per point, as before, met ~4× as many
 // candidates in the paper scene's multilinker condensates: after 450 s its search took 3.2% of
-// the step, 2.2% now (after 1 s, among scattered spheres, 2.9% and 3.1%). Cells are hashed into a table of ~2n buckets, filled by a
-// counting sort, the points' positions copied in bucket order so that a bucket's scan reads
-// them in a row. A rebuild is O(n) whatever the volume: a 2 µm box cut into 12 nm cells would
-// be 4.6 million cells, of which 1000 spheres occupy 1000, and nothing is cleared beyond the table.
+// the step, 2.2% now (after 1 s, among scattered spheres, 2.9% and 3.1%). Cells are hashed into
+// a table of ~2n buckets, filled by a counting sort, the points' positions copied in bucket
+// order so that a bucket's scan reads them in a row. A rebuild is O(n) whatever the volume: a
+// 2 µm box cut into 12 nm cells would be 4.6 million cells, of which 1000 spheres occupy 1000,
+// and nothing is cleared beyond the table.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -29,7 +30,7 @@ class NeighbourGrid {
   using Cell = std::array<std::int64_t, Dim>;
 
   /// Indexes `centres` for pairs closer than `cutoff` (µm): for_each_pair then visits every such
-  /// pair (and some farther).
+  /// pair (and none farther).
   void rebuild(const std::vector<Vec<Dim>>& centres, double cutoff) {
     require_positive("neighbour grid cutoff (µm)", cutoff);
     cell_ = cutoff;
