@@ -127,10 +127,11 @@ class BlockStiffness {
     const Vec<Dim>& rj = objects_->solid_arm(solid, j);
     Rigid m(values);
     m.template topLeftCorner<Dim, Dim>() += k;
-    // Points at their solid's centre (a multilinker's steric sphere: arms of rounding, below
-    // 10⁻¹² µm, which SolidContactFactor takes as zero too) add to the translations alone: the
-    // steric contacts' terms had been 2.2% of the step after 450 s of the paper scene.
-    if (ri.isZero(1e-12) && rj.isZero(1e-12)) return;
+    // Points at their solid's centre (Objects::centre_arm, as SolidContactFactor takes them) add
+    // to the translations alone: the steric contacts' terms had been 2.2% of the step after
+    // 450 s of the paper scene.
+    const double centre = Objects<Dim>::centre_arm;
+    if (ri.isZero(centre) && rj.isZero(centre)) return;
     const auto ai = arm_block(ri), aj = arm_block(rj);
     const Eigen::Matrix<double, Dim, R - Dim> kaj = k * aj;
     m.template topRightCorner<Dim, R - Dim>() += kaj;

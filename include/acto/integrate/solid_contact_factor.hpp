@@ -17,6 +17,7 @@
 #include "acto/core/vector.hpp"
 #include "acto/integrate/block_sparse_ldlt.hpp"
 #include "acto/integrate/small_inverse.hpp"
+#include "acto/object/objects.hpp"
 
 namespace acto {
 
@@ -67,9 +68,9 @@ class SolidContactFactor {
       }
       // T⁻ᵀ D T⁻¹ = [P  Q; Qᵀ  W]: Q = Q₀ − P A, W = W₀ − Q₀ᵀA − AᵀQ₀ + AᵀP A.
       Reduced& r = reduced_[contact_[s]];
-      // An arm below 10⁻¹² µm is rounding (a sphere's centre less the drag-weighted centre it
-      // defines): taken as zero, in the factor and the solves alike.
-      if (r.arm.isZero(1e-12)) r.arm.setZero();
+      // An arm below Objects::centre_arm is rounding (a sphere's centre less the drag-weighted
+      // centre it defines): taken as zero, in the factor and the solves alike.
+      if (r.arm.isZero(Objects<Dim>::centre_arm)) r.arm.setZero();
       else centred_ = false;
       const Block p = d.template topLeftCorner<Dim, Dim>();
       const ArmJacobian q0 = d.template topRightCorner<Dim, rotations>();

@@ -191,6 +191,9 @@ class Objects {
   using RigidJacobian = Eigen::Matrix<double, Dim, rigid_dofs>;
   /// Point i of a solid less its centre, at the last prepare(): the arm of its rigid motions.
   const Vec<Dim>& solid_arm(std::size_t solid, std::size_t i) const { return arms_[solids_[solid].first_arm + i]; }
+  /// Arms shorter than this on every axis (µm) are rounding, a point at its solid's centre (a
+  /// multilinker's sphere: ~10⁻¹⁸ µm): the solids' factor and blocks take them as zero.
+  static constexpr double centre_arm = 1e-12;
   /// All of a solid's arms (solid_arm of each of its points), in point order.
   std::span<const Vec<Dim>> solid_arms(std::size_t solid) const {
     return {arms_.data() + solids_[solid].first_arm, solids_[solid].num_points()};
