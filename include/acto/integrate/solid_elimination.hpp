@@ -220,7 +220,8 @@ class SolidElimination {
   /// The factor's off-diagonal blocks per solid (BlockSparseLDLT::lower_blocks), counted in
   /// whole rigid blocks (R × R; the contact points' Dim × Dim blocks weigh (Dim/R)² of one): 0
   /// for solids that touch none; in the paper scene (by contact points) 0.04 after 20 s, 0.26
-  /// after 100 s, 0.50 after 200 s, 0.93 after 300 s. It sets a solve's cost.
+  /// after 100 s, 0.50 after 200 s, 0.93 after 300 s, 2.33 after 450 s (one condensate). It
+  /// sets a solve's cost.
   double fill() const {
     if (solid_body_.empty()) return 0.0;
     constexpr double contact_block = static_cast<double>(Dim * Dim) / static_cast<double>(R * R);
