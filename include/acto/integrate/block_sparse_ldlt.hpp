@@ -9,6 +9,9 @@
 // matrix.
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -16,6 +19,7 @@
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCore>
 
+#include "acto/core/error.hpp"
 #include "acto/integrate/small_inverse.hpp"
 
 namespace acto {
@@ -28,6 +32,8 @@ class BlockSparseLDLT {
 
   /// Starts a matrix of `nodes` × `nodes` blocks, all zero.
   void reset(std::size_t nodes) {
+    if (nodes > std::numeric_limits<std::uint32_t>::max())
+      throw error("block-sparse LDLT: " + std::to_string(nodes) + " nodes (at most 2^32 - 1)");
     diagonal_.assign(nodes, Block::Zero());
     lower_.clear();
   }
@@ -140,7 +146,7 @@ class BlockSparseLDLT {
       auto take = [&](std::size_t r) {
         if (r != k && slot_[r] != k) {
           slot_[r] = k;
-          lower_rows_.push_back(r);
+          lower_rows_.push_back(static_cast<std::uint32_t>(r));
         }
       };
       for (std::size_t e = term_start_[k]; e < term_start_[k + 1]; ++e) take(term_rows_[e]);
@@ -205,7 +211,9 @@ class BlockSparseLDLT {
   std::vector<std::size_t> order_, rank_;    // elimination order and its inverse
   std::size_t isolated_ = 0;                 // the first nodes of order_, which no term joins
   std::vector<std::size_t> lower_start_;     // by position, and one past: where column k of L starts
-  std::vector<std::size_t> lower_rows_;      // L's blocks below the diagonal in column order: row i
+  // L's blocks below the diagonal in column order: row i (32 bits: the solve streams them with
+  // the blocks, 76 bytes a block instead of 80).
+  std::vector<std::uint32_t> lower_rows_;
   std::vector<Block> lower_values_;          // and L_ik
   std::vector<Block> pivots_;                // by position: D_k⁻¹
   std::vector<Block> column_;                // scratch of factor: A_ik of the column being eliminated
