@@ -16,6 +16,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "acto/core/error.hpp"
@@ -40,6 +41,7 @@ class NeighbourGrid {
     while (buckets < 2 * n) buckets *= 2;
     mask_ = buckets - 1;
     cells_.resize(n);
+    bucket_.resize(n);
     start_.assign(buckets + 1, 0);
     for (std::size_t i = 0; i < n; ++i) {
       for (int d = 0; d < Dim; ++d) {
@@ -47,25 +49,32 @@ class NeighbourGrid {
         if (!(std::abs(u) < 4e18)) throw error("neighbour grid: point " + std::to_string(i) + " is not finite or too far");
         cells_[i][static_cast<std::size_t>(d)] = static_cast<std::int64_t>(u);
       }
-      ++start_[hash(cells_[i]) + 1];
+      bucket_[i] = hash(cells_[i]);
+      ++start_[bucket_[i] + 1];
     }
     for (std::size_t b = 0; b < buckets; ++b) start_[b + 1] += start_[b];
-    order_.resize(n);
-    sorted_.resize(n);
+    // One entry past the last: a point at infinity in no cell's place, which for_each_pair
+    // reads where a bucket is empty and rejects by its distance.
+    order_.assign(n + 1, 0);
+    sorted_.resize(n + 1);
+    sorted_cells_.resize(n + 1);
+    sorted_[n].setConstant(std::numeric_limits<double>::infinity());
     cursor_.assign(start_.begin(), start_.end() - 1);
     for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t k = cursor_[hash(cells_[i])]++;
+      const std::size_t k = cursor_[bucket_[i]]++;
       order_[k] = static_cast<std::uint32_t>(i);
       sorted_[k] = centres[i];
+      sorted_cells_[k] = cells_[i];
     }
   }
 
   /// Calls visit(i, j), i < j, once for every pair closer than the cutoff (and none farther).
   template <class Visit>
   void for_each_pair(Visit&& visit) const {
-    for (std::size_t k = 0; k < order_.size(); ++k) {
+    const std::size_t n = cells_.size();
+    for (std::size_t k = 0; k < n; ++k) {
       const std::uint32_t i = order_[k];
-      const Cell& home = cells_[i];
+      const Cell& home = sorted_cells_[k];
       const Vec<Dim>& x = sorted_[k];
       // The cells after home in lexicographic order of their offsets (last axis first), and
       // home itself, where only the points after i in the bucket's order are taken.
@@ -77,11 +86,18 @@ class NeighbourGrid {
           own &= offset[d] == 0;
         }
         const std::size_t b = hash(c);
-        for (std::size_t e = own ? k + 1 : start_[b]; e < start_[b + 1]; ++e) {
-          // Other cells may share the bucket: keep only the cell asked for.
-          if (!((sorted_[e] - x).squaredNorm() <= cutoff2_)) continue;
+        const std::size_t first = own ? k + 1 : start_[b], end = start_[b + 1];
+        // Other cells may share the bucket: only the cell asked for is kept. The bucket's first
+        // point is tested without a branch on whether the bucket has one (most hold none or one
+        // among scattered spheres, and a loop's exit mispredicted on every other bucket: the
+        // search took 4x its time on the same positions in a loop that learns its branches).
+        const bool in_bucket = first < end, in_cell = same_cell(sorted_cells_[first], c);
+        const bool near = in_bucket & in_cell & ((sorted_[first] - x).squaredNorm() <= cutoff2_);
+        if (near) visit(std::min(i, order_[first]), std::max(i, order_[first]));
+        for (std::size_t e = first + 1; e < end; ++e) {
+          if (!((sorted_[e] - x).squaredNorm() <= cutoff2_) || !same_cell(sorted_cells_[e], c)) continue;
           const std::uint32_t j = order_[e];
-          if (same_cell(cells_[j], c)) visit(std::min(i, j), std::max(i, j));
+          visit(std::min(i, j), std::max(i, j));
         }
       }
     }
@@ -131,8 +147,10 @@ class NeighbourGrid {
   std::size_t mask_ = 0;
   std::vector<Cell> cells_;                 // by point
   std::vector<std::size_t> start_{0}, cursor_;
-  std::vector<std::uint32_t> order_;        // the points in bucket order
-  std::vector<Vec<Dim>> sorted_;            // and their positions
+  std::vector<std::size_t> bucket_;         // by point: its cell's bucket
+  std::vector<std::uint32_t> order_;        // the points in bucket order (and one past: 0)
+  std::vector<Vec<Dim>> sorted_;            // their positions (and one at infinity)
+  std::vector<Cell> sorted_cells_;          // their cells (and one, read with the point at infinity)
 };
 
 }  // namespace acto
