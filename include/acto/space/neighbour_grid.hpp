@@ -90,7 +90,7 @@ class NeighbourGrid {
         // Other cells may share the bucket: only the cell asked for is kept. The bucket's first
         // point is tested without a branch on whether the bucket has one (most hold none or one
         // among scattered spheres, and a loop's exit mispredicted on every other bucket: the
-        // search took 4x its time on the same positions in a loop that learns its branches).
+        // search took 3.5x its time on the same positions in a loop that learns its branches).
         const bool in_bucket = first < end, in_cell = same_cell(sorted_cells_[first], c);
         const bool near = in_bucket & in_cell & ((sorted_[first] - x).squaredNorm() <= cutoff2_);
         if (near) visit(std::min(i, order_[first]), std::max(i, order_[first]));
