@@ -8,7 +8,7 @@
 //                    [--record-interval T] [--vtk] [--graphml-at t1,t2,...]
 //                    [--checkpoint FILE] [--restart FILE]
 //                    [--preconditioner none|block|isotropic|solids|schur] [--solver bicgstab|cg]
-//                    [--eliminate-solids auto|on|off]
+//                    [--eliminate-solids auto|on|off|coarse]
 //
 // Defaults: the paper's high-motor composition 1000:1000:1000:1000, V = 6, a 2 µm cube (the
 // paper's configuration; SPEC §3 explains why not the 1 µm of its text: --box 1), dt = 4 ms,
@@ -132,11 +132,12 @@ Options parse(int argc, char** argv) {
       o.solver = value == "cg" ? acto::Solver::conjugate_gradient : acto::Solver::bicgstab;
       o.solver_given = true;
     } else if (flag == "--eliminate-solids") {
-      if (value != "auto" && value != "on" && value != "off")
-        throw UsageError{"--eliminate-solids = " + value + ": expected auto, on or off"};
-      o.eliminate_solids = value == "auto" ? acto::Elimination::automatic
-                           : value == "on" ? acto::Elimination::always
-                                           : acto::Elimination::never;
+      if (value != "auto" && value != "on" && value != "off" && value != "coarse")
+        throw UsageError{"--eliminate-solids = " + value + ": expected auto, on, off or coarse"};
+      o.eliminate_solids = value == "auto"   ? acto::Elimination::automatic
+                           : value == "on"   ? acto::Elimination::always
+                           : value == "coarse" ? acto::Elimination::coarse
+                                             : acto::Elimination::never;
     } else if (flag == "--record-interval") o.record_interval = parse_positive(flag, value);
     else if (flag == "--graphml-at") {
       std::stringstream list(value);
@@ -304,12 +305,13 @@ int run(const Options& o) {
   // multilinkers bind (2.3× between 1 s and 20 s on the paper scene), so the ETA uses it.
   auto interval_start = start;
   long iterations = 0, interval_iterations = 0;
-  std::uint64_t interval_steps = 0, fallbacks = 0, eliminated = 0, blocked = 0;
+  std::uint64_t interval_steps = 0, fallbacks = 0, eliminated = 0, coarse = 0, blocked = 0;
   for (std::uint64_t s = 1; s <= steps; ++s) {
     const acto::StepReport report = integrate.step(scene);
     const int solve_iterations = report.iterations;
     fallbacks += report.fell_back;
     eliminated += report.eliminated;
+    coarse += report.coarse;
     blocked += report.body_blocks;
     iterations += solve_iterations;
     interval_iterations += solve_iterations;
@@ -336,8 +338,8 @@ int run(const Options& o) {
     std::fprintf(stderr, "conjugate gradients gave %llu of %llu steps to BiCGStab\n", static_cast<unsigned long long>(fallbacks),
                  static_cast<unsigned long long>(steps));
   if (o.solver == acto::Solver::conjugate_gradient)
-    std::fprintf(stderr, "conjugate gradients: solids eliminated in %llu, body blocks in %llu of %llu steps\n",
-                 static_cast<unsigned long long>(eliminated), static_cast<unsigned long long>(blocked),
+    std::fprintf(stderr, "conjugate gradients: solids eliminated in %llu (with the fibers' coarse space in %llu), body blocks in %llu of %llu steps\n",
+                 static_cast<unsigned long long>(eliminated), static_cast<unsigned long long>(coarse), static_cast<unsigned long long>(blocked),
                  static_cast<unsigned long long>(steps));
   std::printf("simulated %.2f s in %.1f s (%.2f ms/step, %.1f solver iterations/step); output in %s\n%s\n",
               scene.time(), elapsed, 1e3 * elapsed / double(steps), double(iterations) / double(steps), dir.string().c_str(),
@@ -363,7 +365,7 @@ int main(int argc, char** argv) {
                  "       [--valency 2..7] [--box SIDE_um] [--time T_s] [--dt DT_s] [--seed S] [--steric on|off]\n"
                  "       [--frame-interval T_s] [--out DIR] [--record-interval T_s] [--vtk] [--graphml-at t1,t2,...]\n"
                  "       [--checkpoint FILE] [--restart FILE] [--preconditioner none|block|isotropic|solids|schur]\n"
-                 "       [--solver bicgstab|cg] [--eliminate-solids auto|on|off]\n");
+                 "       [--solver bicgstab|cg] [--eliminate-solids auto|on|off|coarse]\n");
     return e.message.empty() ? 0 : 2;
   }
   try {

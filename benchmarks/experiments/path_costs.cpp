@@ -47,6 +47,8 @@ int run(const std::string& ckpt, std::size_t multilinkers, int repetitions, doub
     p.preconditioner = Preconditioner::none;
     p.eliminate_solids = Elimination::always;
     paths.push_back({"eliminated", p});
+    p.eliminate_solids = Elimination::coarse;
+    paths.push_back({"coarse", p});
   }
   // One integrator per path, warm across repetitions (its buffers sized), as along a trajectory.
   std::vector<ImplicitEuler> integrators;
@@ -61,7 +63,8 @@ int run(const std::string& ckpt, std::size_t multilinkers, int repetitions, doub
       const StepReport r = integrators[k].step(copy);
       times[k].push_back(cpu_now() - t0);
       iterations[k] = r.iterations;
-      took[k] = !r.fell_back && (paths[k].p.eliminate_solids != Elimination::always || r.eliminated);
+      took[k] = !r.fell_back && (paths[k].p.eliminate_solids != Elimination::always || r.eliminated) &&
+                (paths[k].p.eliminate_solids != Elimination::coarse || r.coarse);
     }
   // The solids' factor's fill at this state (SolidElimination::fill), as the eliminated path has it.
   double fill = 0;

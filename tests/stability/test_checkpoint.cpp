@@ -64,11 +64,12 @@ TEST_CASE("2T in one run equals T, checkpoint, restart, T, byte for byte", "[sta
 
 TEST_CASE("CG's automatic elimination: restarts inside a trial and after the verdict continue byte for byte",
           "[stability][checkpoint]") {
-  // Periods of 16 steps open with 3 trial steps of each of CG's three paths: a split at step 2
-  // falls inside the trials, one at step 25 after the verdict (its iteration counts are in the file).
+  // Periods of 16 steps open with 3 trial steps of each of CG's four paths: a split at step 2
+  // falls inside the trials, one at step 29 after the second period's verdict (its iteration
+  // counts are in the file).
   const IntegratorParameters cg{.dt = 0.004, .solver = Solver::conjugate_gradient, .trial_period = 16,
                                 .trial_steps = 3};
-  for (const int split : {2, 25}) {
+  for (const int split : {2, 29}) {
     CAPTURE(split);
     const int steps = 40;
     PaperLike straight = make_scene();
@@ -80,7 +81,7 @@ TEST_CASE("CG's automatic elimination: restarts inside a trial and after the ver
     CHECK(second.solver_state() == first.solver_state());
     advance(second, steps - split, cg);
     CHECK(checkpoint_bytes(straight) == checkpoint_bytes(second));
-    if (split < 9) continue;
+    if (split < 12) continue;
     // The verdict matters: a restart that took the other path would not match.
     PaperLike other = make_scene();
     restore_checkpoint(other, checkpoint_bytes(first));
@@ -115,27 +116,60 @@ TEST_CASE("a truncated, altered or mismatched checkpoint gives acto::error and c
   CHECK(checkpoint_bytes(target) == bytes);
 }
 
+// Bytes of a checkpoint body with its checksum appended.
+static std::string with_checksum(std::string bytes) {
+  const std::uint64_t sum = detail::fnv1a(bytes);
+  bytes.append(reinterpret_cast<const char*>(&sum), 8);
+  return bytes;
+}
+
 TEST_CASE("a version-1 checkpoint (no solver state) loads, with a new scene's solver state", "[stability][checkpoint]") {
   PaperLike scene = make_scene();
   advance(scene, 5);
   scene.solver_state().paths.choice = PathTrials::body_blocks;
   std::string bytes = checkpoint_bytes(scene);
-  // Version 1 had no solver state: 1 + 3 × (4 + 8) bytes after the header and the clock.
-  const std::size_t header = 8 + 4 + 4 + 8 + 8 + 8, state = 1 + 3 * (4 + 8);
-  REQUIRE(bytes[8] == 3);
+  // Version 1 had no solver state: 1 + 4 × (4 + 8) bytes after the header and the clock.
+  const std::size_t header = 8 + 4 + 4 + 8 + 8 + 8, state = 1 + 4 * (4 + 8);
+  REQUIRE(bytes[8] == 4);
   auto as_version = [&](char version) {
     std::string old = bytes.substr(0, header) + bytes.substr(header + state, bytes.size() - header - state - 8);
     old[8] = version;
-    const std::uint64_t sum = detail::fnv1a(old);
-    old.append(reinterpret_cast<const char*>(&sum), 8);
-    return old;
+    return with_checksum(old);
   };
   PaperLike target = make_scene();
   restore_checkpoint(target, as_version(1));
   CHECK(target.step_count() == 5);
   CHECK(target.objects().positions() == scene.objects().positions());
   CHECK(target.solver_state() == SolverState{});
-  CHECK_THROWS_WITH(restore_checkpoint(target, as_version(4)), Contains("version"));
+  CHECK_THROWS_WITH(restore_checkpoint(target, as_version(5)), Contains("version"));
+}
+
+// Before version 4 the solver state held three paths, without the coarse one: the bytes of
+// `bytes` less the fourth path's, as version `version`.
+static std::string three_paths(const std::string& bytes, char version) {
+  const std::size_t header = 8 + 4 + 4 + 8 + 8 + 8, fourth = header + 1 + 3 * (4 + 8);
+  std::string old = bytes.substr(0, fourth) + bytes.substr(fourth + 12, bytes.size() - 8 - fourth - 12);
+  old[8] = version;
+  return old;
+}
+
+TEST_CASE("a version-3 checkpoint (three paths) loads, the coarse path's trials empty", "[stability][checkpoint]") {
+  PaperLike scene = make_scene();
+  advance(scene, 5);
+  PathTrials& trials = scene.solver_state().paths;
+  trials.choice = PathTrials::body_blocks;
+  trials.steps = {2, 1, 3, 0};
+  trials.cost = {61.5, 40, 70.25, 0};
+  const std::string bytes = checkpoint_bytes(scene);
+  REQUIRE(bytes[8] == 4);
+  PaperLike target = make_scene();
+  restore_checkpoint(target, with_checksum(three_paths(bytes, 3)));
+  CHECK(target.solver_state() == scene.solver_state());
+  CHECK(target.objects().positions() == scene.objects().positions());
+  // A version-3 file cannot name the coarse path.
+  trials.choice = PathTrials::coarse;
+  CHECK_THROWS_WITH(restore_checkpoint(target, with_checksum(three_paths(checkpoint_bytes(scene), 3))),
+                    Contains("path 3") && Contains("0 to 2"));
 }
 
 TEST_CASE("a version-2 checkpoint (unweighed trial iterations) loads them as costs", "[stability][checkpoint]") {
@@ -143,22 +177,19 @@ TEST_CASE("a version-2 checkpoint (unweighed trial iterations) loads them as cos
   advance(scene, 5);
   PathTrials& trials = scene.solver_state().paths;
   trials.choice = PathTrials::body_blocks;
-  trials.steps = {2, 1, 0};
-  trials.cost = {61, 40, 0};
+  trials.steps = {2, 1, 0, 0};
+  trials.cost = {61, 40, 0, 0};
   std::string bytes = checkpoint_bytes(scene);
-  // Version 2 stored each path's iterations as a 64-bit integer where version 3 stores a double.
+  // Version 2 stored each of three paths' iterations as a 64-bit integer where version 3 stores a double.
   const std::size_t header = 8 + 4 + 4 + 8 + 8 + 8;
-  REQUIRE(bytes[8] == 3);
-  std::string old = bytes.substr(0, bytes.size() - 8);
-  old[8] = 2;
-  for (int path = 0; path < PathTrials::count; ++path) {
+  REQUIRE(bytes[8] == 4);
+  std::string old = three_paths(bytes, 2);
+  for (int path = 0; path < 3; ++path) {
     const auto iterations = static_cast<std::uint64_t>(trials.cost[static_cast<std::size_t>(path)]);
     std::memcpy(old.data() + header + 1 + 12 * path + 4, &iterations, 8);
   }
-  const std::uint64_t sum = detail::fnv1a(old);
-  old.append(reinterpret_cast<const char*>(&sum), 8);
   PaperLike target = make_scene();
-  restore_checkpoint(target, old);
+  restore_checkpoint(target, with_checksum(old));
   CHECK(target.solver_state() == scene.solver_state());
   CHECK(target.objects().positions() == scene.objects().positions());
 }

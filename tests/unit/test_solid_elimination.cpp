@@ -277,24 +277,28 @@ TEST_CASE("a stiffness between solids that is not reported keeps them in the ite
   CHECK((reference - cg).lpNorm<Eigen::Infinity>() < 20 * threshold);
 }
 
-TEST_CASE("automatic paths: trials of the three open each period, their weighed iterations decide the rest", "[unit][solver]") {
-  // Periods of 10 steps: 2 eliminated, 2 over every body, 2 with the body blocks, then the
-  // verdict for 4 steps; 14 steps reach the next period's trials.
+TEST_CASE("automatic paths: trials of the four open each period, their weighed iterations decide the rest", "[unit][solver]") {
+  // Periods of 12 steps: 2 eliminated, 2 over every body, 2 with the body blocks, 2 eliminated
+  // with the fibers' coarse space, then the verdict for 4 steps; 16 steps reach the next period's trials.
   using Path = PathTrials::Path;
-  auto path_of = [](const StepReport& r) { return r.eliminated ? PathTrials::eliminated : r.body_blocks ? PathTrials::body_blocks : PathTrials::every_body; };
+  auto path_of = [](const StepReport& r) {
+    return r.coarse ? PathTrials::coarse : r.eliminated ? PathTrials::eliminated : r.body_blocks ? PathTrials::body_blocks : PathTrials::every_body;
+  };
+  // The coarse path is priced out (coarse_step_cost) unless a case says otherwise.
   auto run = [](double elimination_ratio, double block_ratio, Elimination mode = Elimination::automatic, double fill_ratio = 0,
-                double step_cost = 0, double fill_step_cost = 0) {
+                double step_cost = 0, double fill_step_cost = 0, double coarse_step_cost = 1e6) {
     StericScene scene({.medium = {}, .seed = 9}, Bending{}, Confinement<Box<3>>(Box<3>(0.8), 500.0), Brownian{},
                       ML({}, {.binding_rate = 0, .binding_range = 0.006, .unbinding = {.rate = 0}}), Steric{});
     populate(scene);
     ImplicitEuler integrator({.dt = 0.004, .tolerance = 1e-4, .solver = Solver::conjugate_gradient, .eliminate_solids = mode,
-                              .trial_period = 10, .trial_steps = 2, .elimination_cost_ratio = elimination_ratio,
+                              .trial_period = 12, .trial_steps = 2, .elimination_cost_ratio = elimination_ratio,
                               .elimination_fill_ratio = fill_ratio, .block_cost_ratio = block_ratio,
                               .elimination_step_cost = step_cost, .block_step_cost = step_cost,
-                              .elimination_fill_step_cost = fill_step_cost});
+                              .elimination_fill_step_cost = fill_step_cost, .coarse_step_cost = coarse_step_cost,
+                              .coarse_cost_ratio = 0});
     std::vector<StepReport> reports;
     std::vector<Coordinates> states;
-    for (int i = 0; i < 14; ++i) {
+    for (int i = 0; i < 16; ++i) {
       reports.push_back(integrator.step(scene));
       CHECK_FALSE(reports.back().fell_back);
       states.push_back(scene.objects().positions());
@@ -308,16 +312,16 @@ TEST_CASE("automatic paths: trials of the three open each period, their weighed 
   for (const auto& [elimination_ratio, block_ratio] : {std::pair{1.0, 10.0}, std::pair{10.0, 10.0}, std::pair{10.0, 1.0}}) {
     CAPTURE(elimination_ratio, block_ratio);
     const auto [reports, states] = run(elimination_ratio, block_ratio);
-    for (int i = 0; i < 14; ++i) {
+    for (int i = 0; i < 16; ++i) {
       CAPTURE(i);
-      const int phase = i % 10;
-      if (phase < 6) CHECK(path_of(reports[i]) == static_cast<Path>(phase / 2));
+      const int phase = i % 12;
+      if (phase < 8) CHECK(path_of(reports[i]) == static_cast<Path>(phase / 2));
     }
     const double ratio[3] = {elimination_ratio, 1.0, block_ratio};
     double cost[3];
     for (int path = 0; path < 3; ++path) cost[path] = ratio[path] * 0.5 * (reports[2 * path].iterations + reports[2 * path + 1].iterations);
     const auto verdict = static_cast<Path>(std::min_element(cost, cost + 3) - cost);
-    for (int i = 6; i < 10; ++i) CHECK(path_of(reports[i]) == verdict);
+    for (int i = 8; i < 12; ++i) CHECK(path_of(reports[i]) == verdict);
     verdicts.push_back(verdict);
     // The first two steps are the eliminated path's, bit for bit.
     CHECK(states[0] == eliminated_states[0]);
@@ -328,12 +332,12 @@ TEST_CASE("automatic paths: trials of the three open each period, their weighed 
   // enough price per fill block turns the first verdict away from elimination.
   {
     const auto [reports, states] = run(1.0, 10.0, Elimination::automatic, 1e6);
-    for (int i = 6; i < 10; ++i) CHECK(path_of(reports[i]) == PathTrials::every_body);
+    for (int i = 8; i < 12; ++i) CHECK(path_of(reports[i]) == PathTrials::every_body);
   }
   // And so does the eliminated step's own cost per block of fill (the factor's work).
   {
     const auto [reports, states] = run(1.0, 10.0, Elimination::automatic, 0, 0, 1e6);
-    for (int i = 6; i < 10; ++i) CHECK(path_of(reports[i]) == PathTrials::every_body);
+    for (int i = 8; i < 12; ++i) CHECK(path_of(reports[i]) == PathTrials::every_body);
   }
   // A cost per step on the eliminated and blocked paths: with equal iteration costs the fewest
   // iterations win (the eliminated path), until a step's own cost outweighs the iterations it
@@ -342,20 +346,32 @@ TEST_CASE("automatic paths: trials of the three open each period, their weighed 
     const auto [reports, states] = run(1.0, 1.0);
     const double saved = 0.5 * (reports[2].iterations + reports[3].iterations - reports[0].iterations - reports[1].iterations);
     REQUIRE(saved > 4);
-    for (int i = 6; i < 10; ++i) CHECK(path_of(reports[i]) == PathTrials::eliminated);
+    for (int i = 8; i < 12; ++i) CHECK(path_of(reports[i]) == PathTrials::eliminated);
     const auto [cheap, cheap_states] = run(1.0, 1.0, Elimination::automatic, 0, saved - 2);
-    for (int i = 6; i < 10; ++i) CHECK(path_of(cheap[i]) == PathTrials::eliminated);
+    for (int i = 8; i < 12; ++i) CHECK(path_of(cheap[i]) == PathTrials::eliminated);
     const auto [dear, dear_states] = run(1.0, 1.0, Elimination::automatic, 0, saved + 2);
-    for (int i = 6; i < 10; ++i) CHECK(path_of(dear[i]) == PathTrials::every_body);
+    for (int i = 8; i < 12; ++i) CHECK(path_of(dear[i]) == PathTrials::every_body);
   }
-  CHECK_THROWS_WITH(ImplicitEuler({.trial_period = 5, .trial_steps = 2}),
-                    Catch::Matchers::Contains("trial_period") && Catch::Matchers::Contains("5"));
+  // Even at no extra cost the coarse path loses where it saves no iterations: here the fibers are
+  // joined through the multilinkers' spheres alone, which its matrix holds still (14 iterations
+  // against 13). Where it pays: test_fiber_translations.cpp.
+  {
+    const auto [reports, states] = run(1.0, 10.0, Elimination::automatic, 0, 0, 0, 0);
+    CHECK(reports[6].coarse);
+    CHECK(reports[7].coarse);
+    REQUIRE(reports[6].iterations + reports[7].iterations >= reports[0].iterations + reports[1].iterations);
+    for (int i = 8; i < 12; ++i) CHECK(path_of(reports[i]) == PathTrials::eliminated);
+  }
+  CHECK_THROWS_WITH(ImplicitEuler({.trial_period = 7, .trial_steps = 2}),
+                    Catch::Matchers::Contains("trial_period") && Catch::Matchers::Contains("7"));
   CHECK_THROWS_WITH(ImplicitEuler({.elimination_cost_ratio = 0}), Catch::Matchers::Contains("elimination_cost_ratio"));
   CHECK_THROWS_WITH(ImplicitEuler({.block_cost_ratio = -1}), Catch::Matchers::Contains("block_cost_ratio"));
   CHECK_THROWS_WITH(ImplicitEuler({.elimination_fill_ratio = -1}), Catch::Matchers::Contains("elimination_fill_ratio"));
   CHECK_THROWS_WITH(ImplicitEuler({.elimination_step_cost = -1}), Catch::Matchers::Contains("elimination_step_cost"));
   CHECK_THROWS_WITH(ImplicitEuler({.block_step_cost = -2}), Catch::Matchers::Contains("block_step_cost") && Catch::Matchers::Contains("-2"));
   CHECK_THROWS_WITH(ImplicitEuler({.elimination_fill_step_cost = -1}), Catch::Matchers::Contains("elimination_fill_step_cost"));
+  CHECK_THROWS_WITH(ImplicitEuler({.coarse_step_cost = -1}), Catch::Matchers::Contains("coarse_step_cost"));
+  CHECK_THROWS_WITH(ImplicitEuler({.coarse_cost_ratio = -1}), Catch::Matchers::Contains("coarse_cost_ratio"));
 }
 
 TEST_CASE("solids without fibers: the eliminated system is empty and the solids' step exact", "[unit][solver]") {

@@ -13,6 +13,7 @@ namespace acto {
 struct Bending {
   static constexpr std::string_view name = "Bending";
   static constexpr bool stiffness_couples_solids = false;  // its stiffness keeps within bodies or fibers
+  static constexpr bool stiffness_joins_fibers = false;
 
   template <int Dim>
   void add_force(const Objects<Dim>& objects, Coordinates& f) const {

@@ -18,6 +18,7 @@ class Confinement {
  public:
   static constexpr std::string_view name = "Confinement";
   static constexpr bool stiffness_couples_solids = false;  // its stiffness keeps within bodies or fibers
+  static constexpr bool stiffness_joins_fibers = false;
 
   /// Objects confined inside `shape` by a spring of `stiffness` (pN/µm).
   Confinement(Shape shape, double stiffness) : shape_(std::move(shape)), stiffness_(stiffness) {

@@ -44,6 +44,7 @@
 #include "acto/hand/binding.hpp"
 #include "acto/hand/hand.hpp"
 #include "acto/integrate/block_stiffness.hpp"
+#include "acto/integrate/fiber_translations.hpp"
 #include "acto/integrate/step_context.hpp"
 #include "acto/link/couple.hpp"
 #include "acto/link/link_spring.hpp"
@@ -242,6 +243,15 @@ class Couples {
       for (const auto& l : links_) l.template add_preconditioner<Dim>(blocks);
     } else {
       for (std::size_t i = 0; i < links_.size(); ++i) links_[i].template add_preconditioner<Dim>(tangents_.data() + Dim * Dim * i, blocks);
+    }
+  }
+  /// Each link between two fibers, by its mean stiffness (the tangent's trace / Dim).
+  template <int Dim>
+  void add_fiber_couplings(const Objects<Dim>&, FiberCouplings<Dim>& couplings) const {
+    for (std::size_t i = 0; i < links_.size(); ++i) {
+      double k = p_.stiffness;
+      if (p_.rest_length > 0) k = Eigen::Map<const Eigen::Matrix<double, Dim, Dim>>(tangents_.data() + Dim * Dim * i).trace() / Dim;
+      couplings.add_link(links_[i], k);
     }
   }
   template <int Dim>

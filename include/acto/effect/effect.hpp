@@ -35,6 +35,14 @@
 //                                          lacks it, or any stiffness without add_preconditioner
 //                                          (the solids' own blocks must be whole), keeps the
 //                                          solids in the iteration
+//   void add_fiber_couplings(const Objects<Dim>&, FiberCouplings<Dim>&) const
+//                                          the translation stiffness of its terms between two
+//                                          different fibers, for the fibers' coarse space
+//                                          (integrate/fiber_translations.hpp)
+//   static constexpr bool stiffness_joins_fibers = false   declares that its stiffness joins no
+//                                          two fibers. An effect with a stiffness that has
+//                                          neither keeps the eliminated solve from the coarse
+//                                          space
 //   std::span<const LinkSpring> anchored_links() const
 //                                          when its whole stiffness is isotropic springs from
 //                                          a solid's point (end a) to a fiber (end b): the
@@ -53,6 +61,7 @@
 
 #include "acto/core/vector.hpp"
 #include "acto/integrate/block_stiffness.hpp"
+#include "acto/integrate/fiber_translations.hpp"
 #include "acto/integrate/solid_elimination.hpp"
 #include "acto/integrate/step_context.hpp"
 #include "acto/link/link_spring.hpp"
@@ -97,6 +106,16 @@ template <class E, int Dim>
 concept has_stiffness_on_fibers = requires(const E& e, const Objects<Dim>& o, const Coordinates& v, Coordinates& out) {
   e.add_stiffness_on_fibers(o, v, out);
 };
+template <class E, int Dim>
+concept has_fiber_couplings = requires(const E& e, const Objects<Dim>& o, FiberCouplings<Dim>& c) {
+  e.add_fiber_couplings(o, c);
+};
+/// Whether an effect's stiffness may join two fibers (unless it declares not).
+template <class E>
+constexpr bool joins_fibers() {
+  if constexpr (requires { E::stiffness_joins_fibers; }) return E::stiffness_joins_fibers;
+  else return true;
+}
 template <class E>
 concept has_anchored_links = requires(const E& e) { { e.anchored_links() } -> std::convertible_to<std::span<const LinkSpring>>; };
 /// Whether an effect's stiffness has, at this step, terms on solids' points alone (if it says so).

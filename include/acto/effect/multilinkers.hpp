@@ -70,6 +70,7 @@ template <int V, class HandT = Hand<Binder>>
 class Multilinkers {
  public:
   static constexpr std::string_view name = "Multilinkers";
+  static constexpr bool stiffness_joins_fibers = false;  // its springs join an anchor to a fiber
   static constexpr int valency = V;
   using hand_type = HandT;
   using solid_type = MultilinkerSolid<V>;

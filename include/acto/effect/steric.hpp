@@ -29,6 +29,7 @@
 #include "acto/core/error.hpp"
 #include "acto/core/vector.hpp"
 #include "acto/integrate/block_stiffness.hpp"
+#include "acto/integrate/fiber_translations.hpp"
 #include "acto/integrate/solid_elimination.hpp"
 #include "acto/integrate/step_context.hpp"
 #include "acto/object/objects.hpp"
@@ -125,6 +126,15 @@ class Steric {
       for (std::size_t m = 0; m < 4; ++m)
         for (std::size_t n = 0; n < 4; ++n)
           if (k.c[m] != 0 && k.c[n] != 0 && m != n) couplings.add(k.point[m], k.point[n], (k.c[m] * k.c[n]) * k.jacobian);
+  }
+  /// With steric fibers, the contacts' terms between two fibers, by the mean of the Jacobian's trace.
+  template <int Dim>
+  void add_fiber_couplings(const Objects<Dim>&, FiberCouplings<Dim>& couplings) const {
+    if (!p_.fibers) return;
+    for (const auto& k : contacts<Dim>())
+      for (std::size_t m = 0; m < 4; ++m)
+        for (std::size_t n = 0; n < 4; ++n)
+          if (k.c[m] != 0 && k.c[n] != 0 && m != n) couplings.add(k.point[m], k.point[n], k.c[m] * k.c[n] * k.jacobian.trace() / Dim);
   }
   /// Energy at the current positions (contacts searched afresh).
   template <int Dim>

@@ -46,8 +46,12 @@ class BodyBlockPreconditioner {
   }
 
   /// z = B r and u = M⁺z, B the blocks' inverses (r, z, u on the layout the blocks were factored
-  /// for: every point, or the fibers' alone).
-  void apply(const Objects<Dim>& objects, const Eigen::VectorXd& r, Eigen::VectorXd& z, Eigen::VectorXd& u) const {
+  /// for: every point, or the fibers' alone). With `shift` (Dim values per body, read on the
+  /// fibers'), each fiber's z also moves by its translation there, in the same pass: z = B r + t
+  /// (a coarse correction, integrate/fiber_translations.hpp; a translation keeps the constraints,
+  /// so u = M⁺z still).
+  void apply(const Objects<Dim>& objects, const Eigen::VectorXd& r, Eigen::VectorXd& z, Eigen::VectorXd& u,
+             const double* shift = nullptr) const {
     z.resize(r.size());
     u.resize(r.size());
     const auto& bodies = objects.bodies();
@@ -55,7 +59,7 @@ class BodyBlockPreconditioner {
       const Entry& e = entries_[b];
       const double* in = r.data() + e.first;
       if (bodies[b].kind == BodyRef::Kind::fiber) {
-        if (!e.in_group) apply_fiber(e, in, z.data() + e.first, u.data() + e.first);
+        if (!e.in_group) apply_fiber(e, in, z.data() + e.first, u.data() + e.first, shift ? shift + Dim * b : nullptr);
         continue;
       }
       if (!with_solids_) continue;
@@ -64,7 +68,9 @@ class BodyBlockPreconditioner {
       objects.solid_motion(bodies[b].index, Square(values_.data() + e.offset) * q, z.data() + e.first);
       objects.solid_motion(bodies[b].index, Square(values_.data() + e.offset + R * R) * q, u.data() + e.first);
     }
-    if (!groups_.empty()) detail::with_avx2([&] { apply_groups(r.data(), z.data(), u.data()); });
+    if (groups_.empty()) return;
+    if (shift) detail::with_avx2([&] { apply_groups<true>(r.data(), z.data(), u.data(), shift); });
+    else detail::with_avx2([&] { apply_groups<false>(r.data(), z.data(), u.data(), shift); });
   }
 
  private:
@@ -110,6 +116,7 @@ class BodyBlockPreconditioner {
   static constexpr std::size_t lanes = 4;
   struct Group {
     std::size_t first = 0, points = 0, offset = 0;  // lane 0's first coordinate, points per fiber, in lane_values_
+    std::size_t body = 0;                           // lane 0's body (lane w's is body + w)
   };
   static constexpr std::size_t fiber_values(std::size_t n) { return n * n + (n - 1) * (n - 1) + Dim * (n - 1); }
   void form_groups(const std::vector<BodyRef>& bodies) {
@@ -127,7 +134,7 @@ class BodyBlockPreconditioner {
         ++b;
         continue;
       }
-      groups_.push_back({entries_[b].first, entries_[b].points, size});
+      groups_.push_back({entries_[b].first, entries_[b].points, size, b});
       for (w = 0; w < lanes; ++w) {
         Entry& e = entries_[b + w];
         e.in_group = true;
@@ -211,20 +218,21 @@ class BodyBlockPreconditioner {
   }
   // y = (A⁻¹ ⊗ I) r; λ = (J A⁻¹ Jᵀ)⁻¹ J y; z = y − (A⁻¹ ⊗ I) Jᵀλ; u = z/μ. Fixed sizes for
   // the common fibers (the paper's have 6 points): the loops unroll, 2× faster than dynamic ones.
-  void apply_fiber(const Entry& e, const double* r, double* z, double* u) const {
+  // shift: the fiber's translation added to z, or none.
+  void apply_fiber(const Entry& e, const double* r, double* z, double* u, const double* shift) const {
     switch (e.points) {
-      case 2: return apply_fiber<2>(e, r, z, u);
-      case 3: return apply_fiber<3>(e, r, z, u);
-      case 4: return apply_fiber<4>(e, r, z, u);
-      case 5: return apply_fiber<5>(e, r, z, u);
-      case 6: return apply_fiber<6>(e, r, z, u);
-      case 7: return apply_fiber<7>(e, r, z, u);
-      case 8: return apply_fiber<8>(e, r, z, u);
-      default: return apply_fiber<0>(e, r, z, u);
+      case 2: return apply_fiber<2>(e, r, z, u, shift);
+      case 3: return apply_fiber<3>(e, r, z, u, shift);
+      case 4: return apply_fiber<4>(e, r, z, u, shift);
+      case 5: return apply_fiber<5>(e, r, z, u, shift);
+      case 6: return apply_fiber<6>(e, r, z, u, shift);
+      case 7: return apply_fiber<7>(e, r, z, u, shift);
+      case 8: return apply_fiber<8>(e, r, z, u, shift);
+      default: return apply_fiber<0>(e, r, z, u, shift);
     }
   }
   template <std::size_t Fixed>
-  void apply_fiber(const Entry& e, const double* r, double* z, double* u) const {
+  void apply_fiber(const Entry& e, const double* r, double* z, double* u, const double* shift) const {
     const std::size_t n = Fixed ? Fixed : e.points, s = n - 1;
     const double* inverse = values_.data() + e.offset;
     const double* schur_inverse = inverse + n * n;
@@ -262,27 +270,31 @@ class BodyBlockPreconditioner {
         u[Dim * i + k] = (i > 0 ? lambda[i - 1] * d[Dim * (i - 1) + k] : 0.0) - (i < s ? lambda[i] * d[Dim * i + k] : 0.0);
     for (std::size_t i = 0; i < Dim * n; ++i) z[i] = y[i];
     per_axis(u, z, true);
+    if (shift)
+      for (std::size_t i = 0; i < n; ++i)
+        for (int k = 0; k < Dim; ++k) z[Dim * i + k] += shift[k];
     const double drag = 1 / e.mobility;
     for (std::size_t i = 0; i < Dim * n; ++i) u[i] = z[i] * drag;
   }
 
-  void apply_groups(const double* r, double* z, double* u) const {
+  template <bool Shifted>
+  void apply_groups(const double* r, double* z, double* u, const double* shift) const {
     for (const Group& g : groups_) {
       switch (g.points) {
-        case 2: apply_group<2>(g, r, z, u); break;
-        case 3: apply_group<3>(g, r, z, u); break;
-        case 4: apply_group<4>(g, r, z, u); break;
-        case 5: apply_group<5>(g, r, z, u); break;
-        case 6: apply_group<6>(g, r, z, u); break;
-        case 7: apply_group<7>(g, r, z, u); break;
-        default: apply_group<8>(g, r, z, u); break;
+        case 2: apply_group<2, Shifted>(g, r, z, u, shift); break;
+        case 3: apply_group<3, Shifted>(g, r, z, u, shift); break;
+        case 4: apply_group<4, Shifted>(g, r, z, u, shift); break;
+        case 5: apply_group<5, Shifted>(g, r, z, u, shift); break;
+        case 6: apply_group<6, Shifted>(g, r, z, u, shift); break;
+        case 7: apply_group<7, Shifted>(g, r, z, u, shift); break;
+        default: apply_group<8, Shifted>(g, r, z, u, shift); break;
       }
     }
   }
   // apply_fiber on `lanes` fibers at once, every operation over the lanes innermost: the
   // compiler's vectors are the lanes.
-  template <std::size_t n>
-  void apply_group(const Group& g, const double* r, double* z, double* u) const {
+  template <std::size_t n, bool Shifted>
+  void apply_group(const Group& g, const double* r, double* z, double* u, [[maybe_unused]] const double* shift) const {
     constexpr std::size_t s = n - 1, m = Dim * n, W = lanes;
     const double* inverse = lane_values_.data() + g.offset;
     const double* schur_inverse = inverse + n * n * W;
@@ -320,6 +332,14 @@ class BodyBlockPreconditioner {
           q[Dim * i + k][w] = (i > 0 ? lambda[i - 1][w] * d[(Dim * (i - 1) + k) * W + w] : 0.0) -
                               (i < s ? lambda[i][w] * d[(Dim * i + k) * W + w] : 0.0);
     per_axis(q, y, true);
+    if constexpr (Shifted) {  // each lane's translation, gathered once, then added over the lanes
+      double t[Dim][W];
+      for (std::size_t w = 0; w < W; ++w)
+        for (int k = 0; k < Dim; ++k) t[k][w] = shift[Dim * (g.body + w) + k];
+      for (std::size_t i = 0; i < n; ++i)
+        for (int k = 0; k < Dim; ++k)
+          for (std::size_t w = 0; w < W; ++w) y[Dim * i + k][w] += t[k][w];
+    }
     for (std::size_t w = 0; w < W; ++w)
       for (std::size_t i = 0; i < m; ++i) {
         z[g.first + w * m + i] = y[i][w];

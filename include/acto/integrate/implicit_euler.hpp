@@ -29,6 +29,7 @@
 #include "acto/integrate/block_stiffness.hpp"
 #include "acto/integrate/body_block_preconditioner.hpp"
 #include "acto/integrate/conjugate_gradient.hpp"
+#include "acto/integrate/fiber_translations.hpp"
 #include "acto/integrate/scene_blocks.hpp"
 #include "acto/integrate/small_inverse.hpp"
 #include "acto/integrate/solid_elimination.hpp"
@@ -62,8 +63,9 @@ enum class Preconditioner { none, block, isotropic, solids, schur };
 enum class Solver { bicgstab, conjugate_gradient };
 
 /// Whether conjugate gradients eliminate the solids (IntegratorParameters::eliminate_solids);
-/// automatic chooses among eliminating them, the mobility alone and the body blocks by trials.
-enum class Elimination { automatic, always, never };
+/// automatic chooses among eliminating them (with or without the fibers' translations as coarse
+/// space), the mobility alone and the body blocks by trials; coarse eliminates them with it.
+enum class Elimination { automatic, always, never, coarse };
 
 struct IntegratorParameters {
   double dt = 0.004;              ///< time step τ (s)
@@ -127,6 +129,17 @@ struct IntegratorParameters {
   double elimination_step_cost = 6;
   double block_step_cost = 11;
   double elimination_fill_step_cost = 3;
+  /// The coarse path (PathTrials::coarse) costs the eliminated one's plus, per step, forming
+  /// and factoring E (integrate/fiber_translations.hpp), and per iteration its restriction and
+  /// solve. Measured on 2026-12-22 (AMD EPYC), 250 steps from each of five states of the paper
+  /// scene, three interleaved rounds, eliminated against coarse, ms per step (iterations): after
+  /// 1 s 4.11–4.22 (15.3) / 4.28–4.33 (15.5); 100 s 5.15–5.20 (15.8) / 5.34–5.43 (15.3); 300 s
+  /// 5.93–5.99 (18.4) / 5.87–5.91 (15.8); 450 s 7.24–7.39 (25.0) / 6.25–6.28 (16.5); 600 s
+  /// 7.98–8.07 (26.7) / 6.35–6.47 (15.1). Net of the iterations saved, the coarse space costs
+  /// 0.13–0.32 ms a step, 1–2 plain iterations (0.14–0.18 ms each there), of which its solve is
+  /// ~9 µs an iteration: with these weights the trials take it after 300 s and not before.
+  double coarse_step_cost = 1.2;
+  double coarse_cost_ratio = 0.04;
   double theta = 1.0;             ///< implicitness: 1 backward Euler (Cytosim), ½ trapezoidal
   /// Without noise there is no Brownian scale: the threshold is tolerance × ‖rhs‖∞, floored here.
   double deterministic_floor = 1e-15;
@@ -138,13 +151,15 @@ struct IntegratorParameters {
     if (!(theta >= 0.5 && theta <= 1)) throw_parameter("theta", theta, "[0.5, 1] (unconditionally stable range)");
     if (trial_steps < 1) throw_parameter("trial_steps", trial_steps, ">= 1");
     if (trial_period < PathTrials::count * static_cast<std::uint64_t>(trial_steps))
-      throw_parameter("trial_period", trial_period, ">= 3 × trial_steps");
+      throw_parameter("trial_period", trial_period, ">= " + std::to_string(PathTrials::count) + " × trial_steps");
     require_positive("elimination_cost_ratio", elimination_cost_ratio);
     require_positive("block_cost_ratio", block_cost_ratio);
     require_non_negative("elimination_fill_ratio", elimination_fill_ratio);
     require_non_negative("elimination_step_cost", elimination_step_cost);
     require_non_negative("block_step_cost", block_step_cost);
     require_non_negative("elimination_fill_step_cost", elimination_fill_step_cost);
+    require_non_negative("coarse_step_cost", coarse_step_cost);
+    require_non_negative("coarse_cost_ratio", coarse_cost_ratio);
     if (solver == Solver::conjugate_gradient && preconditioner != Preconditioner::none && preconditioner != Preconditioner::block)
       throw_parameter("preconditioner with the conjugate-gradient solver", static_cast<int>(preconditioner), "none (0) or block (1)");
   }
@@ -276,13 +291,15 @@ class ImplicitEuler {
       objects.apply_mobility_preimage(rhs_, preimage_);
       PathTrials& trials = scene.solver_state().paths;
       const PathTrials::Path path = cg_path(trials, step);
+      coarse_ = false;
       blocked = path == PathTrials::body_blocks && factor_body_blocks(scene);
       if (blocked) {
         const auto& blocks = std::get<BodyBlockPreconditioner<Dim>>(body_blocks_);
         solve = conjugate_gradient(stiffness, mobility, p_.theta * dt, rhs_, preimage_, dx_, threshold, p_.max_iterations,
                                    [&](const Eigen::VectorXd& r, Eigen::VectorXd& z, Eigen::VectorXd& u) { blocks.apply(objects, r, z, u); });
       } else {
-        eliminated = path == PathTrials::eliminated && prepare_elimination(scene);
+        const bool coarse = path == PathTrials::coarse;
+        eliminated = (path == PathTrials::eliminated || coarse) && prepare_elimination(scene, coarse);
         if (eliminated) solve = eliminated_solve(scene, stiffness, threshold);
         else solve = conjugate_gradient(stiffness, mobility, p_.theta * dt, rhs_, preimage_, dx_, threshold, p_.max_iterations);
       }
@@ -296,7 +313,8 @@ class ImplicitEuler {
         solve.residual = residual;
       }
       if (in_trial(step))
-        record_trial(trials, step, blocked ? PathTrials::body_blocks : eliminated ? PathTrials::eliminated : PathTrials::every_body,
+        record_trial(trials, step,
+                     blocked ? PathTrials::body_blocks : coarse_ ? PathTrials::coarse : eliminated ? PathTrials::eliminated : PathTrials::every_body,
                      solve, std::get<SolidElimination<Dim>>(elimination_).fill());
       // A breakdown or a stall (a Jacobian that is not symmetric negative semi-definite): BiCGStab
       // takes the step over; a non-finite residual is reported below.
@@ -337,7 +355,7 @@ class ImplicitEuler {
     });
     scene.set_clock(step + 1, scene.time() + dt);
     return {step, scene.time(), solve.iterations, solve.residual, threshold, fell_back, eliminated && !fell_back,
-            blocked && !fell_back};
+            blocked && !fell_back, eliminated && coarse_ && !fell_back};
   }
 
  private:
@@ -347,7 +365,13 @@ class ImplicitEuler {
   // The path CG takes at `step` (automatic: the trials, then their verdict).
   PathTrials::Path cg_path(PathTrials& trials, std::uint64_t step) const {
     if (p_.preconditioner == Preconditioner::block) return PathTrials::body_blocks;
-    if (!automatic_paths()) return p_.eliminate_solids == Elimination::always ? PathTrials::eliminated : PathTrials::every_body;
+    if (!automatic_paths()) {
+      switch (p_.eliminate_solids) {
+        case Elimination::always: return PathTrials::eliminated;
+        case Elimination::coarse: return PathTrials::coarse;
+        default: return PathTrials::every_body;
+      }
+    }
     const std::uint64_t phase = step % p_.trial_period, trial = p_.trial_steps;
     if (phase == 0) trials.clear();
     if (phase < PathTrials::count * trial) return static_cast<PathTrials::Path>(phase / trial);
@@ -357,6 +381,8 @@ class ImplicitEuler {
   // the eliminated path's step and iterations grow dearer with its factor's fill (SolidElimination::fill).
   double step_cost(PathTrials::Path taken, int iterations, double fill) const {
     switch (taken) {
+      case PathTrials::coarse:
+        return step_cost(PathTrials::eliminated, iterations, fill) + p_.coarse_step_cost + p_.coarse_cost_ratio * iterations;
       case PathTrials::eliminated:
         return p_.elimination_step_cost + p_.elimination_fill_step_cost * fill +
                (p_.elimination_cost_ratio + p_.elimination_fill_ratio * fill) * iterations;
@@ -407,9 +433,10 @@ class ImplicitEuler {
   // Every solid's block A_ss = Ξ − θτ JᵀKJ, factored; false when the solids cannot be eliminated
   // (none, an effect that does not say what its stiffness couples, A_ss not positive definite).
   template <class Scene>
-  bool prepare_elimination(Scene& scene) {
+  bool prepare_elimination(Scene& scene, bool coarse) {
     constexpr int Dim = Scene::dimension;
     const auto& objects = scene.objects();
+    coarse_ = false;
     if (objects.num_solids() == 0) return false;
     auto& couplings = std::get<SolidCouplings<Dim>>(couplings_);
     couplings.reset(objects);
@@ -430,10 +457,29 @@ class ImplicitEuler {
     accumulate_preconditioner_blocks(scene, blocks);
     auto& elimination = std::get<SolidElimination<Dim>>(elimination_);
     if (!elimination.prepare(objects, blocks, couplings, p_.theta * p_.dt)) return false;
+    const auto first = [&](std::size_t body) { return elimination.reduced_first(body); };
+    if (coarse) coarse_ = factor_translations(scene, blocks, first);
     // The fibers' blocks precondition the reduced system (without them if one is not definite).
-    fiber_blocks_ = std::get<BodyBlockPreconditioner<Dim>>(body_blocks_).factor_fibers(
-        objects, blocks, p_.theta * p_.dt, [&](std::size_t body) { return elimination.reduced_first(body); });
+    fiber_blocks_ = std::get<BodyBlockPreconditioner<Dim>>(body_blocks_).factor_fibers(objects, blocks, p_.theta * p_.dt, first);
+    coarse_ = coarse_ && fiber_blocks_;
     return true;
+  }
+  // The fibers' translations as coarse space (fiber_translations.hpp), from `blocks` before the
+  // fibers' blocks are factored; false when an effect whose stiffness may join two fibers does
+  // not report how (add_fiber_couplings), or E is not positive definite.
+  template <class Scene, class FirstCoordinate>
+  bool factor_translations(Scene& scene, BlockStiffness<Scene::dimension>& blocks, FirstCoordinate&& first) {
+    constexpr int Dim = Scene::dimension;
+    const auto& objects = scene.objects();
+    auto& couplings = std::get<FiberCouplings<Dim>>(fiber_couplings_);
+    couplings.reset(objects);
+    bool known = true;
+    scene.for_each_effect([&](const auto& e, std::uint32_t) {
+      using E = std::decay_t<decltype(e)>;
+      if constexpr (has_fiber_couplings<E, Dim>) e.add_fiber_couplings(objects, couplings);
+      else if constexpr (has_stiffness<E, Dim> && joins_fibers<E>()) known = known && stiffness_on_solids_only(e);
+    });
+    return known && std::get<FiberTranslations<Dim>>(translations_).factor(objects, blocks, couplings, p_.theta * p_.dt, first);
   }
   // Conjugate gradients on the Schur complement of the solids (solid_elimination.hpp), over the
   // fibers' coordinates packed: reduced right-hand side, iteration, then the solids' exact motion.
@@ -517,11 +563,14 @@ class ImplicitEuler {
     KrylovResult solve;
     int spent = 0;
     if (fiber_blocks_) {
+      const auto& translations = std::get<FiberTranslations<Dim>>(translations_);
       solve = conjugate_gradient(schur, mobility, c, reduced_rhs_, reduced_preimage_, reduced_x_, threshold, p_.max_iterations,
-                                 [&](const Eigen::VectorXd& r, Eigen::VectorXd& z, Eigen::VectorXd& u) { fiber_blocks.apply(objects, r, z, u); });
+                                 [&](const Eigen::VectorXd& r, Eigen::VectorXd& z, Eigen::VectorXd& u) {
+                                   fiber_blocks.apply(objects, r, z, u, coarse_ ? translations.translations(r) : nullptr);
+                                 });
       // Unconverged but finite (a tolerance at the rounding floor of rᵀBr): the mobility instead.
       if (!solve.converged && !solve.breakdown && std::isfinite(solve.residual)) {
-        fiber_blocks_ = false;
+        fiber_blocks_ = coarse_ = false;
         spent = solve.iterations;
       }
     }
@@ -664,6 +713,9 @@ class ImplicitEuler {
   std::tuple<BodyBlockPreconditioner<2>, BodyBlockPreconditioner<3>> body_blocks_;
   std::tuple<SolidCouplings<2>, SolidCouplings<3>> couplings_;
   bool fiber_blocks_ = false;                // the eliminated path has the fibers' blocks
+  bool coarse_ = false;                      // and the fibers' translations as coarse space
+  std::tuple<FiberCouplings<2>, FiberCouplings<3>> fiber_couplings_;
+  std::tuple<FiberTranslations<2>, FiberTranslations<3>> translations_;
   Eigen::VectorXd fibers_only_, solids_only_, reduced_preimage_, reduced_rhs_, reduced_x_;
   std::tuple<AnchoredLinks<2>, AnchoredLinks<3>> anchored_;  // the eliminated product's springs to solids
   Eigen::VectorXd loads_, motions_;          // the solids' rigid loads and motions in that product

@@ -18,6 +18,8 @@ struct StepReport {
   /// Conjugate gradients were preconditioned by each body's block (Preconditioner::block, or
   /// the automatic choice).
   bool body_blocks = false;
+  /// The eliminated solve had the fibers' translations as a coarse space (PathTrials::coarse).
+  bool coarse = false;
 };
 
 }  // namespace acto

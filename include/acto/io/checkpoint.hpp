@@ -6,7 +6,7 @@
 //
 // Format: "ACTOCKPT", version, dimension, seed, step, time, the solver's state (version 2 on;
 // version 1 files load with the state a new scene has; version 2 stored the trials' iterations
-// unweighed, loaded as weighed by 1), the positions, then each effect's
+// unweighed, loaded as weighed by 1; before version 4 three paths, without the coarse one), the positions, then each effect's
 // section (its name, its byte count, its bytes), then an FNV-1a checksum of all that precedes.
 // An effect takes part by declaring save(CheckpointWriter&) const and load(CheckpointReader&).
 #include <cstdint>
@@ -119,7 +119,7 @@ inline std::uint64_t fnv1a(std::string_view bytes) {
   return h;
 }
 inline constexpr std::string_view checkpoint_magic = "ACTOCKPT";
-inline constexpr std::uint32_t checkpoint_version = 3;
+inline constexpr std::uint32_t checkpoint_version = 4;
 }  // namespace detail
 
 /// The checkpoint of `scene` as bytes.
@@ -176,7 +176,7 @@ void restore_checkpoint(Scene& target, std::string_view bytes, const std::string
   if (stored != detail::fnv1a(body)) check.fail("corrupt (checksum mismatch): truncated or altered");
   CheckpointReader r(body.substr(detail::checkpoint_magic.size()), source);
   const auto version = r.read<std::uint32_t>("version");
-  if (version != 1 && version != 2) r.expect(version, detail::checkpoint_version, "format version");
+  if (version < 1 || version > detail::checkpoint_version) r.expect(version, detail::checkpoint_version, "format version");
   r.expect(r.read<std::uint32_t>("dimension"), static_cast<std::uint32_t>(Scene::dimension), "dimension");
   const auto seed = r.read<std::uint64_t>("seed");
   const auto step = r.read<std::uint64_t>("step");
@@ -184,11 +184,11 @@ void restore_checkpoint(Scene& target, std::string_view bytes, const std::string
   SolverState solver{};
   if (version >= 2) {
     PathTrials& trials = solver.paths;
+    const int paths = version >= 4 ? PathTrials::count : 3;  // before version 4, no coarse path
     const auto choice = r.read<std::uint8_t>("solver state");
-    if (choice >= PathTrials::count)
-      r.fail("solver state: path " + std::to_string(choice) + " (expected 0 to " + std::to_string(PathTrials::count - 1) + ")");
+    if (choice >= paths) r.fail("solver state: path " + std::to_string(choice) + " (expected 0 to " + std::to_string(paths - 1) + ")");
     trials.choice = static_cast<PathTrials::Path>(choice);
-    for (int path = 0; path < PathTrials::count; ++path) {
+    for (int path = 0; path < paths; ++path) {
       trials.steps[path] = r.read<std::uint32_t>("solver state");
       trials.cost[path] = version == 2 ? static_cast<double>(r.read<std::uint64_t>("solver state")) : r.read<double>("solver state");
     }
