@@ -14,7 +14,10 @@
 // paper's configuration; SPEC §3 explains why not the 1 µm of its text: --box 1), dt = 4 ms,
 // conjugate gradients choosing their path by trials (--solver bicgstab: Cytosim's solver).
 // Writes DIR/frames/NNNNNN.csv (filament,vertex,x,y,z in µm) every frame interval and appends
-// to DIR/links.csv (time,filament_a,filament_b,kind), each file written whole, then renamed.
+// to DIR/links.csv (time,filament_a,filament_b,kind), each file written to a temporary, then
+// renamed (links.csv copied by the file system, then appended: io::append_atomically). A
+// restart keeps the rows up to its checkpoint's time and drops any later ones (a run that went
+// on past its last checkpoint).
 // Every record interval it appends the order parameters (the columns acto_order_parameters
 // prints) to DIR/order_parameters.csv; --vtk adds DIR/vtk/NNNNNN.vtk frames for ParaView;
 // --graphml-at writes DIR/graphs/t_<time>.graphml. --checkpoint FILE saves the whole state at
@@ -34,6 +37,7 @@
 #include <iterator>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -186,6 +190,19 @@ void write_frame(const Scene& scene, const std::filesystem::path& dir, std::size
   });
 }
 
+// The rows of a CSV file whose first field (the time) is at most `time`, the header kept.
+std::string rows_until(const std::string& text, double time) {
+  std::size_t end = text.find('\n');
+  if (end == std::string::npos) return text;
+  for (std::size_t at = end + 1; at < text.size();) {
+    const std::size_t next = text.find('\n', at);
+    if (next == std::string::npos || std::strtod(text.c_str() + at, nullptr) > time + 1e-9) break;  // a row not ended: dropped too
+    end = next;
+    at = next + 1;
+  }
+  return text.substr(0, end + 1);
+}
+
 template <class Pairs>
 void append_links(std::string& text, double time, const Pairs& pairs, const char* kind) {
   std::ostringstream rows;
@@ -213,14 +230,17 @@ int run(const Options& o) {
   std::filesystem::create_directories(dir / "frames");
   if (o.vtk) std::filesystem::create_directories(dir / "vtk");
   if (!o.graphml_at.empty()) std::filesystem::create_directories(dir / "graphs");
-  // A restart appends to the run's files; a new run starts them afresh.
+  // A restart appends to the run's files (their rows up to its time); a new run starts them afresh.
   auto existing = [&](const char* name, const std::string& header) {
     if (o.restart.empty() || !std::filesystem::exists(dir / name)) return header;
     std::ifstream in(dir / name, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return rows_until(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), scene.time());
   };
-  std::string links = existing("links.csv", "time,filament_a,filament_b,kind\n");
-  std::string records;
+  {
+    const std::string links = existing("links.csv", "time,filament_a,filament_b,kind\n");
+    io::write_atomically(dir / "links.csv", [&](std::ostream& out) { out << links; });
+  }
+  std::string records = existing("order_parameters.csv", "");  // before any step: up to the restart's time
   auto frame_of = [&](double interval) { return static_cast<std::size_t>(std::llround(scene.time() / interval)); };
   auto linked = [&] {
     return merge_pairs({scene.template effect<Crosslinkers>().linked_pairs(), scene.template effect<Motors>().linked_pairs(),
@@ -229,10 +249,11 @@ int run(const Options& o) {
   auto record_frame = [&] {
     write_frame(scene, dir, frame_of(o.frame_interval));
     const double t = scene.time();
+    std::string links;
     append_links(links, t, scene.template effect<Crosslinkers>().linked_pairs(), "crosslinker");
     append_links(links, t, scene.template effect<Motors>().linked_pairs(), "motor");
     append_links(links, t, scene.template effect<ML>().linked_pairs(), "multilinker");
-    io::write_atomically(dir / "links.csv", [&](std::ostream& out) { out << links; });
+    io::append_atomically(dir / "links.csv", links);
     if (o.vtk) {
       std::vector<Vec3> centres;
       const auto& ml = scene.template effect<ML>();
@@ -251,12 +272,9 @@ int run(const Options& o) {
     const auto gel = gelation(binding_graph(snapshot.filaments(), pairs));
     const auto row = order_parameter_record(p, &polymer, &gel);
     if (records.empty()) {
-      records = existing("order_parameters.csv", "");
-      if (records.empty()) {
-        records = "time";
-        for (const auto& [key, value] : row) records += "," + key;
-        records += "\n";
-      }
+      records = "time";
+      for (const auto& [key, value] : row) records += "," + key;
+      records += "\n";
     }
     std::ostringstream line;
     line.precision(10);

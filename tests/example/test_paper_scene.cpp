@@ -150,6 +150,15 @@ TEST_CASE("paper scene: 2T equals T, --checkpoint, --restart, T, byte for byte, 
   CHECK(std::filesystem::exists(base + "_a/vtk/000000.vtk"));
   CHECK(std::filesystem::exists(base + "_b/graphs/t_0.400.graphml"));
   CHECK(read(base + "_a/graphs/t_0.400.graphml").find("<graphml") != std::string::npos);
+  // Restarting from the middle again (a run gone on past its last checkpoint): the rows after
+  // the checkpoint's time are dropped, not repeated, and a row cut short at the end is dropped too.
+  {
+    std::ofstream cut(base + "_b/links.csv", std::ios::app | std::ios::binary);
+    cut << "0.8,1";
+  }
+  REQUIRE(run(size + "--time 0.4 --restart " + base + "_b1.ckpt --out " + base + "_b") == 0);
+  CHECK(read(base + "_a/links.csv") == read(base + "_b/links.csv"));
+  CHECK(read(base + "_a/order_parameters.csv") == read(base + "_b/order_parameters.csv"));
   // A corrupt checkpoint: a clear error (status 1), no crash.
   {
     std::ofstream bad(base + "_bad.ckpt", std::ios::binary);
