@@ -356,8 +356,8 @@ int run(const Options& o) {
     std::fprintf(stderr, "conjugate gradients gave %llu of %llu steps to BiCGStab\n", static_cast<unsigned long long>(fallbacks),
                  static_cast<unsigned long long>(steps));
   if (o.solver == acto::Solver::conjugate_gradient)
-    std::fprintf(stderr, "conjugate gradients: solids eliminated in %llu (with the fibers' coarse space in %llu), body blocks in %llu of %llu steps\n",
-                 static_cast<unsigned long long>(eliminated), static_cast<unsigned long long>(coarse), static_cast<unsigned long long>(blocked),
+    std::fprintf(stderr, "conjugate gradients: solids eliminated in %llu, body blocks in %llu, the fibers' coarse space in %llu of %llu steps\n",
+                 static_cast<unsigned long long>(eliminated), static_cast<unsigned long long>(blocked), static_cast<unsigned long long>(coarse),
                  static_cast<unsigned long long>(steps));
   std::printf("simulated %.2f s in %.1f s (%.2f ms/step, %.1f solver iterations/step); output in %s\n%s\n",
               scene.time(), elapsed, 1e3 * elapsed / double(steps), double(iterations) / double(steps), dir.string().c_str(),

@@ -2,7 +2,8 @@
 // and the incomplete factor that solves it (integrate/incomplete_ldlt.hpp): IC(0) exact where the
 // pattern makes no fill, equal to A on A's pattern elsewhere; the coarse matrix E equal to the
 // Galerkin product Wᵀ(M⁺ − cK)W of the fibers' translations; the coarse path's step the same as
-// BiCGStab's in fewer iterations than the eliminated path's; an effect that joins fibers without
+// BiCGStab's in fewer iterations than the eliminated path's (than the body blocks', without
+// solids); an effect that joins fibers without
 // saying how keeps the step on the eliminated path.
 #include <catch2/catch.hpp>
 
@@ -212,6 +213,39 @@ TEST_CASE("the coarse path: BiCGStab's step in fewer iterations than the elimina
   // Both meet the threshold on the same system: their steps differ by a few thresholds at most.
   CHECK((coarse_x - reference).lpNorm<Eigen::Infinity>() < 4 * bicgstab.threshold);
   CHECK((coarse_x - eliminated_x).lpNorm<Eigen::Infinity>() < 4 * bicgstab.threshold);
+}
+
+TEST_CASE("without solids the coarse path completes the body blocks: BiCGStab's step in fewer iterations", "[unit][solver]") {
+  using Network = Scene<3, Bending, Confinement<Box<3>>, Brownian, Crosslinkers>;
+  auto step = [](Solver solver, Elimination elimination, Preconditioner preconditioner = Preconditioner::none) {
+    const Box<3> box(0.8);
+    Network scene({.medium = {}, .seed = 9}, Bending{}, Confinement<Box<3>>(box, 500.0), Brownian{},
+                  Crosslinkers(40, box, {.stiffness = 250}, paper_binder(), paper_binder()));
+    auto& o = scene.objects();
+    place_fibers(o, 20, FiberParameters{}, box, 9);
+    for (std::size_t i = 0; i < 40; ++i) {  // the web of coarse_scene
+      const std::size_t a = i % 20, b = (a + 1 + i / 20) % 20;
+      scene.effect<Crosslinkers>().attach(o, i, 0, a, 0.1 + 0.008 * static_cast<double>(i), 1.0);
+      scene.effect<Crosslinkers>().attach(o, i, 1, b, 0.45 - 0.009 * static_cast<double>(i), 1.0);
+    }
+    ImplicitEuler integrator(
+        {.dt = 0.004, .tolerance = 1e-4, .preconditioner = preconditioner, .solver = solver, .eliminate_solids = elimination});
+    const StepReport report = integrator.step(scene);
+    CHECK(report.residual <= report.threshold);
+    CHECK_FALSE(report.fell_back);
+    return std::pair{scene.objects().positions(), report};
+  };
+  const auto [reference, bicgstab] = step(Solver::bicgstab, Elimination::never);
+  const auto [blocks_x, blocks] = step(Solver::conjugate_gradient, Elimination::never, Preconditioner::block);
+  const auto [coarse_x, coarse] = step(Solver::conjugate_gradient, Elimination::coarse);
+  CHECK(blocks.body_blocks);
+  CHECK_FALSE(blocks.coarse);
+  CHECK(coarse.body_blocks);
+  CHECK(coarse.coarse);
+  CHECK_FALSE(coarse.eliminated);
+  CAPTURE(blocks.iterations, coarse.iterations);
+  CHECK(coarse.iterations < blocks.iterations);
+  CHECK((coarse_x - reference).lpNorm<Eigen::Infinity>() < 4 * bicgstab.threshold);
 }
 
 TEST_CASE("automatic paths choose the coarse one where it saves more than it costs", "[unit][solver]") {

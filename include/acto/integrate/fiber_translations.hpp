@@ -1,6 +1,7 @@
 #pragma once
-// FiberTranslations<Dim>: a coarse space for the eliminated conjugate-gradient solve, the rigid
-// translations of every fiber. The fibers' blocks (body_block_preconditioner.hpp) leave out every
+// FiberTranslations<Dim>: a coarse space for conjugate gradients preconditioned by the bodies'
+// blocks (the solids eliminated, or, without solids, every body's), the rigid translations of
+// every fiber. The fibers' blocks (body_block_preconditioner.hpp) leave out every
 // term that joins two fibers, so the slow modes of the network are fibers moving against one
 // another through their couples; the two-level additive preconditioner
 //     z = B r + W E⁻¹ Wᵀ r,   E ≈ Wᵀ (M⁺ − cK) W,

@@ -292,16 +292,25 @@ class ImplicitEuler {
       PathTrials& trials = scene.solver_state().paths;
       const PathTrials::Path path = cg_path(trials, step);
       coarse_ = false;
-      blocked = path == PathTrials::body_blocks && factor_body_blocks(scene);
+      // The coarse path eliminates the solids where it can, else (no solids: a network of
+      // filaments and couples alone) completes the body blocks with the coarse space.
+      const bool coarse = path == PathTrials::coarse;
+      blocked = path == PathTrials::body_blocks && factor_body_blocks(scene, false);
+      if (!blocked) {
+        eliminated = (path == PathTrials::eliminated || coarse) && prepare_elimination(scene, coarse);
+        blocked = coarse && !eliminated && factor_body_blocks(scene, true);
+      }
       if (blocked) {
         const auto& blocks = std::get<BodyBlockPreconditioner<Dim>>(body_blocks_);
+        const auto& translations = std::get<FiberTranslations<Dim>>(translations_);
         solve = conjugate_gradient(stiffness, mobility, p_.theta * dt, rhs_, preimage_, dx_, threshold, p_.max_iterations,
-                                   [&](const Eigen::VectorXd& r, Eigen::VectorXd& z, Eigen::VectorXd& u) { blocks.apply(objects, r, z, u); });
+                                   [&](const Eigen::VectorXd& r, Eigen::VectorXd& z, Eigen::VectorXd& u) {
+                                     blocks.apply(objects, r, z, u, coarse_ ? translations.translations(r) : nullptr);
+                                   });
+      } else if (eliminated) {
+        solve = eliminated_solve(scene, stiffness, threshold);
       } else {
-        const bool coarse = path == PathTrials::coarse;
-        eliminated = (path == PathTrials::eliminated || coarse) && prepare_elimination(scene, coarse);
-        if (eliminated) solve = eliminated_solve(scene, stiffness, threshold);
-        else solve = conjugate_gradient(stiffness, mobility, p_.theta * dt, rhs_, preimage_, dx_, threshold, p_.max_iterations);
+        solve = conjugate_gradient(stiffness, mobility, p_.theta * dt, rhs_, preimage_, dx_, threshold, p_.max_iterations);
       }
       // The blocks weigh the residual otherwise than the stopping test's M r: near rounding
       // (a tolerance of 10⁻⁶ on a steric cluster) the recurrence can drift from the true
@@ -314,8 +323,8 @@ class ImplicitEuler {
       }
       if (in_trial(step))
         record_trial(trials, step,
-                     blocked ? PathTrials::body_blocks : coarse_ ? PathTrials::coarse : eliminated ? PathTrials::eliminated : PathTrials::every_body,
-                     solve, std::get<SolidElimination<Dim>>(elimination_).fill());
+                     coarse_ ? PathTrials::coarse : blocked ? PathTrials::body_blocks : eliminated ? PathTrials::eliminated : PathTrials::every_body,
+                     solve, blocked, std::get<SolidElimination<Dim>>(elimination_).fill());
       // A breakdown or a stall (a Jacobian that is not symmetric negative semi-definite): BiCGStab
       // takes the step over; a non-finite residual is reported below.
       solved = solve.converged || !std::isfinite(solve.residual);
@@ -355,7 +364,7 @@ class ImplicitEuler {
     });
     scene.set_clock(step + 1, scene.time() + dt);
     return {step, scene.time(), solve.iterations, solve.residual, threshold, fell_back, eliminated && !fell_back,
-            blocked && !fell_back, eliminated && coarse_ && !fell_back};
+            blocked && !fell_back, coarse_ && !fell_back};
   }
 
  private:
@@ -378,11 +387,13 @@ class ImplicitEuler {
     return trials.choice;
   }
   // The cost of a step on `taken` with `iterations`, in plain iterations (the cost model above):
-  // the eliminated path's step and iterations grow dearer with its factor's fill (SolidElimination::fill).
-  double step_cost(PathTrials::Path taken, int iterations, double fill) const {
+  // the eliminated path's step and iterations grow dearer with its factor's fill (SolidElimination::fill);
+  // the coarse path's are those of the path it completes (`blocked`: the body blocks) and its own.
+  double step_cost(PathTrials::Path taken, int iterations, double fill, bool blocked = false) const {
     switch (taken) {
       case PathTrials::coarse:
-        return step_cost(PathTrials::eliminated, iterations, fill) + p_.coarse_step_cost + p_.coarse_cost_ratio * iterations;
+        return step_cost(blocked ? PathTrials::body_blocks : PathTrials::eliminated, iterations, fill) + p_.coarse_step_cost +
+               p_.coarse_cost_ratio * iterations;
       case PathTrials::eliminated:
         return p_.elimination_step_cost + p_.elimination_fill_step_cost * fill +
                (p_.elimination_cost_ratio + p_.elimination_fill_ratio * fill) * iterations;
@@ -398,11 +409,12 @@ class ImplicitEuler {
   // last, chooses the path of least mean cost. A path whose trials all failed (a fallback,
   // solids that could not be eliminated, blocks not positive definite) is not chosen; every body
   // if none succeeded. `fill`: the solids' factor's, at this step.
-  void record_trial(PathTrials& trials, std::uint64_t step, PathTrials::Path taken, const KrylovResult& solve, double fill) const {
+  void record_trial(PathTrials& trials, std::uint64_t step, PathTrials::Path taken, const KrylovResult& solve, bool blocked,
+                    double fill) const {
     const std::uint64_t phase = step % p_.trial_period, trial = p_.trial_steps;
     if (solve.converged && taken == static_cast<PathTrials::Path>(phase / trial)) {
       ++trials.steps[taken];
-      trials.cost[taken] += step_cost(taken, solve.iterations, fill);
+      trials.cost[taken] += step_cost(taken, solve.iterations, fill, blocked);
     }
     if (phase + 1 < PathTrials::count * trial) return;
     trials.choice = PathTrials::every_body;
@@ -419,16 +431,21 @@ class ImplicitEuler {
     }
   }
   // Each body's block for conjugate gradients (fibers per axis, solids rigid), factored; false when
-  // one is not positive definite (the step then goes without).
+  // one is not positive definite (the step then goes without). With `coarse`, also the fibers'
+  // translations as coarse space over every body's coordinates (coarse_: whether it is there).
   template <class Scene>
-  bool factor_body_blocks(Scene& scene) {
+  bool factor_body_blocks(Scene& scene, bool coarse) {
     constexpr int Dim = Scene::dimension;
+    const auto& objects = scene.objects();
     auto& blocks = std::get<BlockStiffness<Dim>>(blocks_);
-    blocks.reset(scene.objects(), [&](const BodyRef& body) {
+    blocks.reset(objects, [&](const BodyRef& body) {
       return body.kind == BodyRef::Kind::solid ? BlockForm::rigid : BlockForm::per_axis;
     });
     accumulate_preconditioner_blocks(scene, blocks);
-    return std::get<BodyBlockPreconditioner<Dim>>(body_blocks_).factor(scene.objects(), blocks, p_.theta * p_.dt);
+    if (coarse) coarse_ = factor_translations(scene, blocks, [&](std::size_t body) { return Dim * objects.bodies()[body].first_point; });
+    const bool factored = std::get<BodyBlockPreconditioner<Dim>>(body_blocks_).factor(objects, blocks, p_.theta * p_.dt);
+    coarse_ = coarse_ && factored;
+    return factored;
   }
   // Every solid's block A_ss = Ξ − θτ JᵀKJ, factored; false when the solids cannot be eliminated
   // (none, an effect that does not say what its stiffness couples, A_ss not positive definite).

@@ -13,7 +13,8 @@ namespace acto {
 struct PathTrials {
   /// eliminated: the solids solved exactly, CG on the fibers; every_body: the mobility alone as
   /// preconditioner; body_blocks: each body's exact block (integrate/body_block_preconditioner.hpp);
-  /// coarse: eliminated, with the fibers' translations as a coarse space (fiber_translations.hpp).
+  /// coarse: eliminated (or, where the solids cannot be, with the body blocks), with the fibers'
+  /// translations as a coarse space (fiber_translations.hpp).
   enum Path : std::uint8_t { eliminated = 0, every_body = 1, body_blocks = 2, coarse = 3 };
   static constexpr int count = 4;
   Path choice = eliminated;                       ///< for the period's remaining steps

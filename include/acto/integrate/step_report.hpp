@@ -18,7 +18,8 @@ struct StepReport {
   /// Conjugate gradients were preconditioned by each body's block (Preconditioner::block, or
   /// the automatic choice).
   bool body_blocks = false;
-  /// The eliminated solve had the fibers' translations as a coarse space (PathTrials::coarse).
+  /// The solve had the fibers' translations as a coarse space (PathTrials::coarse), with the
+  /// solids eliminated (`eliminated`) or the body blocks (`body_blocks`).
   bool coarse = false;
 };
 
