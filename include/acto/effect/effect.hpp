@@ -41,7 +41,7 @@
 //                                          (integrate/fiber_translations.hpp)
 //   static constexpr bool stiffness_joins_fibers = false   declares that its stiffness joins no
 //                                          two fibers. An effect with a stiffness that has
-//                                          neither keeps the eliminated solve from the coarse
+//                                          neither keeps conjugate gradients from the coarse
 //                                          space
 //   std::span<const LinkSpring> anchored_links() const
 //                                          when its whole stiffness is isotropic springs from

@@ -11,20 +11,23 @@
 // solids held still: a fiber's drag ξ and the translation stiffness of its own block, −Σᵢⱼ K̄ᵢⱼ
 // (every spring to a solid, the confinement; bending gives none), and the springs between two
 // fibers, which the effects report (add_fiber_couplings, effect/effect.hpp) by the mean of their
-// trace, so E = Ẽ ⊗ I: one scalar factor serves every axis. It is symmetric positive definite
-// whenever the fibers' blocks are, and B + W E⁻¹ Wᵀ is then a valid CG preconditioner whatever
-// E leaves out (the solids' part of the Schur complement, anisotropy): those cost iterations, not
-// correctness. A translation satisfies the fibers' constraints, so u = M⁺z gains (ξ/n) W E⁻¹ Wᵀ r.
-// Measured with the exact Schur complement in place of E, paper scene after 300 s: 31 → 13.8
-// iterations (14.0 with E from the springs alone).
+// trace, so E = Ẽ ⊗ I: one scalar factor serves every axis. For a negative semi-definite K it is
+// Wᵀ(M⁺ − cK_yy)W averaged over the axes, symmetric positive definite, and for springs an
+// M-matrix (−ck off the diagonal, dominated by it), where its incomplete factor IC(0) exists
+// (incomplete_ldlt.hpp). B + W Ẽ⁻¹ Wᵀ is then a valid CG preconditioner whatever E leaves out
+// (the solids' part of the Schur complement, anisotropy, IC(0)'s dropped fill): those cost
+// iterations, not correctness. A translation satisfies the fibers' constraints, so u = M⁺z gains
+// (ξ/n) W Ẽ⁻¹ Wᵀ r. Paper scene, eliminated path, iterations without and with it: after 450 s
+// 25.0 → 16.5, after 600 s 26.7 → 15.1 (IC(0) as good as an exact factor: 15.8 against 15.7
+// after 300 s, at ~1% of a step instead of ~30%).
 #include <algorithm>
 #include <cstddef>
 #include <vector>
 
 #include <Eigen/Core>
 
-#include "acto/integrate/incomplete_ldlt.hpp"
 #include "acto/integrate/block_stiffness.hpp"
+#include "acto/integrate/incomplete_ldlt.hpp"
 #include "acto/link/link_spring.hpp"
 #include "acto/object/objects.hpp"
 
@@ -120,7 +123,7 @@ class FiberTranslations {
         }
     }
   }
-  /// Off-diagonal entries of E's factor (fill included): its cost.
+  /// Entries of E's factor below the diagonal (IC(0): E's own, no fill): its cost.
   std::size_t factor_size() const { return factor_.lower_entries(); }
   std::size_t size() const { return fibers_.size(); }
 

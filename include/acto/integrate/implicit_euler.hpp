@@ -64,7 +64,8 @@ enum class Solver { bicgstab, conjugate_gradient };
 
 /// Whether conjugate gradients eliminate the solids (IntegratorParameters::eliminate_solids);
 /// automatic chooses among eliminating them (with or without the fibers' translations as coarse
-/// space), the mobility alone and the body blocks by trials; coarse eliminates them with it.
+/// space), the mobility alone and the body blocks by trials; coarse takes the coarse space always
+/// (on the eliminated path, or the body blocks' where the solids cannot be eliminated).
 enum class Elimination { automatic, always, never, coarse };
 
 struct IntegratorParameters {
@@ -129,7 +130,8 @@ struct IntegratorParameters {
   double elimination_step_cost = 6;
   double block_step_cost = 11;
   double elimination_fill_step_cost = 3;
-  /// The coarse path (PathTrials::coarse) costs the eliminated one's plus, per step, forming
+  /// The coarse path (PathTrials::coarse) costs the path it completes (eliminated, or body blocks
+  /// without solids) plus, per step, forming
   /// and factoring E (integrate/fiber_translations.hpp), and per iteration its restriction and
   /// solve. Measured on 2026-12-22 (AMD EPYC), 250 steps from each of five states of the paper
   /// scene, three interleaved rounds, eliminated against coarse, ms per step (iterations): after
