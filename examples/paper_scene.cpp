@@ -138,10 +138,10 @@ Options parse(int argc, char** argv) {
     } else if (flag == "--eliminate-solids") {
       if (value != "auto" && value != "on" && value != "off" && value != "coarse")
         throw UsageError{"--eliminate-solids = " + value + ": expected auto, on, off or coarse"};
-      o.eliminate_solids = value == "auto"   ? acto::Elimination::automatic
-                           : value == "on"   ? acto::Elimination::always
+      o.eliminate_solids = value == "auto"     ? acto::Elimination::automatic
+                           : value == "on"     ? acto::Elimination::always
                            : value == "coarse" ? acto::Elimination::coarse
-                                             : acto::Elimination::never;
+                                               : acto::Elimination::never;
     } else if (flag == "--record-interval") o.record_interval = parse_positive(flag, value);
     else if (flag == "--graphml-at") {
       std::stringstream list(value);
