@@ -145,6 +145,16 @@ TEST_CASE("FiberTranslations: E is the Galerkin product of the fibers' translati
 }
 
 namespace {
+// The 40 couples of the first 20 fibers in a web: each fiber to the next two.
+template <class S>
+void attach_web(S& scene) {
+  auto& couples = scene.template effect<Crosslinkers>();
+  for (std::size_t i = 0; i < 40; ++i) {
+    const std::size_t a = i % 20, b = (a + 1 + i / 20) % 20;
+    couples.attach(scene.objects(), i, 0, a, 0.1 + 0.008 * static_cast<double>(i), 1.0);
+    couples.attach(scene.objects(), i, 1, b, 0.45 - 0.009 * static_cast<double>(i), 1.0);
+  }
+}
 using CoarseScene = Scene<3, Bending, Confinement<Box<3>>, Brownian, Crosslinkers, ML, Steric>;
 // Twenty fibers joined by couples in a web (each to the next two), multilinkers bound to pairs of them.
 CoarseScene coarse_scene() {
@@ -154,12 +164,7 @@ CoarseScene coarse_scene() {
                     ML({}, {.binding_rate = 0, .binding_range = 0.006, .unbinding = {.rate = 0}}), Steric{});
   auto& o = scene.objects();
   place_fibers(o, 20, FiberParameters{}, box, 9);
-  auto& couples = scene.effect<Crosslinkers>();
-  for (std::size_t i = 0; i < 40; ++i) {
-    const std::size_t a = i % 20, b = (a + 1 + i / 20) % 20;
-    couples.attach(o, i, 0, a, 0.1 + 0.008 * static_cast<double>(i), 1.0);
-    couples.attach(o, i, 1, b, 0.45 - 0.009 * static_cast<double>(i), 1.0);
-  }
+  attach_web(scene);
   auto& ml = scene.effect<ML>();
   for (std::size_t m = 0; m < 6; ++m) {
     ml.add(o, o.fiber(m).position(0.3) + Vec3(0, 0.004, 0));
@@ -223,11 +228,7 @@ TEST_CASE("without solids the coarse path completes the body blocks: BiCGStab's 
                   Crosslinkers(40, box, {.stiffness = 250}, paper_binder(), paper_binder()));
     auto& o = scene.objects();
     place_fibers(o, 20, FiberParameters{}, box, 9);
-    for (std::size_t i = 0; i < 40; ++i) {  // the web of coarse_scene
-      const std::size_t a = i % 20, b = (a + 1 + i / 20) % 20;
-      scene.effect<Crosslinkers>().attach(o, i, 0, a, 0.1 + 0.008 * static_cast<double>(i), 1.0);
-      scene.effect<Crosslinkers>().attach(o, i, 1, b, 0.45 - 0.009 * static_cast<double>(i), 1.0);
-    }
+    attach_web(scene);
     ImplicitEuler integrator(
         {.dt = 0.004, .tolerance = 1e-4, .preconditioner = preconditioner, .solver = solver, .eliminate_solids = elimination});
     const StepReport report = integrator.step(scene);
