@@ -28,6 +28,7 @@ endif()
 include(GNUInstallDirs)  # before the target: its install interface names CMAKE_INSTALL_INCLUDEDIR
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
+find_package(Threads REQUIRED)  # io/background_job.hpp: the paper scene's output thread
 
 add_library(acto INTERFACE)
 add_library(acto::acto ALIAS acto)
@@ -35,7 +36,7 @@ target_compile_features(acto INTERFACE cxx_std_20)
 target_include_directories(acto INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(acto INTERFACE Eigen3::Eigen Boost::boost)
+target_link_libraries(acto INTERFACE Eigen3::Eigen Boost::boost Threads::Threads)
 
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/acto DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -8,7 +8,7 @@
 //                    [--record-interval T] [--vtk] [--graphml-at t1,t2,...]
 //                    [--checkpoint FILE] [--restart FILE]
 //                    [--preconditioner none|block|isotropic|solids|schur] [--solver bicgstab|cg]
-//                    [--eliminate-solids auto|on|off|coarse]
+//                    [--eliminate-solids auto|on|off|coarse] [--output-thread on|off]
 //
 // Defaults: the paper's high-motor composition 1000:1000:1000:1000, V = 6, a 2 µm cube (the
 // paper's configuration; SPEC §3 explains why not the 1 µm of its text: --box 1), dt = 4 ms,
@@ -22,10 +22,14 @@
 // prints) to DIR/order_parameters.csv; --vtk adds DIR/vtk/NNNNNN.vtk frames for ParaView;
 // --graphml-at writes DIR/graphs/t_<time>.graphml. --checkpoint FILE saves the whole state at
 // the end; --restart FILE continues from one for --time more seconds (same other flags).
+// All of this output is written on a second thread while the scene steps on (after 450 s of the
+// paper scene it cost 0.15 s a frame, ~100 s of a 600 s run): --output-thread off writes it
+// between the steps instead, the same files byte for byte.
 #include <acto/abp.hpp>
 #include <acto/graph.hpp>
 #include <acto/graph/order_parameter_record.hpp>
 #include <acto/io/atomic_file.hpp>
+#include <acto/io/background_job.hpp>
 #include <acto/io/checkpoint.hpp>
 #include <acto/io/vtk.hpp>
 #include <acto/mechanics.hpp>
@@ -56,6 +60,7 @@ struct Options {
   std::string out = "paper-run";
   double record_interval = 1.0;
   bool vtk = false;
+  bool output_thread = true;  // frames, links and order parameters written beside the steps
   std::vector<double> graphml_at;
   std::string checkpoint, restart;
   acto::Preconditioner preconditioner = acto::Preconditioner::none;
@@ -119,6 +124,9 @@ Options parse(int argc, char** argv) {
     else if (flag == "--steric") {
       if (value != "on" && value != "off") throw UsageError{"--steric = " + value + ": expected on or off"};
       o.steric = value == "on";
+    } else if (flag == "--output-thread") {
+      if (value != "on" && value != "off") throw UsageError{"--output-thread = " + value + ": expected on or off"};
+      o.output_thread = value == "on";
     } else if (flag == "--out") {
       if (value.empty()) throw UsageError{"--out: expected a directory"};
       o.out = value;
@@ -172,20 +180,16 @@ Options parse(int argc, char** argv) {
 using Crosslinkers = acto::Couples<acto::Hand<acto::Binder>>;
 using Motors = acto::Couples<acto::Hand<acto::Motor>>;
 
-template <class Scene>
-void write_frame(const Scene& scene, const std::filesystem::path& dir, std::size_t frame) {
+void write_frame(const acto::FilamentSnapshot<3>& snapshot, const std::filesystem::path& dir, std::size_t frame) {
   char name[32];
   std::snprintf(name, sizeof name, "%06zu.csv", frame);
   acto::io::write_atomically(dir / "frames" / name, [&](std::ostream& out) {
     out << "filament,vertex,x,y,z\n";
     out.precision(9);
-    const auto& objects = scene.objects();
-    for (std::size_t f = 0; f < objects.num_fibers(); ++f) {
-      const auto fiber = objects.fiber(f);
-      for (int i = 0; i < fiber.num_points(); ++i) {
-        const auto p = fiber.point(i);
-        out << f << ',' << i << ',' << p[0] << ',' << p[1] << ',' << p[2] << '\n';
-      }
+    for (std::size_t f = 0; f < snapshot.filaments(); ++f) {
+      const auto vertices = snapshot.filament(f);
+      for (std::size_t i = 0; i < vertices.size(); ++i)
+        out << f << ',' << i << ',' << vertices[i][0] << ',' << vertices[i][1] << ',' << vertices[i][2] << '\n';
     }
   });
 }
@@ -210,6 +214,18 @@ void append_links(std::string& text, double time, const Pairs& pairs, const char
   for (const auto& [a, b] : pairs) rows << time << ',' << a << ',' << b << ',' << kind << '\n';
   text += rows.str();
 }
+
+// What one step's output needs, copied from the scene: the job that writes it (on the output
+// thread) reads this alone while the scene steps on.
+struct Capture {
+  double time = 0;
+  std::size_t frame = 0;                  // the frame's number, when frame_due
+  bool frame_due = false, record_due = false;
+  acto::FilamentSnapshot<3> snapshot;
+  acto::FilamentPairs crosslinked, motored, multilinked;
+  std::vector<acto::Vec3> centres;         // the multilinkers', for --vtk
+  std::vector<std::string> graphml_names;  // of the graphs due now
+};
 
 template <int V, class... Extra>
 int run(const Options& o) {
@@ -242,34 +258,48 @@ int run(const Options& o) {
   }
   std::string records = existing("order_parameters.csv", "");  // before any step: up to the restart's time
   auto frame_of = [&](double interval) { return static_cast<std::size_t>(std::llround(scene.time() / interval)); };
-  auto linked = [&] {
-    return merge_pairs({scene.template effect<Crosslinkers>().linked_pairs(), scene.template effect<Motors>().linked_pairs(),
-                        scene.template effect<ML>().linked_pairs()});
+  auto capture = [&](bool frame, bool record) {
+    Capture c;
+    c.time = scene.time();
+    c.frame = frame_of(o.frame_interval);
+    c.frame_due = frame;
+    c.record_due = record;
+    c.snapshot = filament_snapshot(scene.objects());
+    c.crosslinked = scene.template effect<Crosslinkers>().linked_pairs();
+    c.motored = scene.template effect<Motors>().linked_pairs();
+    c.multilinked = scene.template effect<ML>().linked_pairs();
+    if (frame && o.vtk) {
+      const auto& ml = scene.template effect<ML>();
+      for (std::size_t m = 0; m < ml.size(); ++m) c.centres.push_back(scene.objects().point(ml.solid(m).centre_point()));
+    }
+    if (record)
+      for (double t : o.graphml_at)
+        if (std::llround(t / o.dt) == static_cast<long long>(scene.step_count())) {
+          char name[48];
+          std::snprintf(name, sizeof name, "t_%.3f.graphml", t);
+          c.graphml_names.emplace_back(name);
+        }
+    return c;
   };
-  auto record_frame = [&] {
-    write_frame(scene, dir, frame_of(o.frame_interval));
-    const double t = scene.time();
+  auto write_frame_files = [&](const Capture& c) {
+    write_frame(c.snapshot, dir, c.frame);
     std::string links;
-    append_links(links, t, scene.template effect<Crosslinkers>().linked_pairs(), "crosslinker");
-    append_links(links, t, scene.template effect<Motors>().linked_pairs(), "motor");
-    append_links(links, t, scene.template effect<ML>().linked_pairs(), "multilinker");
+    append_links(links, c.time, c.crosslinked, "crosslinker");
+    append_links(links, c.time, c.motored, "motor");
+    append_links(links, c.time, c.multilinked, "multilinker");
     io::append_atomically(dir / "links.csv", links);
     if (o.vtk) {
-      std::vector<Vec3> centres;
-      const auto& ml = scene.template effect<ML>();
-      for (std::size_t m = 0; m < ml.size(); ++m) centres.push_back(scene.objects().point(ml.solid(m).centre_point()));
       char name[32];
-      std::snprintf(name, sizeof name, "%06zu.vtk", frame_of(o.frame_interval));
-      io::write_vtk(dir / "vtk" / name, filament_snapshot(scene.objects()), centres);
+      std::snprintf(name, sizeof name, "%06zu.vtk", c.frame);
+      io::write_vtk(dir / "vtk" / name, c.snapshot, c.centres);
     }
   };
-  auto record_order_parameters = [&] {
-    const auto snapshot = filament_snapshot(scene.objects());
-    const auto graph = proximity_graph(snapshot);
+  auto write_order_parameters = [&](const Capture& c) {
+    const auto graph = proximity_graph(c.snapshot);
     const auto p = order_parameters(graph);
-    const auto polymer = polymer_shape(snapshot);
-    const auto pairs = linked();
-    const auto gel = gelation(binding_graph(snapshot.filaments(), pairs));
+    const auto polymer = polymer_shape(c.snapshot);
+    const auto pairs = merge_pairs({c.crosslinked, c.motored, c.multilinked});
+    const auto gel = gelation(binding_graph(c.snapshot.filaments(), pairs));
     const auto row = order_parameter_record(p, &polymer, &gel);
     if (records.empty()) {
       records = "time";
@@ -278,19 +308,24 @@ int run(const Options& o) {
     }
     std::ostringstream line;
     line.precision(10);
-    line << scene.time();
+    line << c.time;
     for (const auto& [key, value] : row) {
       line << ',';
       if (std::isfinite(value)) line << value;  // undefined: empty field
     }
     records += line.str() + "\n";
     io::write_atomically(dir / "order_parameters.csv", [&](std::ostream& out) { out << records; });
-    for (double t : o.graphml_at)
-      if (std::llround(t / o.dt) == static_cast<long long>(scene.step_count())) {
-        char name[48];
-        std::snprintf(name, sizeof name, "t_%.3f.graphml", t);
-        io::write_graphml(dir / "graphs" / name, graph, graphml_attributes(graph, p));
-      }
+    for (const auto& name : c.graphml_names) io::write_graphml(dir / "graphs" / name, graph, graphml_attributes(graph, p));
+  };
+  // The output of a step, on the output thread (or at once with --output-thread off): the jobs
+  // run one after another, so `records` and the files are only ever touched by one of them.
+  io::BackgroundJob output(o.output_thread);
+  auto write_output = [&](bool frame, bool record) {
+    if (!frame && !record) return;
+    output.run([&, c = capture(frame, record)] {
+      if (c.frame_due) write_frame_files(c);
+      if (c.record_due) write_order_parameters(c);
+    });
   };
   auto fractions = [&] {
     const auto c = scene.template effect<Crosslinkers>().counts();
@@ -314,10 +349,7 @@ int run(const Options& o) {
   std::fprintf(stderr, "paper scene: %zu filaments, %zu crosslinkers, %zu motors, %zu multilinkers (V = %d), %.3g um box, steric %s, %llu steps%s\n",
                o.filaments, o.crosslinkers, o.motors, o.multilinkers, V, o.box, o.steric ? "on" : "off",
                static_cast<unsigned long long>(steps), o.restart.empty() ? "" : (", restarted from " + o.restart).c_str());
-  if (o.restart.empty()) {
-    record_frame();
-    record_order_parameters();
-  }
+  if (o.restart.empty()) write_output(true, true);
   const auto start = std::chrono::steady_clock::now();
   // Progress over the last interval, not since the start: the step cost grows as the
   // multilinkers bind (2.3× between 1 s and 20 s on the paper scene), so the ETA uses it.
@@ -335,8 +367,7 @@ int run(const Options& o) {
     interval_iterations += solve_iterations;
     ++interval_steps;
     const std::uint64_t step = scene.step_count();
-    if (step % frame_every == 0 || s == steps) record_frame();
-    if (due(step)) record_order_parameters();
+    write_output(step % frame_every == 0 || s == steps, due(step));
     if (s % 250 == 0 || s == steps) {
       const auto now = std::chrono::steady_clock::now();
       const double elapsed = std::chrono::duration<double>(now - interval_start).count();
@@ -349,6 +380,7 @@ int run(const Options& o) {
       interval_steps = 0;
     }
   }
+  output.wait();
   if (!o.checkpoint.empty()) save_checkpoint(scene, o.checkpoint);
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(stderr, "\n");
@@ -383,7 +415,7 @@ int main(int argc, char** argv) {
                  "       [--valency 2..7] [--box SIDE_um] [--time T_s] [--dt DT_s] [--seed S] [--steric on|off]\n"
                  "       [--frame-interval T_s] [--out DIR] [--record-interval T_s] [--vtk] [--graphml-at t1,t2,...]\n"
                  "       [--checkpoint FILE] [--restart FILE] [--preconditioner none|block|isotropic|solids|schur]\n"
-                 "       [--solver bicgstab|cg] [--eliminate-solids auto|on|off|coarse]\n");
+                 "       [--solver bicgstab|cg] [--eliminate-solids auto|on|off|coarse] [--output-thread on|off]\n");
     return e.message.empty() ? 0 : 2;
   }
   try {

@@ -122,6 +122,8 @@ TEST_CASE("paper scene: a bad flag or value exits with status 2 naming it", "[ex
   CHECK(read(err).find("--preconditioner") != std::string::npos);
   CHECK(run("--eliminate-solids yes") == 2);
   CHECK(read(err).find("--eliminate-solids") != std::string::npos);
+  CHECK(run("--output-thread 2") == 2);
+  CHECK(read(err).find("--output-thread") != std::string::npos);
   CHECK(run("--dt -1") == 2);
   CHECK(run("--time") == 2);
 }
@@ -159,6 +161,10 @@ TEST_CASE("paper scene: 2T equals T, --checkpoint, --restart, T, byte for byte, 
   REQUIRE(run(size + "--time 0.4 --restart " + base + "_b1.ckpt --out " + base + "_b") == 0);
   CHECK(read(base + "_a/links.csv") == read(base + "_b/links.csv"));
   CHECK(read(base + "_a/order_parameters.csv") == read(base + "_b/order_parameters.csv"));
+  // The output written between the steps instead of beside them: the same files, byte for byte.
+  REQUIRE(run(size + "--time 0.8 --output-thread off --out " + base + "_d --vtk --graphml-at 0.4") == 0);
+  for (const char* file : {"links.csv", "order_parameters.csv", "frames/000004.csv", "vtk/000002.vtk", "graphs/t_0.400.graphml"})
+    CHECK(read(base + "_a/" + file) == read(base + "_d/" + file));
   // A corrupt checkpoint: a clear error (status 1), no crash.
   {
     std::ofstream bad(base + "_bad.ckpt", std::ios::binary);
