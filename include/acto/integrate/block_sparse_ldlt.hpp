@@ -186,19 +186,44 @@ class BlockSparseLDLT {
       }
     }
     if (!joined_.empty()) {
-      const auto m = static_cast<Eigen::Index>(joined_.size());
-      pattern_.clear();
-      for (Eigen::Index i = 0; i < m; ++i) pattern_.emplace_back(i, i, 1.0);
+      // The graph's pattern, diagonal included, straight into compressed columns, each column's
+      // rows sorted and unique: what AMDOrdering makes of it by triplets and Aᵀ + A (the same
+      // order), without their two sorts and copies (a quarter of the ordering's time after 600 s).
+      const std::size_t m = joined_.size();
+      column_start_.assign(m + 1, 0);
+      for (std::size_t i = 0; i < m; ++i) ++column_start_[i + 1];  // the diagonal
       for (const auto& t : lower_) {
-        const auto i = static_cast<Eigen::Index>(compact_[t.row]), j = static_cast<Eigen::Index>(compact_[t.column]);
-        pattern_.emplace_back(i, j, 1.0);
-        pattern_.emplace_back(j, i, 1.0);
+        ++column_start_[compact_[t.row] + 1];
+        ++column_start_[compact_[t.column] + 1];
       }
-      Eigen::SparseMatrix<double> graph(m, m);
-      graph.setFromTriplets(pattern_.begin(), pattern_.end());
+      for (std::size_t k = 0; k < m; ++k) column_start_[k + 1] += column_start_[k];
+      column_rows_.resize(column_start_[m]);
+      cursor_.assign(column_start_.begin(), column_start_.end() - 1);
+      for (std::size_t i = 0; i < m; ++i) column_rows_[cursor_[i]++] = static_cast<int>(i);
+      for (const auto& t : lower_) {
+        const std::size_t i = compact_[t.row], j = compact_[t.column];
+        column_rows_[cursor_[j]++] = static_cast<int>(i);
+        column_rows_[cursor_[i]++] = static_cast<int>(j);
+      }
+      std::size_t kept = 0;
+      for (std::size_t k = 0; k < m; ++k) {
+        const auto begin = column_rows_.begin() + static_cast<std::ptrdiff_t>(column_start_[k]);
+        const auto end = column_rows_.begin() + static_cast<std::ptrdiff_t>(column_start_[k + 1]);
+        std::sort(begin, end);
+        const auto last = std::unique(begin, end);
+        column_start_[k] = kept;
+        for (auto row = begin; row != last; ++row) column_rows_[kept++] = *row;  // down over what was read
+      }
+      column_start_[m] = kept;
+      const auto size = static_cast<Eigen::Index>(m);
+      graph_.resize(size, size);
+      graph_.resizeNonZeros(static_cast<Eigen::Index>(kept));
+      for (std::size_t k = 0; k <= m; ++k) graph_.outerIndexPtr()[k] = static_cast<int>(column_start_[k]);
+      std::copy_n(column_rows_.begin(), kept, graph_.innerIndexPtr());
+      std::fill_n(graph_.valuePtr(), kept, 1.0);
       Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> permutation;
-      Eigen::AMDOrdering<int>()(graph, permutation);
-      for (Eigen::Index k = 0; k < m; ++k) order_.push_back(joined_[static_cast<std::size_t>(permutation.indices()[k])]);
+      Eigen::internal::minimum_degree_ordering(graph_, permutation);  // AMDOrdering's own call
+      for (std::size_t k = 0; k < m; ++k) order_.push_back(joined_[static_cast<std::size_t>(permutation.indices()[static_cast<Eigen::Index>(k)])]);
     }
     isolated_ = n - joined_.size();
     rank_.resize(n);
@@ -220,7 +245,9 @@ class BlockSparseLDLT {
   // Scratch of find_structure: A's pattern by column, the elimination tree, the rows taken.
   std::vector<std::size_t> term_start_, term_rows_, cursor_, first_child_, next_sibling_, slot_;
   std::vector<std::size_t> compact_, joined_;  // scratch of order_nodes: the nodes with terms
-  std::vector<Eigen::Triplet<double>> pattern_;
+  std::vector<std::size_t> column_start_;     // scratch of order_nodes: the nodes' graph by column
+  std::vector<int> column_rows_;
+  Eigen::SparseMatrix<double> graph_;          // and as the minimum-degree ordering takes it
   mutable Eigen::VectorXd work_;
 };
 
