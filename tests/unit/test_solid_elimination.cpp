@@ -312,16 +312,21 @@ TEST_CASE("automatic paths: trials of the four open each period, their weighed i
   for (const auto& [elimination_ratio, block_ratio] : {std::pair{1.0, 10.0}, std::pair{10.0, 10.0}, std::pair{10.0, 1.0}}) {
     CAPTURE(elimination_ratio, block_ratio);
     const auto [reports, states] = run(elimination_ratio, block_ratio);
-    for (int i = 0; i < 16; ++i) {
-      CAPTURE(i);
-      const int phase = i % 12;
-      if (phase < 8) CHECK(path_of(reports[i]) == static_cast<Path>(phase / 2));
-    }
     const double ratio[3] = {elimination_ratio, 1.0, block_ratio};
     double cost[3];
     for (int path = 0; path < 3; ++path) cost[path] = ratio[path] * 0.5 * (reports[2 * path].iterations + reports[2 * path + 1].iterations);
     const auto verdict = static_cast<Path>(std::min_element(cost, cost + 3) - cost);
     for (int i = 8; i < 12; ++i) CHECK(path_of(reports[i]) == verdict);
+    // The second period is not a full one (full_trial_every = 4): every body and the body
+    // blocks are tried there only as the choice; the steps of a trial not held take the choice.
+    for (int i = 0; i < 16; ++i) {
+      CAPTURE(i);
+      const int phase = i % 12;
+      if (phase >= 8) continue;
+      const auto scheduled = static_cast<Path>(phase / 2);
+      const bool held = i < 12 || scheduled == PathTrials::eliminated || scheduled == PathTrials::coarse || scheduled == verdict;
+      CHECK(path_of(reports[i]) == (held ? scheduled : verdict));
+    }
     verdicts.push_back(verdict);
     // The first two steps are the eliminated path's, bit for bit.
     CHECK(states[0] == eliminated_states[0]);
@@ -364,6 +369,7 @@ TEST_CASE("automatic paths: trials of the four open each period, their weighed i
   }
   CHECK_THROWS_WITH(ImplicitEuler({.trial_period = 7, .trial_steps = 2}),
                     Catch::Matchers::Contains("trial_period") && Catch::Matchers::Contains("7"));
+  CHECK_THROWS_WITH(ImplicitEuler({.full_trial_every = 0}), Catch::Matchers::Contains("full_trial_every") && Catch::Matchers::Contains(">= 1"));
   CHECK_THROWS_WITH(ImplicitEuler({.elimination_cost_ratio = 0}), Catch::Matchers::Contains("elimination_cost_ratio"));
   CHECK_THROWS_WITH(ImplicitEuler({.block_cost_ratio = -1}), Catch::Matchers::Contains("block_cost_ratio"));
   CHECK_THROWS_WITH(ImplicitEuler({.elimination_fill_ratio = -1}), Catch::Matchers::Contains("elimination_fill_ratio"));

@@ -85,8 +85,9 @@ struct IntegratorParameters {
   /// eliminating / over every body / with the body blocks: after 1 s 9.06 (15) / 10.8 (36) / 12.4
   /// (23); after 200 s 15.3 (16) / 23.1 (65) / 15.7 (22); crosslinkers and motors alone after 1 s
   /// – / 4.22 (25) / 4.73 (14), after 20 s – / 7.73 (54) / 6.38 (22) (path_costs, below).
-  /// automatic therefore tries all three: every trial_period steps open with trial_steps
-  /// steps of each (eliminated, every body, body blocks), and the rest of the period takes the
+  /// automatic therefore tries them all: every trial_period steps open with trial_steps
+  /// steps of each (eliminated, every body, body blocks, coarse; the dear two, unless chosen,
+  /// in one period of full_trial_every), and the rest of the period takes the
   /// path of least mean modelled cost (the cost model below: iterations weighed by their cost,
   /// plus each path's cost per step). The choice depends on iteration counts only, never
   /// on timing, so a seed still gives one trajectory; Scene::solver_state() carries it through
@@ -97,6 +98,12 @@ struct IntegratorParameters {
   /// against the eliminated path forced; its states change over tens of seconds.
   std::uint32_t trial_period = 1000;
   std::uint32_t trial_steps = 4;     ///< trial steps of each path per period
+  /// Every body and the body blocks, when not the choice, are tried in one period of this many
+  /// (the first of each run of them); the eliminated and coarse paths, and the choice, in every
+  /// period. Those two are the fallbacks of scenes whose solids cannot be eliminated, 1.4–2.6×
+  /// dearer a step where they can: their trials were ~0.8% of the paper scene's 600 s run, now
+  /// ~0.2%; a scene whose state turns to favour one is caught within this many periods.
+  std::uint32_t full_trial_every = 4;
   /// The trials' cost model, in plain iterations (CG over every body) of the same scene: a step
   /// on a path costs its step cost plus its iterations, each weighed by its iteration cost.
   /// Measured with benchmarks/experiments/path_costs.cpp (one step from a saved state on each
@@ -152,6 +159,7 @@ struct IntegratorParameters {
     if (max_iterations < 1) throw_parameter("max_iterations", max_iterations, ">= 1");
     if (!(theta >= 0.5 && theta <= 1)) throw_parameter("theta", theta, "[0.5, 1] (unconditionally stable range)");
     if (trial_steps < 1) throw_parameter("trial_steps", trial_steps, ">= 1");
+    if (full_trial_every < 1) throw_parameter("full_trial_every", full_trial_every, ">= 1");
     if (trial_period < PathTrials::count * static_cast<std::uint64_t>(trial_steps))
       throw_parameter("trial_period", trial_period, ">= " + std::to_string(PathTrials::count) + " × trial_steps");
     require_positive("elimination_cost_ratio", elimination_cost_ratio);
@@ -385,7 +393,13 @@ class ImplicitEuler {
     }
     const std::uint64_t phase = step % p_.trial_period, trial = p_.trial_steps;
     if (phase == 0) trials.clear();
-    if (phase < PathTrials::count * trial) return static_cast<PathTrials::Path>(phase / trial);
+    if (phase < PathTrials::count * trial) {
+      const auto scheduled = static_cast<PathTrials::Path>(phase / trial);
+      const bool dear = scheduled == PathTrials::every_body || scheduled == PathTrials::body_blocks;
+      const bool full = (step / p_.trial_period) % p_.full_trial_every == 0;
+      // A trial not held this period: its steps take the choice, uncounted (record_trial).
+      if (!dear || full || scheduled == trials.choice) return scheduled;
+    }
     return trials.choice;
   }
   // The cost of a step on `taken` with `iterations`, in plain iterations (the cost model above):
