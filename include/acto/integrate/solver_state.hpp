@@ -7,7 +7,8 @@
 namespace acto {
 
 /// The automatic choice of conjugate gradients among its paths (IntegratorParameters::
-/// eliminate_solids = automatic): each period opens with trial steps of every path; their mean
+/// eliminate_solids = automatic): each period opens with trial steps of every path (the dear
+/// ones, unless chosen, every IntegratorParameters::full_trial_every periods); their mean
 /// modelled cost (iterations weighed by their cost on that path, plus its cost per step, in
 /// plain iterations) decides the rest of the period.
 struct PathTrials {
