@@ -83,8 +83,13 @@ TEST_CASE("NetworkX fixtures: the fallback paths without bit rows agree", "[grap
       const auto bits = acto::detail::bits_if_dense(g);
       REQUIRE(bits);
       CHECK(acto::detail::triangle_counts(g, nullptr) == acto::detail::triangle_counts(g, bits.get()));
-      const auto a = acto::detail::brandes_csr(g), b = acto::detail::brandes_bits(g, *bits);
+      std::vector<std::uint64_t> sums_a, sums_b;
+      const auto a = acto::detail::brandes_csr(g, &sums_a), b = acto::detail::brandes_bits(g, *bits, &sums_b);
       for (std::size_t v = 0; v < a.size(); ++v) CHECK(a[v] == Approx(b[v]).epsilon(1e-12).margin(1e-12));
+      // Their BFS's distance sums, against the word-parallel BFS of shortest_paths.hpp.
+      CHECK(sums_a == sums_b);
+      const auto components = acto::detail::summarize_components(g);
+      CHECK(acto::detail::mean_shortest_path(g, components, sums_a) == acto::detail::mean_shortest_path(g, components));
       CHECK(acto::detail::SparseCnm(g).run() == acto::detail::DenseCnm(g).run());  // same merges
       const auto clique = acto::detail::maximum_clique(g, 0);  // local bit matrices per vertex
       CHECK(double(clique.size()) == expected().at(name).at("clique_number"));

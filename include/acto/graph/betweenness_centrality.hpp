@@ -24,12 +24,15 @@ enum class BetweennessScale {
 
 namespace detail {
 
-/// Brandes on CSR rows: the plain algorithm, used on graphs too large for bit rows.
-inline std::vector<double> brandes_csr(const NetworkGraph& g) {
+/// Brandes on CSR rows: the plain algorithm, used on graphs too large for bit rows. With
+/// `distance_sums`, also each source's Σ_t d(s, t) over the vertices it reaches (its BFS gives
+/// them: the mean shortest path needs no second all-pairs search).
+inline std::vector<double> brandes_csr(const NetworkGraph& g, std::vector<std::uint64_t>* distance_sums = nullptr) {
   const std::size_t n = g.vertex_count();
   std::vector<double> bc(n, 0.0), sigma(n), delta(n);
   std::vector<std::int32_t> dist(n);
   std::vector<std::uint32_t> order(n + 1);  // +1: the branch-free push writes one past the last
+  if (distance_sums) distance_sums->assign(n, 0);
   for (std::size_t s = 0; s < n; ++s) {
     std::fill(dist.begin(), dist.end(), -1);
     std::fill(sigma.begin(), sigma.end(), 0.0);
@@ -51,6 +54,8 @@ inline std::vector<double> brandes_csr(const NetworkGraph& g) {
         sigma[w] += dist[w] == du + 1 ? su : 0.0;
       }
     }
+    if (distance_sums)
+      for (std::size_t i = 0; i < tail; ++i) (*distance_sums)[s] += std::uint64_t(dist[order[i]]);
     for (std::size_t i = 0; i < tail; ++i) delta[order[i]] = 0;
     for (std::size_t i = tail; i-- > 1;) {
       const auto w = order[i];
@@ -91,8 +96,9 @@ inline double masked_sum(const std::uint64_t* a, const std::uint64_t* b, std::si
 
 /// Brandes with BFS levels as bit sets: the next level is the OR of the frontier's rows, and the
 /// path counts σ(v) = Σ σ(u) over u ∈ N(v) ∩ level — edges inside a level, which dense spatial
-/// graphs have in plenty, are never touched.
-inline std::vector<double> brandes_bits(const NetworkGraph& g, const BitMatrix& bits) {
+/// graphs have in plenty, are never touched. `distance_sums` as brandes_csr's, from the levels' sizes.
+inline std::vector<double> brandes_bits(const NetworkGraph& g, const BitMatrix& bits,
+                                        std::vector<std::uint64_t>* distance_sums = nullptr) {
   const std::size_t n = g.vertex_count();
   const std::size_t W = bits.words();
   std::vector<double> bc(n, 0.0), sigma(n + 64, 0.0), weight(n + 64, 0.0);
@@ -101,6 +107,7 @@ inline std::vector<double> brandes_bits(const NetworkGraph& g, const BitMatrix& 
   std::vector<std::uint32_t> order;  // vertices level after level
   std::vector<std::size_t> level_start;
   order.reserve(n);
+  if (distance_sums) distance_sums->assign(n, 0);
   for (std::size_t s = 0; s < n; ++s) {
     order.clear();
     level_start.clear();
@@ -147,6 +154,8 @@ inline std::vector<double> brandes_bits(const NetworkGraph& g, const BitMatrix& 
     // Backwards: δ(u) = σ(u) Σ_{v ∈ N(u) ∩ next level} (1 + δ(v)) / σ(v).
     const std::size_t depth = level_start.size();
     level_start.push_back(order.size());
+    if (distance_sums)
+      for (std::size_t d = 1; d < depth; ++d) (*distance_sums)[s] += d * (level_start[d + 1] - level_start[d]);
     for (std::size_t i = level_start[depth - 1]; i < order.size(); ++i) {
       const auto v = order[i];
       weight[v] = 1.0 / sigma[v];  // δ = 0 on the last level
@@ -178,8 +187,9 @@ inline void scale_betweenness(std::vector<double>& bc, BetweennessScale scale) {
   for (auto& b : bc) b *= f;
 }
 
-inline std::vector<double> betweenness(const NetworkGraph& g, const BitMatrix* bits, BetweennessScale scale) {
-  auto bc = bits ? with_fast_popcount([&] { return brandes_bits(g, *bits); }) : brandes_csr(g);
+inline std::vector<double> betweenness(const NetworkGraph& g, const BitMatrix* bits, BetweennessScale scale,
+                                       std::vector<std::uint64_t>* distance_sums = nullptr) {
+  auto bc = bits ? with_fast_popcount([&] { return brandes_bits(g, *bits, distance_sums); }) : brandes_csr(g, distance_sums);
   scale_betweenness(bc, scale);
   return bc;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // All network-theory order parameters of SPEC §4 in one call, sharing the work: one compact graph,
-// one set of bit rows (triangles and Brandes), one component labelling (shortest paths).
+// one set of bit rows (triangles and Brandes), one component labelling (shortest paths), one
+// all-pairs BFS (Brandes', whose levels give the mean shortest path too).
 // Conventions are those of the single-purpose headers (NetworkX's definitions; see each).
 #include <algorithm>
 #include <cstddef>
@@ -79,7 +80,8 @@ OrderParameters order_parameters(const Graph& graph) {
   r.modularity = cnm.modularity;
   r.community = std::move(cnm.membership);
 
-  r.betweenness = detail::betweenness(g, bits.get(), BetweennessScale::unnormalized);
+  std::vector<std::uint64_t> distance_sums;  // by source, from the same BFS: the mean shortest path's
+  r.betweenness = detail::betweenness(g, bits.get(), BetweennessScale::unnormalized, &distance_sums);
   detail::mean_max(r.betweenness, r.betweenness_mean_unnormalized, r.betweenness_max_unnormalized);
   const double n = double(r.nodes);
   const double to_normalized = n > 2 ? 2.0 / ((n - 1) * (n - 2)) : 2.0;  // undo the halving when n <= 2
@@ -94,7 +96,7 @@ OrderParameters order_parameters(const Graph& graph) {
   const auto comp = detail::summarize_components(g);
   r.components = comp.count;
   r.largest_component = comp.largest;
-  r.mean_shortest_path = detail::mean_shortest_path(g, comp);
+  r.mean_shortest_path = detail::mean_shortest_path(g, comp, distance_sums);
   return r;
 }
 

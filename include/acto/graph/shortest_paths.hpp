@@ -59,12 +59,25 @@ inline std::uint64_t distance_sum(const NetworkGraph& g, const std::vector<std::
   }
   return total;
 }
-inline double mean_shortest_path(const NetworkGraph& g, const ComponentSummary& c) {
+/// The mean over the largest component's ordered pairs, from sum(), their distances' sum.
+template <class Sum>
+double mean_over_largest(const NetworkGraph& g, const ComponentSummary& c, Sum&& sum) {
   if (g.vertex_count() == 0) return std::numeric_limits<double>::quiet_NaN();
   const double nc = double(c.largest);
   if (c.largest < 2) return 0.0;
-  const auto sum = with_fast_popcount([&] { return distance_sum(g, c.label, c.largest_label); });
-  return double(sum) / (nc * (nc - 1));
+  return double(sum()) / (nc * (nc - 1));
+}
+inline double mean_shortest_path(const NetworkGraph& g, const ComponentSummary& c) {
+  return mean_over_largest(g, c, [&] { return with_fast_popcount([&] { return distance_sum(g, c.label, c.largest_label); }); });
+}
+/// The same from each source's distance sum (Brandes' BFS: betweenness_centrality.hpp).
+inline double mean_shortest_path(const NetworkGraph& g, const ComponentSummary& c, const std::vector<std::uint64_t>& distance_sums) {
+  return mean_over_largest(g, c, [&] {
+    std::uint64_t sum = 0;
+    for (std::size_t v = 0; v < distance_sums.size(); ++v)
+      if (c.label[v] == c.largest_label) sum += distance_sums[v];
+    return sum;
+  });
 }
 }  // namespace detail
 
