@@ -78,6 +78,48 @@ TEST_CASE("conjugate gradients solve (I − cMK)x = b with a singular M, and fla
   CHECK_FALSE(failed.converged);
 }
 
+TEST_CASE("a workspace kept between solves gives every solve's own answer, bit for bit, whatever came before", "[unit][solver]") {
+  std::mt19937 generator(23);
+  const DenseStep a(generator), b(generator);
+  const double c = DenseStep::c;
+  const Eigen::VectorXd preimage_a = a.pseudo_inverse * a.b, preimage_b = b.pseudo_inverse * b.b;
+  const double threshold = 1e-11 * a.b.lpNorm<Eigen::Infinity>();
+  Eigen::VectorXd fresh_a, fresh_b;
+  const KrylovResult alone = conjugate_gradient(a.apply_k(), a.apply_m(), c, a.b, preimage_a, fresh_a, threshold, 100);
+  conjugate_gradient(b.apply_k(), b.apply_m(), c, b.b, preimage_b, fresh_b, threshold, 100);
+  REQUIRE(alone.converged);
+  // A small system between (the vectors resized), and a solve that breaks down (left half done).
+  const Eigen::VectorXd small_b = Eigen::VectorXd::LinSpaced(5, 1.0, 2.0);
+  auto identity = [](const Eigen::VectorXd& v, Eigen::VectorXd& out) { out = v; };
+  auto softening = [](const Eigen::VectorXd& v, Eigen::VectorXd& out) { out = -v; };  // K = −I
+  auto unstable = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) { out = -1000 * a.stiffness * v; };
+  ConjugateGradientWorkspace work;
+  Eigen::VectorXd x, small_x;
+  for (int round = 0; round < 2; ++round) {
+    const KrylovResult again = conjugate_gradient(work, a.apply_k(), a.apply_m(), c, a.b, preimage_a, x, threshold, 100);
+    CHECK(again.iterations == alone.iterations);
+    CHECK(x == fresh_a);
+    conjugate_gradient(work, b.apply_k(), b.apply_m(), c, b.b, preimage_b, x, threshold, 100);
+    CHECK(x == fresh_b);
+    REQUIRE(conjugate_gradient(work, softening, identity, c, small_b, small_b, small_x, 1e-14, 10).converged);
+    CHECK((small_x - small_b / (1 + c)).lpNorm<Eigen::Infinity>() < 1e-14);  // (I + cI) x = b
+    CHECK(conjugate_gradient(work, unstable, a.apply_m(), c, a.b, preimage_a, x, threshold, 100).breakdown);
+  }
+  // BiCGStab likewise.
+  auto op_a = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) { out = a.op * v; };
+  Eigen::VectorXd bicg_fresh, bicg_x;
+  const KrylovResult bicg_alone = bicgstab(op_a, IdentityPreconditioner{}, a.b, bicg_fresh, threshold, 100);
+  REQUIRE(bicg_alone.converged);
+  BiCGStabWorkspace bicg_work;
+  for (int round = 0; round < 2; ++round) {
+    auto scaled = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) { out = (1 + c) * v; };
+    REQUIRE(bicgstab(bicg_work, scaled, IdentityPreconditioner{}, small_b, small_x, 1e-14, 10).converged);
+    CHECK((small_x - small_b / (1 + c)).lpNorm<Eigen::Infinity>() < 1e-14);
+    CHECK(bicgstab(bicg_work, op_a, IdentityPreconditioner{}, a.b, bicg_x, threshold, 100).iterations == bicg_alone.iterations);
+    CHECK(bicg_x == bicg_fresh);
+  }
+}
+
 TEST_CASE("a block preconditioner exact to rounding: CG stops at rᵀBr's floor instead of stepping along rounding noise", "[unit][solver]") {
   // B inverts the system exactly on the range of M (as the fibers' KKT blocks do on the motions
   // their constraints allow), plus rounding ε‖z‖ normal to it; the preimage has a part in M's

@@ -22,20 +22,31 @@ struct IdentityPreconditioner {};
 /// Solves A x = b from x = 0; apply(v, out): out = A v; precondition(v, out): out ≈ A⁻¹ v (or
 /// IdentityPreconditioner{}). Stops when ‖r‖∞ ≤ threshold or after max_iterations (converged =
 /// false), or when the residual stops being finite.
+/// The vectors of a BiCGStab solve, kept between solves by a caller that solves every step
+/// (as ConjugateGradientWorkspace, integrate/conjugate_gradient.hpp).
+struct BiCGStabWorkspace {
+  Eigen::VectorXd r, r0, p, v, s, t, ph, sh;
+};
+
 template <class Apply, class Precondition>
-KrylovResult bicgstab(Apply&& apply, Precondition&& precondition, const Eigen::VectorXd& b, Eigen::VectorXd& x,
-                      double threshold, int max_iterations) {
+KrylovResult bicgstab(BiCGStabWorkspace& work, Apply&& apply, Precondition&& precondition, const Eigen::VectorXd& b,
+                      Eigen::VectorXd& x, double threshold, int max_iterations) {
   constexpr bool identity = std::is_same_v<std::decay_t<Precondition>, IdentityPreconditioner>;
   const Eigen::Index n = b.size();
   x.setZero(n);
   KrylovResult result;
-  Eigen::VectorXd r = b;
+  Eigen::VectorXd &r = work.r, &r0 = work.r0, &p = work.p, &v = work.v, &s = work.s, &t = work.t, &ph = work.ph, &sh = work.sh;
+  r = b;
   result.residual = n ? r.lpNorm<Eigen::Infinity>() : 0.0;
   if (!(result.residual > threshold)) {
     result.converged = std::isfinite(result.residual);
     return result;
   }
-  Eigen::VectorXd r0 = r, p = Eigen::VectorXd::Zero(n), v = Eigen::VectorXd::Zero(n), s(n), t(n), ph, sh;
+  r0 = r;
+  p.setZero(n);
+  v.setZero(n);
+  s.resize(n);
+  t.resize(n);
   if constexpr (!identity) {
     ph.resize(n);
     sh.resize(n);
@@ -107,6 +118,14 @@ KrylovResult bicgstab(Apply&& apply, Precondition&& precondition, const Eigen::V
     if (omega == 0) restart();
   }
   return result;
+}
+
+/// The same with vectors of its own, for a single solve.
+template <class Apply, class Precondition>
+KrylovResult bicgstab(Apply&& apply, Precondition&& precondition, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                      double threshold, int max_iterations) {
+  BiCGStabWorkspace work;
+  return bicgstab(work, apply, precondition, b, x, threshold, max_iterations);
 }
 
 }  // namespace acto

@@ -30,10 +30,33 @@ struct MobilityPreconditioner {};
 /// z is the residual itself and u = r: one pass fewer). Stops when ‖b − A x‖∞ ≤ threshold or after
 /// max_iterations. The result's `breakdown` is set when a direction has pᵀÃp ≤ 0 (K not negative
 /// semi-definite, or not symmetric): the caller solves otherwise.
+/// The vectors of a conjugate-gradient solve. A caller that solves every step keeps one between
+/// solves: allocated afresh per solve, the body blocks' seven vectors of 39,000 entries (the
+/// paper scene) were mapped from the system at each call and faulted in page by page, ~435 page
+/// faults and ~1.9 ms of kernel time per step (glibc serves blocks over its mmap threshold,
+/// 128 KiB, by mmap; whether a freed block raises that threshold depends on the heap's layout).
+struct ConjugateGradientWorkspace {
+  Eigen::VectorXd r, z, p, u, k, m, v;
+};
+
+template <class Stiffness, class Mobility, class Precondition = MobilityPreconditioner>
+KrylovResult conjugate_gradient(ConjugateGradientWorkspace& work, Stiffness&& stiffness, Mobility&& mobility, double c,
+                                const Eigen::VectorXd& b, const Eigen::VectorXd& preimage, Eigen::VectorXd& x,
+                                double threshold, int max_iterations, Precondition&& precondition = {});
+
+/// The same with vectors of its own, for a single solve.
 template <class Stiffness, class Mobility, class Precondition = MobilityPreconditioner>
 KrylovResult conjugate_gradient(Stiffness&& stiffness, Mobility&& mobility, double c, const Eigen::VectorXd& b,
                                 const Eigen::VectorXd& preimage, Eigen::VectorXd& x, double threshold, int max_iterations,
                                 Precondition&& precondition = {}) {
+  ConjugateGradientWorkspace work;
+  return conjugate_gradient(work, stiffness, mobility, c, b, preimage, x, threshold, max_iterations, precondition);
+}
+
+template <class Stiffness, class Mobility, class Precondition>
+KrylovResult conjugate_gradient(ConjugateGradientWorkspace& work, Stiffness&& stiffness, Mobility&& mobility, double c,
+                                const Eigen::VectorXd& b, const Eigen::VectorXd& preimage, Eigen::VectorXd& x,
+                                double threshold, int max_iterations, Precondition&& precondition) {
   constexpr bool plain = std::is_same_v<std::decay_t<Precondition>, MobilityPreconditioner>;
   const Eigen::Index n = b.size();
   x.setZero(n);
@@ -46,7 +69,9 @@ KrylovResult conjugate_gradient(Stiffness&& stiffness, Mobility&& mobility, doub
   // r: residual of the symmetric system; z = B r; u = M⁺p, carried along (M⁺z = r up to
   // components outside the range of M when B = M, and only u's products with vectors in that
   // range are used, so those components do no harm); m = M r, the residual b − A x.
-  Eigen::VectorXd r = preimage, z, p, u, k(n), m, v;
+  Eigen::VectorXd &r = work.r, &z = work.z, &p = work.p, &u = work.u, &k = work.k, &m = work.m, &v = work.v;
+  r = preimage;
+  k.resize(n);
   if constexpr (plain) {
     z = b;
     u = preimage;

@@ -313,14 +313,14 @@ class ImplicitEuler {
       if (blocked) {
         const auto& blocks = std::get<BodyBlockPreconditioner<Dim>>(body_blocks_);
         const auto& translations = std::get<FiberTranslations<Dim>>(translations_);
-        solve = conjugate_gradient(stiffness, mobility, p_.theta * dt, rhs_, preimage_, dx_, threshold, p_.max_iterations,
+        solve = conjugate_gradient(cg_work_, stiffness, mobility, p_.theta * dt, rhs_, preimage_, dx_, threshold, p_.max_iterations,
                                    [&](const Eigen::VectorXd& r, Eigen::VectorXd& z, Eigen::VectorXd& u) {
                                      blocks.apply(objects, r, z, u, coarse_ ? translations.translations(r) : nullptr);
                                    });
       } else if (eliminated) {
         solve = eliminated_solve(scene, stiffness, threshold);
       } else {
-        solve = conjugate_gradient(stiffness, mobility, p_.theta * dt, rhs_, preimage_, dx_, threshold, p_.max_iterations);
+        solve = conjugate_gradient(cg_work_, stiffness, mobility, p_.theta * dt, rhs_, preimage_, dx_, threshold, p_.max_iterations);
       }
       // The blocks weigh the residual otherwise than the stopping test's M r: near rounding
       // (a tolerance of 10⁻⁶ on a steric cluster) the recurrence can drift from the true
@@ -343,8 +343,8 @@ class ImplicitEuler {
     if (!solved) {
       const int spent = solve.iterations;
       solve = p_.preconditioner == Preconditioner::none || p_.solver == Solver::conjugate_gradient
-                  ? bicgstab(apply, IdentityPreconditioner{}, rhs_, dx_, threshold, p_.max_iterations)
-                  : bicgstab(apply, precondition, rhs_, dx_, threshold, p_.max_iterations);
+                  ? bicgstab(bicgstab_work_, apply, IdentityPreconditioner{}, rhs_, dx_, threshold, p_.max_iterations)
+                  : bicgstab(bicgstab_work_, apply, precondition, rhs_, dx_, threshold, p_.max_iterations);
       solve.iterations += spent;
     }
     if (!solve.converged) {
@@ -597,7 +597,7 @@ class ImplicitEuler {
     int spent = 0;
     if (fiber_blocks_) {
       const auto& translations = std::get<FiberTranslations<Dim>>(translations_);
-      solve = conjugate_gradient(schur, mobility, c, reduced_rhs_, reduced_preimage_, reduced_x_, threshold, p_.max_iterations,
+      solve = conjugate_gradient(cg_work_, schur, mobility, c, reduced_rhs_, reduced_preimage_, reduced_x_, threshold, p_.max_iterations,
                                  [&](const Eigen::VectorXd& r, Eigen::VectorXd& z, Eigen::VectorXd& u) {
                                    fiber_blocks.apply(objects, r, z, u, coarse_ ? translations.translations(r) : nullptr);
                                  });
@@ -608,7 +608,7 @@ class ImplicitEuler {
       }
     }
     if (!fiber_blocks_) {
-      solve = conjugate_gradient(schur, mobility, c, reduced_rhs_, reduced_preimage_, reduced_x_, threshold, p_.max_iterations);
+      solve = conjugate_gradient(cg_work_, schur, mobility, c, reduced_rhs_, reduced_preimage_, reduced_x_, threshold, p_.max_iterations);
       solve.iterations += spent;
     }
     if (solve.converged) {
@@ -741,6 +741,8 @@ class ImplicitEuler {
   IntegratorParameters p_;
   Eigen::VectorXd force_, rhs_, dx_, work_, column_, coupling_, preimage_;
   Eigen::MatrixXd matrix_;
+  ConjugateGradientWorkspace cg_work_;       // the Krylov solvers' vectors, kept from step to step
+  BiCGStabWorkspace bicgstab_work_;
   std::tuple<BlockStiffness<2>, BlockStiffness<3>> blocks_;
   std::tuple<SolidElimination<2>, SolidElimination<3>> elimination_;
   std::tuple<BodyBlockPreconditioner<2>, BodyBlockPreconditioner<3>> body_blocks_;
