@@ -1,7 +1,9 @@
 #pragma once
 // The timing loop every step benchmark shares: warm up, time integrate.step, report the mean
-// BiCGStab iterations per step ("krylov").
+// Krylov iterations per step ("krylov") and the minor page faults per step ("faults": memory
+// mapped afresh each step, as the solvers' vectors were before they were kept, 2026-12-22).
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 
@@ -14,11 +16,18 @@ void run_steps(benchmark::State& state, Scene& scene, IntegratorParameters param
   ImplicitEuler integrate(parameters);
   for (int i = 0; i < warmup; ++i) integrate.step(scene);
   long iterations = 0, steps = 0;
+  auto minor_faults = [] {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_minflt;
+  };
+  const long faults = minor_faults();
   for (auto _ : state) {
     iterations += integrate.step(scene).iterations;
     ++steps;
   }
   state.counters["krylov"] = static_cast<double>(iterations) / static_cast<double>(std::max(1L, steps));
+  state.counters["faults"] = static_cast<double>(minor_faults() - faults) / static_cast<double>(std::max(1L, steps));
 }
 
 }  // namespace acto::bench
