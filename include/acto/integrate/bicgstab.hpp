@@ -19,15 +19,15 @@ struct KrylovResult {
 /// Marks an unpreconditioned solve: the iteration then skips the copies M⁻¹v = v.
 struct IdentityPreconditioner {};
 
-/// Solves A x = b from x = 0; apply(v, out): out = A v; precondition(v, out): out ≈ A⁻¹ v (or
-/// IdentityPreconditioner{}). Stops when ‖r‖∞ ≤ threshold or after max_iterations (converged =
-/// false), or when the residual stops being finite.
 /// The vectors of a BiCGStab solve, kept between solves by a caller that solves every step
 /// (as ConjugateGradientWorkspace, integrate/conjugate_gradient.hpp).
 struct BiCGStabWorkspace {
   Eigen::VectorXd r, r0, p, v, s, t, ph, sh;
 };
 
+/// Solves A x = b from x = 0; apply(v, out): out = A v; precondition(v, out): out ≈ A⁻¹ v (or
+/// IdentityPreconditioner{}). Stops when ‖r‖∞ ≤ threshold or after max_iterations (converged =
+/// false), or when the residual stops being finite.
 template <class Apply, class Precondition>
 KrylovResult bicgstab(BiCGStabWorkspace& work, Apply&& apply, Precondition&& precondition, const Eigen::VectorXd& b,
                       Eigen::VectorXd& x, double threshold, int max_iterations) {

@@ -23,13 +23,6 @@ namespace acto {
 /// The preconditioner of conjugate_gradient when none is given: the mobility M itself.
 struct MobilityPreconditioner {};
 
-/// Solves (I − c M K) x = b from x = 0, given preimage with M·preimage = b (b must lie in the
-/// range of M). stiffness(v, out): out = K v; mobility(f, out): out = M f; precondition(r, z, u):
-/// z = B r with B symmetric positive definite on the range of M and mapping into it, and
-/// u = M⁺z (integrate/body_block_preconditioner.hpp), or MobilityPreconditioner{} for B = M (then
-/// z is the residual itself and u = r: one pass fewer). Stops when ‖b − A x‖∞ ≤ threshold or after
-/// max_iterations. The result's `breakdown` is set when a direction has pᵀÃp ≤ 0 (K not negative
-/// semi-definite, or not symmetric): the caller solves otherwise.
 /// The vectors of a conjugate-gradient solve. A caller that solves every step keeps one between
 /// solves: allocated afresh per solve, the body blocks' seven vectors of 39,000 entries (the
 /// paper scene) were mapped from the system at each call and faulted in page by page, ~435 page
@@ -39,24 +32,17 @@ struct ConjugateGradientWorkspace {
   Eigen::VectorXd r, z, p, u, k, m, v;
 };
 
+/// Solves (I − c M K) x = b from x = 0, given preimage with M·preimage = b (b must lie in the
+/// range of M). stiffness(v, out): out = K v; mobility(f, out): out = M f; precondition(r, z, u):
+/// z = B r with B symmetric positive definite on the range of M and mapping into it, and
+/// u = M⁺z (integrate/body_block_preconditioner.hpp), or MobilityPreconditioner{} for B = M (then
+/// z is the residual itself and u = r: one pass fewer). Stops when ‖b − A x‖∞ ≤ threshold or after
+/// max_iterations. The result's `breakdown` is set when a direction has pᵀÃp ≤ 0 (K not negative
+/// semi-definite, or not symmetric): the caller solves otherwise.
 template <class Stiffness, class Mobility, class Precondition = MobilityPreconditioner>
 KrylovResult conjugate_gradient(ConjugateGradientWorkspace& work, Stiffness&& stiffness, Mobility&& mobility, double c,
                                 const Eigen::VectorXd& b, const Eigen::VectorXd& preimage, Eigen::VectorXd& x,
-                                double threshold, int max_iterations, Precondition&& precondition = {});
-
-/// The same with vectors of its own, for a single solve.
-template <class Stiffness, class Mobility, class Precondition = MobilityPreconditioner>
-KrylovResult conjugate_gradient(Stiffness&& stiffness, Mobility&& mobility, double c, const Eigen::VectorXd& b,
-                                const Eigen::VectorXd& preimage, Eigen::VectorXd& x, double threshold, int max_iterations,
-                                Precondition&& precondition = {}) {
-  ConjugateGradientWorkspace work;
-  return conjugate_gradient(work, stiffness, mobility, c, b, preimage, x, threshold, max_iterations, precondition);
-}
-
-template <class Stiffness, class Mobility, class Precondition>
-KrylovResult conjugate_gradient(ConjugateGradientWorkspace& work, Stiffness&& stiffness, Mobility&& mobility, double c,
-                                const Eigen::VectorXd& b, const Eigen::VectorXd& preimage, Eigen::VectorXd& x,
-                                double threshold, int max_iterations, Precondition&& precondition) {
+                                double threshold, int max_iterations, Precondition&& precondition = {}) {
   constexpr bool plain = std::is_same_v<std::decay_t<Precondition>, MobilityPreconditioner>;
   const Eigen::Index n = b.size();
   x.setZero(n);
@@ -174,6 +160,15 @@ KrylovResult conjugate_gradient(ConjugateGradientWorkspace& work, Stiffness&& st
     }
   }
   return result;
+}
+
+/// The same with vectors of its own, for a single solve.
+template <class Stiffness, class Mobility, class Precondition = MobilityPreconditioner>
+KrylovResult conjugate_gradient(Stiffness&& stiffness, Mobility&& mobility, double c, const Eigen::VectorXd& b,
+                                const Eigen::VectorXd& preimage, Eigen::VectorXd& x, double threshold, int max_iterations,
+                                Precondition&& precondition = {}) {
+  ConjugateGradientWorkspace work;
+  return conjugate_gradient(work, stiffness, mobility, c, b, preimage, x, threshold, max_iterations, precondition);
 }
 
 }  // namespace acto
