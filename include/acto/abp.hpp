@@ -8,4 +8,4 @@
 #include "acto/hand/motor.hpp"
 #include "acto/hand/unbinding.hpp"
 #include "acto/link/couple.hpp"
-#include "acto/link/link_spring.hpp"
+#include "acto/model/link_spring.hpp"

@@ -8,9 +8,8 @@
 #include <utility>
 
 #include "acto/core/vector.hpp"
-#include "acto/effect/effect.hpp"
-#include "acto/integrate/solver_state.hpp"
-#include "acto/integrate/step_context.hpp"
+#include "acto/model/effect.hpp"
+#include "acto/model/step_context.hpp"
 #include "acto/object/objects.hpp"
 
 namespace acto {
@@ -70,10 +69,6 @@ class Scene {
     time_ = time;
   }
 
-  /// What the integrator carries from step to step (its adaptive choices); checkpointed.
-  SolverState& solver_state() { return solver_state_; }
-  const SolverState& solver_state() const { return solver_state_; }
-
   /// The context an effect sees during a step.
   StepContext<Dim> context(double dt, std::uint32_t channel) {
     return StepContext<Dim>(dt, step_, time_, parameters_.seed, channel, &objects_, &grid_);
@@ -103,7 +98,6 @@ class Scene {
   detail::GridCache<Dim> grid_;
   std::uint64_t step_ = 0;
   double time_ = 0;
-  SolverState solver_state_{};
 };
 
 }  // namespace acto

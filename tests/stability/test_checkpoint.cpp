@@ -30,9 +30,18 @@ PaperLike make_scene(std::size_t filaments = 60) {
   scene.effect<Multilinkers<3>>().place(scene.objects(), 60, box, 17);
   return scene;
 }
-void advance(PaperLike& scene, int steps, IntegratorParameters parameters = {.dt = 0.004}) {
-  ImplicitEuler integrate(parameters);
-  for (int i = 0; i < steps; ++i) integrate.step(scene);
+// A run: the scene and the integrator that steps it, which a checkpoint saves together.
+struct Run {
+  explicit Run(std::size_t filaments = 60, IntegratorParameters parameters = {.dt = 0.004})
+      : scene(make_scene(filaments)), integrate(parameters) {}
+  explicit Run(IntegratorParameters parameters) : Run(60, parameters) {}
+  PaperLike scene;
+  ImplicitEuler integrate;
+  std::string bytes() const { return checkpoint_bytes(scene, integrate); }
+  void restore(std::string_view bytes) { restore_checkpoint(scene, integrate, bytes); }
+};
+void advance(Run& run, int steps) {
+  for (int i = 0; i < steps; ++i) run.integrate.step(run.scene);
 }
 std::filesystem::path temp(const char* name) { return std::filesystem::temp_directory_path() / name; }
 }  // namespace
@@ -43,22 +52,22 @@ TEST_CASE("2T in one run equals T, checkpoint, restart, T, byte for byte", "[sta
 #else
   const int steps = 150;
 #endif
-  PaperLike straight = make_scene();
+  Run straight;
   advance(straight, 2 * steps);
 
-  PaperLike first = make_scene();
+  Run first;
   advance(first, steps);
   const auto path = temp("acto_test_checkpoint.bin");
-  save_checkpoint(first, path);
-  PaperLike second = make_scene();  // rebuilt from the same parameters, then restored
-  load_checkpoint(second, path);
-  CHECK(second.step_count() == static_cast<std::uint64_t>(steps));
+  save_checkpoint(first.scene, first.integrate, path);
+  Run second;  // rebuilt from the same parameters, then restored
+  load_checkpoint(second.scene, second.integrate, path);
+  CHECK(second.scene.step_count() == static_cast<std::uint64_t>(steps));
   advance(second, steps);
 
   // Something happened: hands bound, so the check covers the effects' state too.
-  CHECK(straight.effect<Motors>().counts().free < 60);
-  CHECK(straight.effect<Multilinkers<3>>().num_bound_hands() + straight.effect<Crosslinkers>().num_bound_hands(0) > 0);
-  CHECK(checkpoint_bytes(straight) == checkpoint_bytes(second));
+  CHECK(straight.scene.effect<Motors>().counts().free < 60);
+  CHECK(straight.scene.effect<Multilinkers<3>>().num_bound_hands() + straight.scene.effect<Crosslinkers>().num_bound_hands(0) > 0);
+  CHECK(straight.bytes() == second.bytes());
   std::filesystem::remove(path);
 }
 
@@ -72,48 +81,52 @@ TEST_CASE("CG's automatic elimination: restarts inside a trial and after the ver
   for (const int split : {2, 29}) {
     CAPTURE(split);
     const int steps = 40;
-    PaperLike straight = make_scene();
-    advance(straight, steps, cg);
-    PaperLike first = make_scene();
-    advance(first, split, cg);
-    PaperLike second = make_scene();
-    restore_checkpoint(second, checkpoint_bytes(first));
-    CHECK(second.solver_state() == first.solver_state());
-    advance(second, steps - split, cg);
-    CHECK(checkpoint_bytes(straight) == checkpoint_bytes(second));
+    Run straight(cg);
+    advance(straight, steps);
+    Run first(cg);
+    advance(first, split);
+    Run second(cg);
+    second.restore(first.bytes());
+    CHECK(second.integrate.state() == first.integrate.state());
+    advance(second, steps - split);
+    CHECK(straight.bytes() == second.bytes());
     if (split < 12) continue;
     // The verdict matters: a restart that took the other path would not match.
-    PaperLike other = make_scene();
-    restore_checkpoint(other, checkpoint_bytes(first));
-    const auto chosen = first.solver_state().paths.choice;
-    other.solver_state().paths.choice = chosen == PathTrials::every_body ? PathTrials::eliminated : PathTrials::every_body;
-    advance(other, 32 - split, cg);  // to the next period's trials
-    PaperLike same = make_scene();
-    restore_checkpoint(same, checkpoint_bytes(first));
-    advance(same, 32 - split, cg);
-    CHECK(same.objects().positions() != other.objects().positions());
+    Run other(cg);
+    other.restore(first.bytes());
+    const auto chosen = first.integrate.state().paths.choice;
+    other.integrate.state().paths.choice = chosen == PathTrials::every_body ? PathTrials::eliminated : PathTrials::every_body;
+    advance(other, 32 - split);  // to the next period's trials
+    Run same(cg);
+    same.restore(first.bytes());
+    advance(same, 32 - split);
+    CHECK(same.scene.objects().positions() != other.scene.objects().positions());
   }
 }
 
 TEST_CASE("a truncated, altered or mismatched checkpoint gives acto::error and changes nothing", "[stability][checkpoint]") {
-  PaperLike scene = make_scene();
-  advance(scene, 20);
-  const std::string bytes = checkpoint_bytes(scene);
-  PaperLike target = make_scene();
-  const std::string before = checkpoint_bytes(target);
+  Run run;
+  advance(run, 20);
+  const std::string bytes = run.bytes();
+  Run target;
+  const std::string before = target.bytes();
 
-  CHECK_THROWS_WITH(restore_checkpoint(target, std::string_view(bytes).substr(0, bytes.size() / 2)), Contains("checksum"));
-  CHECK_THROWS_WITH(restore_checkpoint(target, std::string_view(bytes).substr(0, 5)), Contains("not an acto checkpoint"));
+  CHECK_THROWS_WITH(target.restore(std::string_view(bytes).substr(0, bytes.size() / 2)), Contains("checksum"));
+  CHECK_THROWS_WITH(target.restore(std::string_view(bytes).substr(0, 5)), Contains("not an acto checkpoint"));
   std::string altered = bytes;
   altered[altered.size() / 3] ^= 0x10;
-  CHECK_THROWS_WITH(restore_checkpoint(target, altered), Contains("corrupt"));
-  PaperLike other = make_scene(59);
-  CHECK_THROWS_WITH(restore_checkpoint(other, bytes), Contains("fiber count") && Contains("60") && Contains("59"));
-  CHECK_THROWS_WITH(load_checkpoint(target, temp("acto_no_such_checkpoint.bin")), Contains("cannot open"));
-  CHECK(checkpoint_bytes(target) == before);  // untouched by every failure
+  CHECK_THROWS_WITH(target.restore(altered), Contains("corrupt"));
+  Run other(59);
+  CHECK_THROWS_WITH(other.restore(bytes), Contains("fiber count") && Contains("60") && Contains("59"));
+  // Another time step would mislabel every later time: refused, naming both.
+  Run finer(60, {.dt = 0.002});
+  CHECK_THROWS_WITH(finer.restore(bytes), Contains("dt = 0.004") && Contains("dt = 0.002"));
+  CHECK(finer.scene.step_count() == 0);
+  CHECK_THROWS_WITH(load_checkpoint(target.scene, target.integrate, temp("acto_no_such_checkpoint.bin")), Contains("cannot open"));
+  CHECK(target.bytes() == before);  // untouched by every failure
 
-  restore_checkpoint(target, bytes);
-  CHECK(checkpoint_bytes(target) == bytes);
+  target.restore(bytes);
+  CHECK(target.bytes() == bytes);
 }
 
 // Bytes of a checkpoint body with its checksum appended.
@@ -123,75 +136,93 @@ static std::string with_checksum(std::string bytes) {
   return bytes;
 }
 
-TEST_CASE("a version-1 checkpoint (no solver state) loads, with a new scene's solver state", "[stability][checkpoint]") {
-  PaperLike scene = make_scene();
-  advance(scene, 5);
-  scene.solver_state().paths.choice = PathTrials::body_blocks;
-  std::string bytes = checkpoint_bytes(scene);
+// Before version 5 there was no dt after the clock: the bytes of a version-5 checkpoint without
+// it (and without its checksum).
+static std::string without_dt(const std::string& bytes) {
+  const std::size_t clock_end = 8 + 4 + 4 + 8 + 8 + 8;
+  return bytes.substr(0, clock_end) + bytes.substr(clock_end + 8, bytes.size() - clock_end - 8 - 8);
+}
+
+TEST_CASE("a version-4 checkpoint (no dt) loads with the run's dt", "[stability][checkpoint]") {
+  Run run;
+  advance(run, 5);
+  const std::string bytes = run.bytes();
+  REQUIRE(bytes[8] == 5);
+  std::string old = without_dt(bytes);
+  old[8] = 4;
+  Run target;
+  target.restore(with_checksum(old));
+  CHECK(target.bytes() == bytes);
+}
+
+TEST_CASE("a version-1 checkpoint (no solver state) loads, with a new integrator's state", "[stability][checkpoint]") {
+  Run run;
+  advance(run, 5);
+  run.integrate.state().paths.choice = PathTrials::body_blocks;
+  const std::string bytes = without_dt(run.bytes());
   // Version 1 had no solver state: 1 + 4 × (4 + 8) bytes after the header and the clock.
   const std::size_t header = 8 + 4 + 4 + 8 + 8 + 8, state = 1 + 4 * (4 + 8);
-  REQUIRE(bytes[8] == 4);
   auto as_version = [&](char version) {
-    std::string old = bytes.substr(0, header) + bytes.substr(header + state, bytes.size() - header - state - 8);
+    std::string old = bytes.substr(0, header) + bytes.substr(header + state);
     old[8] = version;
     return with_checksum(old);
   };
-  PaperLike target = make_scene();
-  restore_checkpoint(target, as_version(1));
-  CHECK(target.step_count() == 5);
-  CHECK(target.objects().positions() == scene.objects().positions());
-  CHECK(target.solver_state() == SolverState{});
-  CHECK_THROWS_WITH(restore_checkpoint(target, as_version(5)), Contains("version"));
+  Run target;
+  target.restore(as_version(1));
+  CHECK(target.scene.step_count() == 5);
+  CHECK(target.scene.objects().positions() == run.scene.objects().positions());
+  CHECK(target.integrate.state() == SolverState{});
+  CHECK_THROWS_WITH(target.restore(as_version(6)), Contains("version"));
 }
 
-// Before version 4 the solver state held three paths, without the coarse one: the bytes of
-// `bytes` less the fourth path's, as version `version`.
+// Before version 4 the solver state held three paths, without the coarse one: the bytes of a
+// version-5 checkpoint less its dt and the fourth path's, as version `version`.
 static std::string three_paths(const std::string& bytes, char version) {
+  const std::string body = without_dt(bytes);
   const std::size_t header = 8 + 4 + 4 + 8 + 8 + 8, fourth = header + 1 + 3 * (4 + 8);
-  std::string old = bytes.substr(0, fourth) + bytes.substr(fourth + 12, bytes.size() - 8 - fourth - 12);
+  std::string old = body.substr(0, fourth) + body.substr(fourth + 12);
   old[8] = version;
   return old;
 }
 
 TEST_CASE("a version-3 checkpoint (three paths) loads, the coarse path's trials empty", "[stability][checkpoint]") {
-  PaperLike scene = make_scene();
-  advance(scene, 5);
-  PathTrials& trials = scene.solver_state().paths;
+  Run run;
+  advance(run, 5);
+  PathTrials& trials = run.integrate.state().paths;
   trials.choice = PathTrials::body_blocks;
   trials.steps = {2, 1, 3, 0};
   trials.cost = {61.5, 40, 70.25, 0};
-  const std::string bytes = checkpoint_bytes(scene);
-  REQUIRE(bytes[8] == 4);
-  PaperLike target = make_scene();
-  restore_checkpoint(target, with_checksum(three_paths(bytes, 3)));
-  CHECK(target.solver_state() == scene.solver_state());
-  CHECK(target.objects().positions() == scene.objects().positions());
+  const std::string bytes = run.bytes();
+  REQUIRE(bytes[8] == 5);
+  Run target;
+  target.restore(with_checksum(three_paths(bytes, 3)));
+  CHECK(target.integrate.state() == run.integrate.state());
+  CHECK(target.scene.objects().positions() == run.scene.objects().positions());
   // A version-3 file cannot name the coarse path.
   trials.choice = PathTrials::coarse;
-  CHECK_THROWS_WITH(restore_checkpoint(target, with_checksum(three_paths(checkpoint_bytes(scene), 3))),
-                    Contains("path 3") && Contains("0 to 2"));
+  CHECK_THROWS_WITH(target.restore(with_checksum(three_paths(run.bytes(), 3))), Contains("path 3") && Contains("0 to 2"));
 }
 
 TEST_CASE("a version-2 checkpoint (unweighed trial iterations) loads them as costs", "[stability][checkpoint]") {
-  PaperLike scene = make_scene();
-  advance(scene, 5);
-  PathTrials& trials = scene.solver_state().paths;
+  Run run;
+  advance(run, 5);
+  PathTrials& trials = run.integrate.state().paths;
   trials.choice = PathTrials::body_blocks;
   trials.steps = {2, 1, 0, 0};
   trials.cost = {61, 40, 0, 0};
-  std::string bytes = checkpoint_bytes(scene);
+  const std::string bytes = run.bytes();
   // Version 2 stored each of three paths' iterations as a 64-bit integer where version 3 stores a double.
   const std::size_t header = 8 + 4 + 4 + 8 + 8 + 8;
-  REQUIRE(bytes[8] == 4);
+  REQUIRE(bytes[8] == 5);
   std::string old = three_paths(bytes, 2);
   for (int path = 0; path < 3; ++path) {
     const auto iterations = static_cast<std::uint64_t>(trials.cost[static_cast<std::size_t>(path)]);
     std::memcpy(old.data() + header + 1 + 12 * path + 4, &iterations, 8);
   }
-  PaperLike target = make_scene();
-  restore_checkpoint(target, with_checksum(old));
-  CHECK(target.solver_state() == scene.solver_state());
-  CHECK(target.objects().positions() == scene.objects().positions());
+  Run target;
+  target.restore(with_checksum(old));
+  CHECK(target.integrate.state() == run.integrate.state());
+  CHECK(target.scene.objects().positions() == run.scene.objects().positions());
 }
 
 }  // namespace stability_checkpoint

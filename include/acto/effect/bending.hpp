@@ -5,7 +5,7 @@
 #include <string_view>
 
 #include "acto/core/vector.hpp"
-#include "acto/integrate/block_stiffness.hpp"
+#include "acto/model/block_stiffness.hpp"
 #include "acto/object/objects.hpp"
 
 namespace acto {

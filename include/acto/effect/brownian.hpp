@@ -4,7 +4,7 @@
 #include <string_view>
 
 #include "acto/core/vector.hpp"
-#include "acto/integrate/step_context.hpp"
+#include "acto/model/step_context.hpp"
 #include "acto/object/objects.hpp"
 
 namespace acto {

@@ -7,8 +7,8 @@
 
 #include "acto/core/error.hpp"
 #include "acto/core/vector.hpp"
-#include "acto/integrate/block_stiffness.hpp"
-#include "acto/integrate/step_context.hpp"
+#include "acto/model/block_stiffness.hpp"
+#include "acto/model/step_context.hpp"
 #include "acto/object/objects.hpp"
 
 namespace acto {

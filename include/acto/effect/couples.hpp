@@ -34,6 +34,7 @@
 #include <limits>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -43,11 +44,12 @@
 #include "acto/core/vector.hpp"
 #include "acto/hand/binding.hpp"
 #include "acto/hand/hand.hpp"
-#include "acto/integrate/block_stiffness.hpp"
-#include "acto/integrate/fiber_translations.hpp"
-#include "acto/integrate/step_context.hpp"
+#include "acto/hand/motor.hpp"
+#include "acto/model/block_stiffness.hpp"
+#include "acto/model/fiber_couplings.hpp"
+#include "acto/model/step_context.hpp"
 #include "acto/link/couple.hpp"
-#include "acto/link/link_spring.hpp"
+#include "acto/model/link_spring.hpp"
 #include "acto/object/objects.hpp"
 #include "acto/space/box.hpp"
 
@@ -137,6 +139,10 @@ class Couples {
   CoupleCounts counts() const { return count_couples(couples_); }
   /// Filament pairs linked right now: (a, b), a < b, sorted, unique.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> linked_pairs() const { return acto::linked_pairs(couples_); }
+  /// What a recorder calls its links (links.csv's `kind`): a couple with a walking hand is a motor.
+  static constexpr std::string_view link_kind =
+      std::is_same_v<typename HandA::activity_type, Motor> || std::is_same_v<typename HandB::activity_type, Motor> ? "motor"
+                                                                                                                : "crosslinker";
   /// Number of bound hands of kind `hand` (0 = A, 1 = B).
   std::size_t num_bound_hands(int hand) const {
     check_hand(hand);
@@ -426,5 +432,9 @@ class Couples {
   std::vector<double> cumulative_;
   std::vector<BindingCandidate> scratch_;
 };
+
+/// The seed paper's two couple populations: α-actinin-like crosslinkers and myosin-like motors.
+using Crosslinkers = Couples<Hand<Binder>>;
+using Motors = Couples<Hand<Motor>>;
 
 }  // namespace acto

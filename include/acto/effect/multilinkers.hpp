@@ -35,10 +35,10 @@
 #include "acto/core/vector.hpp"
 #include "acto/hand/binding.hpp"
 #include "acto/hand/hand.hpp"
-#include "acto/integrate/block_stiffness.hpp"
-#include "acto/integrate/solid_elimination.hpp"
-#include "acto/integrate/step_context.hpp"
-#include "acto/link/link_spring.hpp"
+#include "acto/model/block_stiffness.hpp"
+#include "acto/model/solid_couplings.hpp"
+#include "acto/model/step_context.hpp"
+#include "acto/model/link_spring.hpp"
 #include "acto/link/single.hpp"
 #include "acto/object/multilinker_solid.hpp"
 #include "acto/object/objects.hpp"
@@ -139,6 +139,16 @@ class Multilinkers {
   const HandT& hand() const { return hand_; }
   std::size_t size() const { return solids_.size(); }
   const solid_type& solid(std::size_t m) const { return solids_.at(m); }
+  /// What a recorder calls its links (links.csv's `kind`).
+  static constexpr std::string_view link_kind = "multilinker";
+  /// Every multilinker's centre, in order (the recorder's VTK vertices).
+  template <int Dim>
+  std::vector<Vec<Dim>> centres(const Objects<Dim>& objects) const {
+    std::vector<Vec<Dim>> out;
+    out.reserve(size());
+    for (const auto& s : solids_) out.push_back(objects.point(s.centre_point()));
+    return out;
+  }
   /// The V singles of every multilinker, multilinker after multilinker.
   const std::vector<SingleState>& singles() const { return singles_; }
   const SingleState& single(std::size_t m, int anchor) const { return singles_.at(index(m, anchor)); }

@@ -28,10 +28,10 @@
 
 #include "acto/core/error.hpp"
 #include "acto/core/vector.hpp"
-#include "acto/integrate/block_stiffness.hpp"
-#include "acto/integrate/fiber_translations.hpp"
-#include "acto/integrate/solid_elimination.hpp"
-#include "acto/integrate/step_context.hpp"
+#include "acto/model/block_stiffness.hpp"
+#include "acto/model/fiber_couplings.hpp"
+#include "acto/model/solid_couplings.hpp"
+#include "acto/model/step_context.hpp"
 #include "acto/object/objects.hpp"
 #include "acto/space/neighbour_grid.hpp"
 

@@ -4,7 +4,6 @@
 // The run recorder writes the same names as CSV columns, so a time series and a snapshot
 // analysed by the tool line up.
 #include <cmath>
-#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,7 +12,6 @@
 #include "acto/graph/network_graph.hpp"
 #include "acto/graph/order_parameters.hpp"
 #include "acto/graph/polymer.hpp"
-#include "acto/io/graphml.hpp"
 
 namespace acto {
 
@@ -47,16 +45,6 @@ inline OrderParameterRecord order_parameter_record(const OrderParameters& p, con
                        {"largest_cluster", gel->largest_cluster},
                        {"cluster_std", gel->cluster_std}});
   return r;
-}
-
-/// The per-vertex attributes acto writes to GraphML: degree, clustering, betweenness, community.
-inline io::VertexAttributes graphml_attributes(const NetworkGraph& graph, const OrderParameters& p) {
-  std::vector<std::uint32_t> degree(p.nodes);
-  for (std::size_t v = 0; v < p.nodes; ++v) degree[v] = static_cast<std::uint32_t>(graph.degree_of(v));
-  io::VertexAttributes attributes;
-  attributes.reals = {{"clustering", p.clustering}, {"betweenness", p.betweenness}};
-  attributes.integers = {{"degree", degree}, {"community", p.community}};
-  return attributes;
 }
 
 }  // namespace acto

@@ -21,7 +21,7 @@
 #include <Eigen/Dense>
 
 #include "acto/core/cpu_dispatch.hpp"
-#include "acto/integrate/block_stiffness.hpp"
+#include "acto/model/block_stiffness.hpp"
 #include "acto/integrate/small_inverse.hpp"
 #include "acto/object/objects.hpp"
 

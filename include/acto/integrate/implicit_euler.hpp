@@ -24,9 +24,9 @@
 
 #include "acto/core/error.hpp"
 #include "acto/core/vector.hpp"
-#include "acto/effect/effect.hpp"
+#include "acto/model/effect.hpp"
 #include "acto/integrate/bicgstab.hpp"
-#include "acto/integrate/block_stiffness.hpp"
+#include "acto/model/block_stiffness.hpp"
 #include "acto/integrate/body_block_preconditioner.hpp"
 #include "acto/integrate/conjugate_gradient.hpp"
 #include "acto/integrate/fiber_translations.hpp"
@@ -179,6 +179,9 @@ class ImplicitEuler {
  public:
   explicit ImplicitEuler(IntegratorParameters parameters = {}) : p_(parameters) { p_.validate(); }
   const IntegratorParameters& parameters() const { return p_; }
+  /// What the integrator learns over the steps (its path trials); checkpointed with the scene.
+  SolverState& state() { return state_; }
+  const SolverState& state() const { return state_; }
 
   /// Advances the scene by one step; returns what the solve did. Throws acto::error naming the
   /// step and the culprit on a non-finite state or a solve that does not converge.
@@ -299,7 +302,7 @@ class ImplicitEuler {
     if (p_.solver == Solver::conjugate_gradient) {
       auto mobility = [&](const Eigen::VectorXd& f, Eigen::VectorXd& out) { objects.apply_mobility(f, out); };
       objects.apply_mobility_preimage(rhs_, preimage_);
-      PathTrials& trials = scene.solver_state().paths;
+      PathTrials& trials = state_.paths;
       const PathTrials::Path path = cg_path(trials, step);
       coarse_ = false;
       // The coarse path eliminates the solids where it can, else (no solids: a network of
@@ -739,6 +742,7 @@ class ImplicitEuler {
   }
 
   IntegratorParameters p_;
+  SolverState state_{};
   Eigen::VectorXd force_, rhs_, dx_, work_, column_, coupling_, preimage_;
   Eigen::MatrixXd matrix_;
   ConjugateGradientWorkspace cg_work_;       // the Krylov solvers' vectors, kept from step to step

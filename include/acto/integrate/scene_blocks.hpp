@@ -3,8 +3,8 @@
 // solid elimination factor, gathered from every effect that declares add_preconditioner.
 #include <cstdint>
 #include <type_traits>
-#include "acto/effect/effect.hpp"
-#include "acto/integrate/block_stiffness.hpp"
+#include "acto/model/effect.hpp"
+#include "acto/model/block_stiffness.hpp"
 
 namespace acto {
 

@@ -28,38 +28,13 @@
 
 #include "acto/core/error.hpp"
 #include "acto/integrate/block_sparse_ldlt.hpp"
-#include "acto/integrate/block_stiffness.hpp"
+#include "acto/model/block_stiffness.hpp"
 #include "acto/integrate/solid_contact_factor.hpp"
-#include "acto/link/link_spring.hpp"
+#include "acto/model/link_spring.hpp"
+#include "acto/model/solid_couplings.hpp"
 #include "acto/object/objects.hpp"
 
 namespace acto {
-
-/// The terms K(i, j) of the force Jacobian between points of two different solids, as effects
-/// report them (add_solid_couplings); terms within one body or on a fiber are ignored.
-template <int Dim>
-class SolidCouplings {
- public:
-  struct Term {
-    std::size_t solid_i, point_i, solid_j, point_j;  // points local to their solid
-    Eigen::Matrix<double, Dim, Dim> k;
-  };
-  void reset(const Objects<Dim>& objects) {
-    objects_ = &objects;
-    terms_.clear();
-  }
-  void add(std::size_t i, std::size_t j, const Eigen::Matrix<double, Dim, Dim>& k) {
-    const BodyRef& a = objects_->bodies()[objects_->body_index_of(i)];
-    const BodyRef& b = objects_->bodies()[objects_->body_index_of(j)];
-    if (a.kind != BodyRef::Kind::solid || b.kind != BodyRef::Kind::solid || a.index == b.index) return;
-    terms_.push_back({a.index, i - a.first_point, b.index, j - b.first_point, k});
-  }
-  const std::vector<Term>& terms() const { return terms_; }
-
- private:
-  const Objects<Dim>* objects_ = nullptr;
-  std::vector<Term> terms_;
-};
 
 /// Isotropic springs from a solid's point (end a) to a fiber (end b), the effects' anchored_links
 /// (effect/effect.hpp), applied in the solids' rigid coordinates: the eliminated product's

@@ -1,14 +1,16 @@
 #pragma once
-// Checkpoints: the complete state of a scene (every point, every effect's population, the clock;
-// the random generator is counter-based, so its state is the seed and the step) in a binary
-// file written atomically. A restart rebuilds the scene the same way, then loads the file: the
-// run continues bit for bit as if it had never stopped.
+// Checkpoints: the complete state of a run, its scene (every point, every effect's population,
+// the clock; the random generator is counter-based, so its state is the seed and the step) and
+// its integrator (the time step and what it learnt over the steps), in a binary file written
+// atomically. A restart rebuilds both the same way, then loads the file: the run continues bit
+// for bit as if it had never stopped. A restart with another time step is refused: the clock's
+// times and the integrator's trials belong to the step they were taken with.
 //
-// Format: "ACTOCKPT", version, dimension, seed, step, time, the solver's state (version 2 on;
-// version 1 files load with the state a new scene has; version 2 stored the trials' iterations
-// unweighed, loaded as weighed by 1; before version 4 three paths, without the coarse one), the positions, then each effect's
-// section (its name, its byte count, its bytes), then an FNV-1a checksum of all that precedes.
-// An effect takes part by declaring save(CheckpointWriter&) const and load(CheckpointReader&).
+// Format (docs/recording.md): "ACTOCKPT", version, dimension, seed, step, time, dt (version 5
+// on), the solver's state (version 2 on; version 2 stored the trials' iterations unweighed,
+// before version 4 three paths), the positions, then each effect's section (its name, its byte
+// count, its bytes), then an FNV-1a checksum of all that precedes. An effect takes part by
+// declaring save(CheckpointWriter&) const and load(CheckpointReader&).
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -119,12 +121,12 @@ inline std::uint64_t fnv1a(std::string_view bytes) {
   return h;
 }
 inline constexpr std::string_view checkpoint_magic = "ACTOCKPT";
-inline constexpr std::uint32_t checkpoint_version = 4;
+inline constexpr std::uint32_t checkpoint_version = 5;
 }  // namespace detail
 
-/// The checkpoint of `scene` as bytes.
-template <class Scene>
-std::string checkpoint_bytes(const Scene& scene) {
+/// The checkpoint of `scene` and its integrator as bytes.
+template <class Scene, class Integrator>
+std::string checkpoint_bytes(const Scene& scene, const Integrator& integrator) {
   CheckpointWriter w;
   w.bytes().append(detail::checkpoint_magic);
   w.write(detail::checkpoint_version);
@@ -132,7 +134,8 @@ std::string checkpoint_bytes(const Scene& scene) {
   w.write(static_cast<std::uint64_t>(scene.seed()));
   w.write(static_cast<std::uint64_t>(scene.step_count()));
   w.write(scene.time());
-  const PathTrials& trials = scene.solver_state().paths;
+  w.write(integrator.parameters().dt);
+  const PathTrials& trials = integrator.state().paths;
   w.write(static_cast<std::uint8_t>(trials.choice));
   for (int path = 0; path < PathTrials::count; ++path) {
     w.write(trials.steps[path]);
@@ -153,19 +156,20 @@ std::string checkpoint_bytes(const Scene& scene) {
   return w.bytes();
 }
 
-/// Writes the checkpoint of `scene` to `path` atomically.
-template <class Scene>
-void save_checkpoint(const Scene& scene, const std::filesystem::path& path) {
-  const std::string bytes = checkpoint_bytes(scene);
+/// Writes the checkpoint of `scene` and its integrator to `path` atomically.
+template <class Scene, class Integrator>
+void save_checkpoint(const Scene& scene, const Integrator& integrator, const std::filesystem::path& path) {
+  const std::string bytes = checkpoint_bytes(scene, integrator);
   io::write_atomically(path, [&](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); },
                        std::ios::out | std::ios::trunc | std::ios::binary);
 }
 
-/// Restores `scene` (built with the same parameters and populations) from checkpoint bytes.
-/// Throws acto::error on a truncated, corrupt or mismatched checkpoint; the scene is then left
-/// exactly as it was (the state is loaded into a copy, which replaces the scene on success).
-template <class Scene>
-void restore_checkpoint(Scene& target, std::string_view bytes, const std::string& source = "(memory)") {
+/// Restores `scene` and `integrator` (built with the same parameters and populations) from
+/// checkpoint bytes. Throws acto::error on a truncated, corrupt or mismatched checkpoint (another
+/// dt among them); both are then left exactly as they were (the scene's state is loaded into a
+/// copy, which replaces it on success).
+template <class Scene, class Integrator>
+void restore_checkpoint(Scene& target, Integrator& integrator, std::string_view bytes, const std::string& source = "(memory)") {
   Scene scene = target;
   CheckpointReader check(bytes, source);
   if (bytes.size() < detail::checkpoint_magic.size() + 8 || bytes.substr(0, detail::checkpoint_magic.size()) != detail::checkpoint_magic)
@@ -181,6 +185,12 @@ void restore_checkpoint(Scene& target, std::string_view bytes, const std::string
   const auto seed = r.read<std::uint64_t>("seed");
   const auto step = r.read<std::uint64_t>("step");
   const auto time = r.read<double>("time");
+  if (version >= 5) {
+    const auto dt = r.read<double>("dt");
+    if (dt != integrator.parameters().dt)
+      r.fail("dt = " + detail::to_text(dt) + " s, but this run's dt = " + detail::to_text(integrator.parameters().dt) +
+             " s (a restart keeps the time step of its checkpoint)");
+  }
   SolverState solver{};
   if (version >= 2) {
     PathTrials& trials = solver.paths;
@@ -213,17 +223,17 @@ void restore_checkpoint(Scene& target, std::string_view bytes, const std::string
   if (!r.at_end()) r.fail("unread bytes after the last effect");
   scene.objects().positions() = x;
   scene.set_clock(step, time);
-  scene.solver_state() = solver;
   target = std::move(scene);
+  integrator.state() = solver;
 }
 
-/// Restores `scene` from the checkpoint file at `path`.
-template <class Scene>
-void load_checkpoint(Scene& scene, const std::filesystem::path& path) {
+/// Restores `scene` and `integrator` from the checkpoint file at `path`.
+template <class Scene, class Integrator>
+void load_checkpoint(Scene& scene, Integrator& integrator, const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw error("checkpoint " + path.string() + ": cannot open");
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  restore_checkpoint(scene, bytes, path.string());
+  restore_checkpoint(scene, integrator, bytes, path.string());
 }
 
 }  // namespace acto

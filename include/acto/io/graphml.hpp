@@ -14,6 +14,7 @@
 
 #include "acto/core/error.hpp"
 #include "acto/graph/network_graph.hpp"
+#include "acto/graph/order_parameters.hpp"
 #include "acto/io/atomic_file.hpp"
 
 namespace acto::io {
@@ -23,6 +24,16 @@ struct VertexAttributes {
   std::vector<std::pair<std::string, std::vector<double>>> reals;
   std::vector<std::pair<std::string, std::vector<std::uint32_t>>> integers;
 };
+
+/// The per-vertex attributes acto writes to GraphML: degree, clustering, betweenness, community.
+inline VertexAttributes graphml_attributes(const NetworkGraph& graph, const OrderParameters& p) {
+  std::vector<std::uint32_t> degree(p.nodes);
+  for (std::size_t v = 0; v < p.nodes; ++v) degree[v] = static_cast<std::uint32_t>(graph.degree_of(v));
+  VertexAttributes attributes;
+  attributes.reals = {{"clustering", p.clustering}, {"betweenness", p.betweenness}};
+  attributes.integers = {{"degree", degree}, {"community", p.community}};
+  return attributes;
+}
 
 /// Writes g as undirected GraphML with the given vertex attributes.
 inline void write_graphml(std::ostream& out, const NetworkGraph& g, VertexAttributes attributes) {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "acto/hand/hand.hpp"
-#include "acto/link/link_spring.hpp"
+#include "acto/model/link_spring.hpp"
 
 namespace acto {
 

@@ -8,7 +8,7 @@
 #include <cstdint>
 
 #include "acto/hand/hand.hpp"
-#include "acto/link/link_spring.hpp"
+#include "acto/model/link_spring.hpp"
 #include "acto/object/interpolation.hpp"
 
 namespace acto {

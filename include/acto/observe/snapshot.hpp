@@ -3,6 +3,8 @@
 // linked by any number of populations (couples, multilinkers).
 #include <algorithm>
 #include <cstdint>
+#include <initializer_list>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -26,13 +28,21 @@ FilamentSnapshot<Dim> filament_snapshot(const Objects<Dim>& objects) {
 
 using FilamentPairs = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
 
-/// The union of several lists of linked filament pairs, sorted and unique.
-inline FilamentPairs merge_pairs(std::initializer_list<FilamentPairs> lists) {
+/// The union of several lists of linked filament pairs, sorted and unique: `lists` is any range
+/// of FilamentPairs, or of (name, FilamentPairs) pairs.
+template <class Lists>
+FilamentPairs merge_pairs(const Lists& lists) {
   FilamentPairs all;
-  for (const auto& l : lists) all.insert(all.end(), l.begin(), l.end());
+  for (const auto& item : lists) {
+    const FilamentPairs* l = nullptr;
+    if constexpr (std::is_same_v<std::decay_t<decltype(item)>, FilamentPairs>) l = &item;
+    else l = &item.second;
+    all.insert(all.end(), l->begin(), l->end());
+  }
   std::sort(all.begin(), all.end());
   all.erase(std::unique(all.begin(), all.end()), all.end());
   return all;
 }
+inline FilamentPairs merge_pairs(std::initializer_list<FilamentPairs> lists) { return merge_pairs<std::initializer_list<FilamentPairs>>(lists); }
 
 }  // namespace acto

@@ -18,7 +18,7 @@
 #include <Eigen/Core>
 
 #include "acto/core/vector.hpp"
-#include "acto/integrate/block_stiffness.hpp"
+#include "acto/model/block_stiffness.hpp"
 #include "acto/object/interpolation.hpp"
 
 namespace acto {

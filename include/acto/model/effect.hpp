@@ -60,11 +60,11 @@
 #include <string_view>
 
 #include "acto/core/vector.hpp"
-#include "acto/integrate/block_stiffness.hpp"
-#include "acto/integrate/fiber_translations.hpp"
-#include "acto/integrate/solid_elimination.hpp"
-#include "acto/integrate/step_context.hpp"
-#include "acto/link/link_spring.hpp"
+#include "acto/model/block_stiffness.hpp"
+#include "acto/model/fiber_couplings.hpp"
+#include "acto/model/solid_couplings.hpp"
+#include "acto/model/step_context.hpp"
+#include "acto/model/link_spring.hpp"
 #include "acto/object/objects.hpp"
 
 namespace acto {
