@@ -37,6 +37,8 @@
 #include <acto/graph/proximity_graph.hpp>
 #include <acto/io/atomic_file.hpp>
 #include <acto/mechanics.hpp>
+#include <acto/observe/snapshot.hpp>
+#include <acto/scenes/paper.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -212,9 +214,6 @@ Outcome thermal_fiber(const Setting& s, const Sizes& z, std::uint64_t seed) {
 // ---------------------------------------------------------------------------------------------
 // crosslinker: link equipartition.
 
-using Crosslinkers = Couples<Hand<Binder>>;
-using Motors = Couples<Hand<Motor>>;
-
 Outcome crosslinker(const Setting& s, const Sizes& z, std::uint64_t seed) {
   const Hand<Binder> hand{.binding_rate = 0, .binding_range = 0.02, .unbinding = {.rate = 0}};  // stays bound
   const double k = 250;  // the paper's crosslinker
@@ -360,19 +359,14 @@ const std::vector<std::string> paper_observables = {"crosslinkers_bridging", "mo
                                                     "graph_density"};
 
 Outcome paper(const Setting& s, const Sizes& z) {
-  using ML = Multilinkers<6>;
   const std::size_t n = 250;
   Outcome out;
   out.samples.resize(paper_observables.size());
   for (int seed = 1; seed <= z.paper_seeds; ++seed) {
-    const Box<3> box(2.0);
-    const auto u = static_cast<std::uint64_t>(seed);
-    Scene<3, Bending, Confinement<Box<3>>, Brownian, Crosslinkers, Motors, ML, Steric> scene(
-        {.medium = {}, .seed = u}, Bending{}, Confinement<Box<3>>(box, 100.0), Brownian{},
-        Crosslinkers(n, box, CouplesParameters{.stiffness = 250}, paper_binder(), paper_binder()),
-        Motors(n, box, CouplesParameters{.stiffness = 250}, paper_motor(), paper_motor()), ML{}, Steric{});
-    place_fibers(scene.objects(), n, FiberParameters{.segmentation = s.segmentation}, box, u);
-    scene.effect<ML>().place(scene.objects(), n, box, u);
+    auto scene = make_paper_scene<6, Steric>({.filaments = n, .motors = n, .crosslinkers = n, .multilinkers = n,
+                                              .seed = static_cast<std::uint64_t>(seed),
+                                              .fibers = {.segmentation = s.segmentation}});
+    using ML = PaperMultilinkers<decltype(scene)>;
     ImplicitEuler integrate(integrator(s));
     const long steps = std::lround(z.paper_time / s.dt);
     Cost cost;
@@ -389,14 +383,7 @@ Outcome paper(const Setting& s, const Sizes& z) {
     out.samples[0].push_back(double(c.bridging) / double(c.total()));
     out.samples[1].push_back(double(m.bridging) / double(m.total()));
     out.samples[2].push_back(double(ml.bound_hands) / double(ml.bound_hands + ml.free_hands));
-    FilamentSnapshot<3> snapshot;
-    std::vector<Vec3> points;
-    for (std::size_t f = 0; f < scene.objects().num_fibers(); ++f) {
-      const auto fiber = scene.objects().fiber(f);
-      points.clear();
-      for (int i = 0; i < fiber.num_points(); ++i) points.push_back(fiber.point(i));
-      snapshot.add_filament(points);
-    }
+    const auto snapshot = filament_snapshot(scene.objects());
     out.samples[3].push_back(graph_density(proximity_graph(snapshot, 0.2)));
   }
   return out;

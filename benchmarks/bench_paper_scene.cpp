@@ -8,9 +8,9 @@
 
 #include <malloc.h>
 
-#include <acto/abp.hpp>
 #include <acto/io/checkpoint.hpp>
 #include <acto/mechanics.hpp>
+#include <acto/scenes/paper.hpp>
 
 #include <filesystem>
 
@@ -19,8 +19,6 @@
 namespace {
 using namespace acto;
 using Box3 = Box<3>;
-using Crosslinkers = Couples<Hand<Binder>>;
-using Motors = Couples<Hand<Motor>>;
 const Box3 box(2.0);
 constexpr int warmup = 250;  // 1 s of the paper's dt
 
@@ -37,39 +35,26 @@ IntegratorParameters with_solver(std::int64_t solver) {
   return {.dt = 0.004, .solver = solver == 1 ? Solver::conjugate_gradient : Solver::bicgstab};
 }
 
-// make() builds the scene after the first heap reading, so that what the effects' constructors
-// allocate (the couples' arrays) counts.
-template <class MakeScene, class Populate>
-void measure(benchmark::State& state, Populate&& populate, MakeScene&& make) {
+// make() builds and populates the scene after the first heap reading, so that what the effects'
+// constructors allocate (the couples' arrays) counts.
+template <class MakeScene>
+void measure(benchmark::State& state, MakeScene&& make) {
   const double before = heap_bytes();
-  auto scene = make();
-  const auto n = static_cast<std::size_t>(state.range(0));
-  place_fibers(scene.objects(), n, FiberParameters{}, box, 1);
-  populate(scene, n);
+  auto scene = make(static_cast<std::size_t>(state.range(0)));
   bench::run_steps(state, scene, with_solver(state.range(1)), warmup);
-  state.counters["bytes_per_filament"] = (heap_bytes() - before) / static_cast<double>(n);
+  state.counters["bytes_per_filament"] = (heap_bytes() - before) / static_cast<double>(state.range(0));
 }
 
-Crosslinkers crosslinkers(std::size_t n) { return Crosslinkers(n, box, {.stiffness = 250}, paper_binder(), paper_binder()); }
-Motors motors(std::size_t n) { return Motors(n, box, {.stiffness = 250}, paper_motor(), paper_motor()); }
-auto no_solids = [](auto&, std::size_t) {};
-template <int V>
-auto multilinkers = [](auto& scene, std::size_t n) { scene.template effect<Multilinkers<V>>().place(scene.objects(), n, box, 1); };
-
+// The paper's composition 1:1:1:1 at n filaments.
+PaperParameters paper_of(std::size_t n, int valency = 6) {
+  return {.filaments = n, .motors = n, .crosslinkers = n, .multilinkers = n, .valency = valency};
+}
 template <int V, bool WithSteric>
 void paper(benchmark::State& state) {
-  const auto n = static_cast<std::size_t>(state.range(0));
-  if constexpr (WithSteric) {
-    measure(state, multilinkers<V>,
-            [&] {
-              return Scene<3, Bending, Confinement<Box3>, Brownian, Crosslinkers, Motors, Multilinkers<V>, Steric>(
-                  {.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}, crosslinkers(n), motors(n), Multilinkers<V>{}, Steric{}); });
-  } else {
-    measure(state, multilinkers<V>,
-            [&] {
-              return Scene<3, Bending, Confinement<Box3>, Brownian, Crosslinkers, Motors, Multilinkers<V>>(
-                  {.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}, crosslinkers(n), motors(n), Multilinkers<V>{}); });
-  }
+  measure(state, [](std::size_t n) {
+    if constexpr (WithSteric) return make_paper_scene<V, Steric>(paper_of(n, V));
+    else return make_paper_scene<V>(paper_of(n, V));
+  });
 }
 
 // The same scene after 20 s, when ~85% of the multilinker hands are bound (5% after 1 s): the
@@ -78,51 +63,57 @@ void paper(benchmark::State& state) {
 // schur 4), third the solver (BiCGStab 0, conjugate gradients over every body 1, conjugate
 // gradients with the solids eliminated 2, conjugate gradients `auto` 3; preconditioner block 1
 // with conjugate gradients: the body blocks).
-using PaperScene = Scene<3, Bending, Confinement<Box3>, Brownian, Crosslinkers, Motors, Multilinkers<6>, Steric>;
-PaperScene paper_scene(std::size_t n) {
-  PaperScene scene({.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}, crosslinkers(n), motors(n), Multilinkers<6>{}, Steric{});
-  place_fibers(scene.objects(), n, FiberParameters{}, box, 1);
-  multilinkers<6>(scene, n);
-  return scene;
-}
 void paper_after_20s(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
+  const IntegratorParameters parameters{
+      .dt = 0.004,
+      .preconditioner = static_cast<Preconditioner>(state.range(1)),
+      .solver = state.range(2) > 0 ? Solver::conjugate_gradient : Solver::bicgstab,
+      .eliminate_solids = state.range(2) == 2 ? Elimination::always : state.range(2) == 3 ? Elimination::automatic : Elimination::never};
   static const std::filesystem::path state_at_20s = [n] {
-    PaperScene scene = paper_scene(n);
-    ImplicitEuler integrate({.dt = 0.004});
+    auto scene = make_paper_scene<6, Steric>(paper_of(n));
+    ImplicitEuler integrate({.dt = 0.004, .solver = Solver::bicgstab});
     for (int i = 0; i < 5000; ++i) integrate.step(scene);
     const auto file = std::filesystem::temp_directory_path() / "acto_bench_paper_20s.ckpt";
-    save_checkpoint(scene, file);
+    save_checkpoint(scene, integrate, file);
     return file;
   }();
-  PaperScene scene = paper_scene(n);
-  load_checkpoint(scene, state_at_20s);
-  bench::run_steps(state, scene,
-                   {.dt = 0.004,
-                    .preconditioner = static_cast<Preconditioner>(state.range(1)),
-                    .solver = state.range(2) > 0 ? Solver::conjugate_gradient : Solver::bicgstab,
-                    .eliminate_solids = state.range(2) == 2   ? Elimination::always
-                                        : state.range(2) == 3 ? Elimination::automatic
-                                                              : Elimination::never},
-                   0);
+  auto scene = make_paper_scene<6, Steric>(paper_of(n));
+  ImplicitEuler loader(parameters);  // the checkpoint's clock and dt; its trials start afresh below
+  load_checkpoint(scene, loader, state_at_20s);
+  bench::run_steps(state, scene, parameters, 0);
 }
 
 // The ladder, one effect more each rung.
+// The rungs below the paper scene: fibers placed as the factory places them (seed 1).
+template <class Scene>
+Scene with_fibers(Scene scene, std::size_t n) {
+  place_fibers(scene.objects(), n, FiberParameters{}, box, 1);
+  return scene;
+}
+Crosslinkers crosslinkers(std::size_t n) { return Crosslinkers(n, box, {.stiffness = 250}, paper_binder(), paper_binder()); }
+Motors motors(std::size_t n) { return Motors(n, box, {.stiffness = 250}, paper_motor(), paper_motor()); }
 void ladder_1_fibers(benchmark::State& state) {
-  measure(state, no_solids, [&] { return Scene<3, Bending, Brownian>({.seed = 1}, Bending{}, Brownian{}); });
+  measure(state, [](std::size_t n) { return with_fibers(Scene<3, Bending, Brownian>({.seed = 1}, Bending{}, Brownian{}), n); });
 }
 void ladder_2_confinement(benchmark::State& state) {
-  measure(state, no_solids, [&] { return Scene<3, Bending, Confinement<Box3>, Brownian>({.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}); });
+  measure(state, [](std::size_t n) {
+    return with_fibers(Scene<3, Bending, Confinement<Box3>, Brownian>({.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}), n);
+  });
 }
 void ladder_3_crosslinkers(benchmark::State& state) {
-  const auto n = static_cast<std::size_t>(state.range(0));
-  measure(state, no_solids, [&] { return Scene<3, Bending, Confinement<Box3>, Brownian, Crosslinkers>(
-                                {.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}, crosslinkers(n)); });
+  measure(state, [](std::size_t n) {
+    return with_fibers(Scene<3, Bending, Confinement<Box3>, Brownian, Crosslinkers>({.seed = 1}, Bending{}, Confinement<Box3>(box, 100),
+                                                                                    Brownian{}, crosslinkers(n)),
+                       n);
+  });
 }
 void ladder_4_motors(benchmark::State& state) {
-  const auto n = static_cast<std::size_t>(state.range(0));
-  measure(state, no_solids, [&] { return Scene<3, Bending, Confinement<Box3>, Brownian, Crosslinkers, Motors>(
-                                {.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}, crosslinkers(n), motors(n)); });
+  measure(state, [](std::size_t n) {
+    return with_fibers(Scene<3, Bending, Confinement<Box3>, Brownian, Crosslinkers, Motors>(
+                           {.seed = 1}, Bending{}, Confinement<Box3>(box, 100), Brownian{}, crosslinkers(n), motors(n)),
+                       n);
+  });
 }
 void ladder_5_multilinkers(benchmark::State& state) { paper<6, false>(state); }
 void ladder_6_steric(benchmark::State& state) { paper<6, true>(state); }

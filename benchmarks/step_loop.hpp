@@ -1,7 +1,7 @@
 #pragma once
 // The timing loop every step benchmark shares: warm up, time integrate.step, report the mean
 // Krylov iterations per step ("krylov") and the minor page faults per step ("faults": memory
-// mapped afresh each step, as the solvers' vectors were before they were kept, 2026-12-22).
+// mapped afresh each step: the symptom of vectors allocated per solve).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 

@@ -22,15 +22,24 @@ inline bool holds_run(const std::filesystem::path& dir) {
   return false;
 }
 
-/// Creates `dir` (and parents) and checks a file can be written there; throws acto::error naming
-/// `what` (the setting or flag) and the path otherwise.
-inline void require_writable_directory(const std::filesystem::path& dir, const std::string& what) {
+/// Creates `dir` (and parents) and checks that a file can be written there: what is wrong, or
+/// nothing.
+inline std::string directory_problem(const std::filesystem::path& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) throw error(what + " = " + dir.string() + ": cannot create the directory (" + ec.message() + ")");
+  if (ec) return "cannot create the directory " + dir.string() + " (" + ec.message() + ")";
   const auto probe = dir / ".acto-write-test";
-  { std::ofstream out(probe); if (!(out << "probe")) throw error(what + " = " + dir.string() + ": the directory is not writable"); }
+  {
+    std::ofstream out(probe);
+    if (!(out << "probe")) return "the directory " + dir.string() + " is not writable";
+  }
   std::filesystem::remove(probe, ec);
+  return {};
+}
+
+/// Throws acto::error naming `what` (the setting or flag) unless `dir` can be created and written.
+inline void require_writable_directory(const std::filesystem::path& dir, const std::string& what) {
+  if (const auto problem = directory_problem(dir); !problem.empty()) throw error(what + " = " + dir.string() + ": " + problem);
 }
 
 /// Checks that the file `path` can be written (its directory created if need be), before any work.
@@ -39,7 +48,7 @@ inline void require_writable_file(const std::filesystem::path& path, const std::
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw error(what + " = " + path.string() + ": is a directory, expected a file");
   const auto parent = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
-  require_writable_directory(parent, what);
+  if (const auto problem = directory_problem(parent); !problem.empty()) throw error(what + " = " + path.string() + ": " + problem);
 }
 
 /// Makes `dir` ready for a run: a new run refuses a directory that holds one unless `overwrite`,

@@ -30,12 +30,14 @@ struct PaperParameters {
   double box = 2.0;          ///< side of the confining cube (µm)
   bool steric = true;        ///< steric repulsion between filaments and multilinkers
   std::uint64_t seed = 1;    ///< placement and every random draw of the run
+  FiberParameters fibers{};  ///< the paper's filaments: 0.5 µm in 0.1 µm segments, rigidity 0.075 pN·µm²
 
   static constexpr int min_valency = 2, max_valency = 7;
   void validate() const {
     if (valency < min_valency || valency > max_valency) throw_parameter("valency", valency, "an integer in [2, 7]");
     require_positive("box (µm)", box);
     if (filaments == 0) throw_parameter("filaments", filaments, ">= 1");
+    fibers.validate();
   }
 };
 
@@ -61,7 +63,7 @@ PaperScene<V, Extra...> make_paper_scene(const PaperParameters& p) {
                                 Crosslinkers(p.crosslinkers, box, CouplesParameters{.stiffness = 250}, paper_binder(), paper_binder()),
                                 Motors(p.motors, box, CouplesParameters{.stiffness = 250}, paper_motor(), paper_motor()),
                                 Multilinkers<V>{}, Extra{}...);
-  place_fibers(scene.objects(), p.filaments, FiberParameters{}, box, p.seed);
+  place_fibers(scene.objects(), p.filaments, p.fibers, box, p.seed);
   scene.template effect<Multilinkers<V>>().place(scene.objects(), p.multilinkers, box, p.seed);
   return scene;
 }
