@@ -10,7 +10,7 @@ cmake --preset dev >/dev/null
 cmake --build --preset dev -j "$(nproc)" --target acto_paper_scene acto_order_parameters
 out=${ACTO_DEMO_OUT:-demo-run}
 build/dev/examples/acto_paper_scene --filaments 250 --motors 250 --crosslinkers 250 --multilinkers 250 \
-  --time 20 --frame-interval 1 --record-interval 1 --graphml-at 10,20 --checkpoint "$out/final.ckpt" --out "$out" "$@"
+  --time 20 --frame-interval 1 --record-interval 1 --graphml-at 10,20 --checkpoint "$out/final.ckpt" --out "$out" --overwrite "$@"
 /usr/bin/python3 scripts/plot_run.py "$out"
 last=$(ls "$out"/frames/*.csv | tail -n 1)
 echo "order parameters of the last frame ($last):"

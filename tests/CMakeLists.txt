@@ -27,13 +27,14 @@ function(acto_test name)
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 endfunction()
 
-# acto_test_folder(label): every test_*.cpp of the calling folder in one executable, test_<label>.
+# acto_test_folder(label): every test_*.cpp of the calling folder and its subfolders (which mirror
+# include/acto: unit/record/test_recorder.cpp tests acto/record/recorder.hpp) in one executable, test_<label>.
 function(acto_test_folder label)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
   acto_test(test_${label} LABEL ${label} SOURCES ${sources})
 endfunction()
 
-set(ACTO_TEST_FOLDERS unit physics stability graph stats package example compile_fail CACHE STRING "Test folders to build")
+set(ACTO_TEST_FOLDERS unit physics stability graph stats package example compile_fail readme CACHE STRING "Test folders to build")
 foreach(dir ${ACTO_TEST_FOLDERS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

@@ -1,6 +1,6 @@
 #pragma once
 // acto's graph module: proximity and binding graphs of filament snapshots, network-theory,
-// gelation and polymer order parameters (SPEC §4), all on Boost.Graph concepts.
+// gelation and polymer order parameters (docs/graphs.md), all on Boost.Graph concepts.
 #include "acto/graph/assortativity.hpp"
 #include "acto/graph/betweenness_centrality.hpp"
 #include "acto/graph/binding_graph.hpp"

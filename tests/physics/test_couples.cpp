@@ -1,5 +1,6 @@
-// Kinetics of hands and couples against their exact per-step laws (SPEC §3, §5), on fixed
-// fibers (kinetics only, no mechanics), so that every rate is measured on a known geometry.
+// Kinetics of hands and couples against their exact per-step laws (docs/model.md,
+// docs/validation.md), on fixed fibers (kinetics only, no mechanics), so that every rate is
+// measured on a known geometry.
 //
 // Per step a free hand with k candidates binds with p_on = 1 − (1 − p)^k, p = 1 − exp(−kon τ),
 // and a bound hand unbinds with p_off = 1 − exp(−koff τ) (the Exp(1) counter spent at koff τ per

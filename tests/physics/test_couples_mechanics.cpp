@@ -1,5 +1,5 @@
 // Couples in the implicit mechanics: motors sliding antiparallel fibers, and the thermal
-// fluctuation of a link (SPEC §5).
+// fluctuation of a link (docs/validation.md).
 #include <catch2/catch.hpp>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Fiber dynamics against analytic targets (SPEC §5): centre-of-mass diffusion, bending
+// Fiber dynamics against analytic targets (docs/validation.md): centre-of-mass diffusion, bending
 // relaxation of the first free–free mode, confinement.
 #include <catch2/catch.hpp>
 

@@ -1,4 +1,4 @@
-// Thermal shape of a soft fiber against the discrete chain's own prediction (SPEC §5).
+// Thermal shape of a soft fiber against the discrete chain's own prediction (docs/validation.md).
 //
 // The bending energy (κ/2ℓ³)Σ|xᵢ₊₁ − 2xᵢ + xᵢ₋₁|² equals (κ/ℓ)Σ(1 − cos θᵢ) for the angles θᵢ
 // between consecutive unit segments, a = κ/(ℓ kT) = Lp/ℓ. A chain of independent bond directions

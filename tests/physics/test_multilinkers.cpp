@@ -117,7 +117,7 @@ TEST_CASE("The block preconditioner holds the singles' terms", "[physics][multil
     auto& ml = scene.effect<ML>();
     ml.add(o, Vec3(0, 0.007, 0));
     for (int a = 0; a < hands; ++a) ml.attach(o, 0, a, 0, 0.24 + 0.004 * a, 1.0);
-    acto::ImplicitEuler integrate({.dt = 0.004, .preconditioner = preconditioner});
+    acto::ImplicitEuler integrate({.dt = 0.004, .preconditioner = preconditioner, .solver = acto::Solver::bicgstab});
     int most = 0;
     for (int s = 0; s < 50; ++s) most = std::max(most, integrate.step(scene).iterations);
     return most;

@@ -1,5 +1,6 @@
-// Brownian motion of free solids against Stokes (SPEC §5): translational D = kT / (6πηR),
-// rotational D_r = kT / (8πηR³). Tolerances come from the sampling error of each estimate.
+// Brownian motion of free solids against Stokes (docs/validation.md): translational
+// D = kT / (6πηR), rotational D_r = kT / (8πηR³). Tolerances come from the sampling error of
+// each estimate.
 #include <catch2/catch.hpp>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Steric repulsion (SPEC §3): grid against brute force, f = −∇E, separation of overlapping
+// Steric repulsion (docs/model.md): grid against brute force, f = −∇E, separation of overlapping
 // spheres and crossing segments, finite forces on degenerate geometry, parameter checks.
 #include <catch2/catch.hpp>
 

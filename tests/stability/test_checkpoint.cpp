@@ -76,8 +76,8 @@ TEST_CASE("CG's automatic elimination: restarts inside a trial and after the ver
   // Periods of 16 steps open with 3 trial steps of each of CG's four paths: a split at step 2
   // falls inside the trials, one at step 29 after the second period's verdict (its iteration
   // counts are in the file).
-  const IntegratorParameters cg{.dt = 0.004, .solver = Solver::conjugate_gradient, .trial_period = 16,
-                                .trial_steps = 3};
+  const IntegratorParameters cg{.dt = 0.004, .solver = Solver::conjugate_gradient,
+                                .cost_model = {.trial_period = 16, .trial_steps = 3}};
   for (const int split : {2, 29}) {
     CAPTURE(split);
     const int steps = 40;

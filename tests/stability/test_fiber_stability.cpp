@@ -67,7 +67,8 @@ TEST_CASE("a solve that cannot converge raises acto::error naming the step", "[s
   place_fibers(scene.objects(), 10, FiberParameters{}, Box<3>(0.6), 6);
   scene.objects().add_fiber(FiberParameters{}, Vec3(0.2, 0.2, 0), Vec3(1, 1, 0));
   // An unreachable tolerance within an iteration limit: an error, not a hang or a silent step.
-  ImplicitEuler integrator({.dt = 0.016, .tolerance = 1e-300, .max_iterations = 5, .preconditioner = Preconditioner::none});
+  ImplicitEuler integrator(
+      {.dt = 0.016, .tolerance = 1e-300, .max_iterations = 5, .preconditioner = Preconditioner::none, .solver = Solver::bicgstab});
   CHECK_THROWS_WITH(integrator.step(scene), Contains("step 0") && Contains("did not converge") && Contains("5 iterations") && Contains("largest at fiber"));
 }
 

@@ -1,5 +1,5 @@
-// Stability of multilinkers and steric (DESIGN "Tests"): all hands on one fiber, stiff links at
-// large dt, objects outside the box at start, coincident multilinkers.
+// Stability of multilinkers and steric (docs/validation.md): all hands on one fiber, stiff
+// links at large dt, objects outside the box at start, coincident multilinkers.
 #include <catch2/catch.hpp>
 
 #include <cmath>

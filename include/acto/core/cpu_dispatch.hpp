@@ -3,7 +3,7 @@
 // have (target attribute, everything inlined into the copy by flatten), chosen at run time.
 // Portable builds target the x86-64 baseline: SSE2, no POPCNT, no AVX.
 //   with_fast_popcount: without POPCNT, std::popcount is a dozen-op bit-twiddling sequence,
-//     10-20x slower in the triangle and Brandes kernels.
+//     which dominates the triangle and Brandes kernels.
 //   with_avx2: 4-wide double lanes (no FMA: the copy rounds as the portable code does, so a
 //     trajectory does not depend on the CPU it runs on).
 #if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))

@@ -21,7 +21,7 @@ using Coordinates = Eigen::VectorXd;
 
 /// Whether every entry is finite, in one vectorised pass: x·0 is 0 for a finite x and NaN for an
 /// infinite or NaN one, and a NaN term makes the sum NaN. (Eigen's allFinite tests entry by entry,
-/// unvectorised: 0.7% of the paper scene's step for its three whole-scene checks.)
+/// unvectorised, and the step checks the whole scene three times.)
 inline bool all_finite(const Eigen::VectorXd& x) { return (x.array() * 0.0).sum() == 0.0; }
 
 template <int Dim>

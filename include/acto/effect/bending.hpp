@@ -1,6 +1,6 @@
 #pragma once
 // Bending: elastic energy of every fiber, E = (κ / 2ℓ³) Σᵢ |xᵢ₊₁ − 2xᵢ + xᵢ₋₁|², free ends
-// (SPEC §2; Nedelec & Foethke 2007, Eq. 9). Linear in x, so its Jacobian is exact and constant:
+// (docs/model.md; Nedelec & Foethke 2007, Eq. 9). Linear in x, so its Jacobian is exact and constant:
 // K = −(κ/ℓ³) D₂ᵀD₂ on each axis.
 #include <string_view>
 

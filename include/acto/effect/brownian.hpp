@@ -1,6 +1,6 @@
 #pragma once
 // Brownian: thermal noise on every body, consistent with its drag (fluctuation–dissipation,
-// SPEC §2). Without it the dynamics is deterministic (relaxation tests).
+// docs/numerics.md). Without it the dynamics is deterministic (relaxation tests).
 #include <string_view>
 
 #include "acto/core/vector.hpp"

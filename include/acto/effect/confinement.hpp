@@ -1,7 +1,7 @@
 #pragma once
 // Confinement<Shape>: a one-sided Hookean spring k × (distance to the boundary) on every
 // confined point outside the shape (fiber vertices; solid points with a radius), implicit
-// (SPEC §3). Linearised at the step's start: the set of points outside and their Jacobians.
+// (docs/model.md). Linearised at the step's start: the set of points outside and their Jacobians.
 #include <string_view>
 #include <vector>
 

@@ -1,6 +1,6 @@
 #pragma once
 // Couples<HandA, HandB>: a population of couples, two hands joined by a Hookean link
-// (SPEC §1, §3): α-actinin crosslinkers (two binders), myosin minifilaments (two motors).
+// (docs/model.md): α-actinin crosslinkers (two binders), myosin minifilaments (two motors).
 //
 // Mechanics: every doubly bound couple is a LinkSpring between its hands' interpolated
 // positions, implicit in the solve (force, Jacobian–vector product, and the per-body blocks of
@@ -21,7 +21,7 @@
 //    two: factor 1/2) is within range r of some fiber with probability σ L_tot / V (σ = π r² in
 //    3D, 2r in 2D: the capture cross-section; L_tot the total fiber length) and then binds with
 //    p = 1 − exp(−kon τ). So attachments of each hand type form a Poisson process along the
-//    fibers of density N_free σ p / (2V), i.e. mean spacing 2V / (N_free π r² p) (SPEC §3); the
+//    fibers of density N_free σ p / (2V), i.e. mean spacing 2V / (N_free π r² p) (docs/model.md); the
 //    chosen couples bind there, at uniformly drawn fiber positions. This treats binding as
 //    reaction-limited (√(2Dτ) ≈ 0.28 µm per step for D = 10 µm²/s, far above r) and ignores
 //    overlapping capture cylinders and capture volume outside the box. A couple whose hands

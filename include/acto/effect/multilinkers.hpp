@@ -1,5 +1,5 @@
 #pragma once
-// Multilinkers<V, Hand>: a population of multilinkers (CaMKII-like, SPEC §1): each a rigid
+// Multilinkers<V, Hand>: a population of multilinkers (CaMKII-like, docs/model.md): each a rigid
 // sphere MultilinkerSolid<V> carrying V grafted singles, one per anchor (stiffness 200 pN/µm,
 // hand kon 5 /s, range 6 nm, koff 0.1 /s in the paper). A multilinker bound to k different
 // filaments links all k of them (bound_filaments, linked_pairs: the gelation analysis).

@@ -1,7 +1,7 @@
 #pragma once
-// All network-theory order parameters of SPEC §4 in one call, sharing the work: one compact graph,
-// one set of bit rows (triangles and Brandes), one component labelling (shortest paths), one
-// all-pairs BFS (Brandes', whose levels give the mean shortest path too).
+// All network-theory order parameters (docs/graphs.md) in one call, sharing the work: one
+// compact graph, one set of bit rows (triangles and Brandes), one component labelling (shortest
+// paths), one all-pairs BFS (Brandes', whose levels give the mean shortest path too).
 // Conventions are those of the single-purpose headers (NetworkX's definitions; see each).
 #include <algorithm>
 #include <cstddef>

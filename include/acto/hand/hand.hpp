@@ -1,8 +1,8 @@
 #pragma once
 // Hand<Activity, Unbinding>: an actin-binding site. It binds a fiber segment within
-// `binding_range` at rate `binding_rate` (SPEC §3, binding.hpp), acts while bound (Activity:
-// Binder, Motor, or a user's struct), and unbinds by its Unbinding law. The policies are chosen
-// at compile time, replacing Cytosim's `activity` string.
+// `binding_range` at rate `binding_rate` (docs/model.md, binding.hpp), acts while bound
+// (Activity: Binder, Motor, or a user's struct), and unbinds by its Unbinding law. The policies
+// are chosen at compile time, replacing Cytosim's `activity` string.
 #include <concepts>
 #include <cstdint>
 #include <limits>
@@ -65,10 +65,11 @@ struct HandState {
   bool bound() const { return fiber != no_fiber; }
 };
 
-/// The seed paper's α-actinin hand (SPEC §1): kon 5 /s, range 17.5 nm, koff 0.1 /s.
+/// The seed paper's α-actinin hand (its Table S.I; docs/model.md): kon 5 /s, range 17.5 nm,
+/// koff 0.1 /s.
 inline Hand<Binder> paper_binder() { return {.binding_rate = 5, .binding_range = 0.0175, .unbinding = {.rate = 0.1}}; }
-/// The seed paper's myosin hand (SPEC §1): kon 10 /s, range 50 nm, koff 0.1 /s, v0 0.2 µm/s,
-/// stall 6 pN.
+/// The seed paper's myosin hand (its Table S.I; docs/model.md): kon 10 /s, range 50 nm,
+/// koff 0.1 /s, v0 0.2 µm/s, stall 6 pN.
 inline Hand<Motor> paper_motor() {
   return {.binding_rate = 10, .binding_range = 0.05, .unbinding = {.rate = 0.1},
           .activity = {.unloaded_speed = 0.2, .stall_force = 6}};

@@ -1,7 +1,8 @@
 #pragma once
-// Motor: a hand that walks towards the plus end with the linear force–velocity law (SPEC §3;
-// Cytosim's `activity = move`): per step it moves by τ v0 (1 + f·t / f_stall), clamped to
-// [0, 2 τ v0], f the force of its link on it, t the fiber direction (f·t < 0 opposes motion).
+// Motor: a hand that walks towards the plus end with the linear force–velocity law
+// (docs/model.md; Cytosim's `activity = move`): per step it moves by τ v0 (1 + f·t / f_stall),
+// clamped to [0, 2 τ v0], f the force of its link on it, t the fiber direction (f·t < 0
+// opposes motion).
 // Continuous abscissa, no lattice.
 #include <algorithm>
 #include <cstdint>

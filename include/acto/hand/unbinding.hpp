@@ -1,7 +1,7 @@
 #pragma once
 // Unbinding laws of a bound hand: the rate koff(f) at which it detaches under a link force of
-// magnitude f (SPEC §3). A user's own law is a struct with `double rate_at(double force) const`
-// and `void validate(std::string_view who) const`.
+// magnitude f (docs/model.md). A user's own law is a struct with
+// `double rate_at(double force) const` and `void validate(std::string_view who) const`.
 #include <cmath>
 #include <concepts>
 #include <limits>

@@ -44,8 +44,8 @@ inline void write_atomically(const std::filesystem::path& path, const std::funct
 
 /// Appends text to `path` atomically: the old content copied to a temporary by the file system
 /// (std::filesystem::copy_file: sendfile on Linux, no pass through user memory), the new text
-/// appended, then renamed. A copy per call still, but the paper scene's links.csv, 164 MB after
-/// 600 s, costs 28–65 ms a frame so, where rewriting it from memory cost 280 ms (84 s of a 600 s run).
+/// appended, then renamed. Still a copy per call, but a long run's links.csv grows to hundreds
+/// of megabytes, and rewriting it from memory every frame cost several times as much.
 inline void append_atomically(const std::filesystem::path& path, const std::string& text) {
   std::filesystem::path tmp = path;
   tmp += ".tmp";

@@ -1,5 +1,5 @@
 #pragma once
-// CoupleState: one couple, two hands joined by a Hookean link (SPEC §1, §3), as plain data so
+// CoupleState: one couple, two hands joined by a Hookean link (docs/model.md), as plain data so
 // a population is a vector of PODs (checkpointing). The kinetics live in effect/couples.hpp.
 #include <algorithm>
 #include <array>

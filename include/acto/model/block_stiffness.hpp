@@ -128,8 +128,8 @@ class BlockStiffness {
     Rigid m(values);
     m.template topLeftCorner<Dim, Dim>() += k;
     // Points at their solid's centre (Objects::centre_arm, as SolidContactFactor takes them) add
-    // to the translations alone: the steric contacts' terms had been 2.2% of the step after
-    // 450 s of the paper scene.
+    // to the translations alone: the steric contacts' terms, many once the multilinkers condense,
+    // skip the arm products.
     const double centre = Objects<Dim>::centre_arm;
     if (ri.isZero(centre) && rj.isZero(centre)) return;
     const auto ai = arm_block(ri), aj = arm_block(rj);

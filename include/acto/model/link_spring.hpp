@@ -1,6 +1,6 @@
 #pragma once
-// LinkSpring: a Hookean spring between two interpolated points (SPEC §3), the link of a couple
-// and of a single (a solid anchor is an Interpolation of weight 0).
+// LinkSpring: a Hookean spring between two interpolated points (docs/model.md), the link of a
+// couple and of a single (a solid anchor is an Interpolation of weight 0).
 //
 // With d = x_b − x_a, E = ½ k (|d| − L0)² and the force on a is f_a = k (|d| − L0) d/|d| (on b,
 // −f_a), spread on the flanking points by the interpolation weights. Linearised for the
@@ -77,7 +77,7 @@ struct LinkSpring {
   }
   /// out += (∂f/∂x) v, isotropic (rest_length = 0: G = k I). The inner loop of every Krylov
   /// iteration (thousands of links): on raw coordinates, because the generic Eigen path was not
-  /// inlined (15% of a step, perf).
+  /// inlined there.
   template <int Dim>
   void add_stiffness(const Coordinates& v, Coordinates& out) const {
     double fa[Dim];

@@ -1,6 +1,6 @@
 #pragma once
 // Fiber<Dim>: an inextensible, bendable polar filament, a chain of points at equal spacing;
-// minus end = first point, plus end = last (SPEC §1).
+// minus end = first point, plus end = last (docs/model.md).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -27,7 +27,7 @@ struct FiberParameters {
     require_positive("fiber radius (µm)", radius);
   }
   /// Number of segments: n = max(1, round(L / segmentation)), the count whose segment length is
-  /// closest to the segmentation (SPEC §2).
+  /// closest to the segmentation (docs/model.md).
   int segments() const {
     const double n = std::round(length / segmentation);
     if (!(n < 1e6)) throw_parameter("fiber length / segmentation", length / segmentation, "< 1e6 segments");
@@ -52,7 +52,7 @@ struct FiberRecord {
   std::size_t first_point = 0;  ///< index of the minus end in the flat storage
   int segments = 1;
   double segment_length = 0;  ///< µm, exact after each step
-  double bending_stiffness = 0;  ///< κ/ℓ³ (pN/µm), the discrete bending modulus (SPEC §2)
+  double bending_stiffness = 0;  ///< κ/ℓ³ (pN/µm), the discrete bending modulus
   double drag = 0;            ///< total ξ (pN·s/µm)
   // Per-step projection cache: unit segment directions and the LDLᵀ of the tridiagonal JJᵀ.
   std::vector<double> direction;    // Dim × segments
@@ -75,7 +75,7 @@ class Fiber {
   double segment_length() const { return record_->segment_length; }
   double rigidity() const { return record_->parameters.rigidity; }
   double radius() const { return record_->parameters.radius; }
-  /// κ/ℓ³ (pN/µm): E = (κ/2ℓ³) Σ |xᵢ₊₁ − 2xᵢ + xᵢ₋₁|² (SPEC §2).
+  /// κ/ℓ³ (pN/µm): E = (κ/2ℓ³) Σ |xᵢ₊₁ − 2xᵢ + xᵢ₋₁|² (Nedelec & Foethke 2007, Eq. 9).
   double bending_stiffness() const { return record_->bending_stiffness; }
   /// Total drag ξ (pN·s/µm); each point has mobility num_points() / ξ.
   double drag() const { return record_->drag; }

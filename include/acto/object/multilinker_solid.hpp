@@ -1,8 +1,8 @@
 #pragma once
 // MultilinkerSolid<V>: a rigid sphere of radius R (6 nm in the paper) carrying V massless anchor
-// points on its surface at the Tammes positions (SPEC §1). In the scene it is one solid: a centre
-// point of radius R (the only point with drag, confined and steric: drag 6πηR, rotational drag
-// 8πηR³), then the V anchors of radius 0.
+// points on its surface at the Tammes positions (docs/model.md). In the scene it is one solid: a
+// centre point of radius R (the only point with drag, confined and steric: drag 6πηR, rotational
+// drag 8πηR³), then the V anchors of radius 0.
 //
 // Rotation noise. A free 6 nm sphere in η = 0.5 has D_r = kT/(8πηR³) ≈ 1550 rad²/s, i.e. a
 // Brownian rotation vector of ~3.5 rad rms per 4 ms step. The integrator applies it linearised

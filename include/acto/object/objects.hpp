@@ -346,8 +346,8 @@ class Objects {
   }
   /// v = J w over a solid's points (v points at its first coordinate).
   void solid_motion(std::size_t solid, const RigidVector& w, double* v) const { rigid_motion(solids_[solid], w, v); }
-  /// Smallest per-step Brownian displacement √(2 kT μ dt) over all bodies (SPEC §2: the scale
-  /// of the solver's tolerance).
+  /// Smallest per-step Brownian displacement √(2 kT μ dt) over all bodies: the scale of the
+  /// solver's tolerance (docs/numerics.md).
   double min_brownian_displacement(double dt) const {
     double mobility = 0;
     bool any = false;
@@ -356,9 +356,10 @@ class Objects {
     for (const auto& s : solids_) take(1 / s.drag_translation);
     return any ? std::sqrt(2 * medium_.kT * mobility * dt) : 0.0;
   }
-  /// Adds the Brownian displacement of one step to dx (fluctuation–dissipation, SPEC §2): for a
-  /// fiber μP of a Gaussian force √(2kTξᵥ/dt) per coordinate, times dt; for a solid a random
-  /// rigid motion with ⟨dv²⟩ = 2kT dt/ξₜ per axis and ⟨dθ²⟩ = 2kT dt/ξᵣ per rotation axis.
+  /// Adds the Brownian displacement of one step to dx (fluctuation–dissipation,
+  /// docs/numerics.md): for a fiber μP of a Gaussian force √(2kTξᵥ/dt) per coordinate, times dt;
+  /// for a solid a random rigid motion with ⟨dv²⟩ = 2kT dt/ξₜ per axis and ⟨dθ²⟩ = 2kT dt/ξᵣ per
+  /// rotation axis.
   void add_brownian_displacement(double dt, std::uint64_t seed, std::uint64_t step, Coordinates& dx) const {
     std::vector<double> force, motion;
     for (std::size_t b = 0; b < bodies_.size(); ++b) {

@@ -1,5 +1,5 @@
 #pragma once
-// Solid<Dim>: a rigid set of points moving as one body (SPEC §2). Points with a radius carry
+// Solid<Dim>: a rigid set of points moving as one body (docs/model.md). Points with a radius carry
 // Stokes drag (6πηR translation, 8πηR³ rotation); massless points only carry forces (anchors).
 #include <cmath>
 #include <cstddef>
@@ -45,10 +45,9 @@ Eigen::Matrix<double, Dim, Dim> best_rotation(const std::vector<Vec<Dim>>& shape
   // The rotation is the orthogonal polar factor of h. Newton's iteration X ← ½(ζX + (ζX)⁻ᵀ),
   // scaled on its first step by ζ = (‖X⁻¹‖_F / ‖X‖_F)^½ (Higham, "Functions of Matrices", 2008,
   // §8.6, Eq. 8.25), converges in a few steps when h is well conditioned with det h > 0, the
-  // case of a solid that spans Dim dimensions (profiled on the paper scene: 7.3% of a step with
-  // the Jacobi SVD, 3.6% with this; the determinant scaling |det X|^(−1/Dim) on every step cost
-  // a cube root each, 2.4% of the step); collinear or planar solids (h singular) and failures
-  // take the SVD.
+  // case of a solid that spans Dim dimensions, at about half the cost of a Jacobi SVD (the
+  // determinant scaling |det X|^(−1/Dim) would cost a cube root every step); collinear or planar
+  // solids (h singular) and failures take the SVD.
   // Well conditioned: det h not small against the Dim-th power of its RMS singular value.
   static_assert(Dim == 2 || Dim == 3);
   const double mean_square = h.squaredNorm() / Dim;
@@ -58,8 +57,8 @@ Eigen::Matrix<double, Dim, Dim> best_rotation(const std::vector<Vec<Dim>>& shape
     for (int iteration = 0; iteration < 12; ++iteration) {
       const Matrix inverse_transpose = x.inverse().transpose();
       // Scaled on the first step alone: after it a solid's X is orthogonal to the square of the
-      // step's small rotation, where unscaled Newton converges quadratically (three square roots
-      // per step were 1.5% of the paper scene's step).
+      // step's small rotation, where unscaled Newton converges quadratically, so later square
+      // roots would buy nothing.
       const double zeta = iteration == 0 ? std::sqrt(inverse_transpose.norm() / x.norm()) : 1.0;
       if (!std::isfinite(zeta) || !(zeta > 0)) break;
       const Matrix next = 0.5 * (zeta * x + inverse_transpose / zeta);

@@ -57,8 +57,8 @@ class Recorder {
   void start(const Scene& scene, const Integrator& integrator) {
     static_assert(Scene::dimension == Dim);
     const double dt = integrator.parameters().dt;
-    record::prepare_run_directory(s_.out, s_.overwrite, s_.restart);
     if (!s_.checkpoint.empty()) record::require_writable_file(s_.checkpoint, "checkpoint");
+    record::prepare_run_directory(s_.out, s_.overwrite, s_.restart);
     std::filesystem::create_directories(s_.out / "frames");
     if (s_.vtk) std::filesystem::create_directories(s_.out / "vtk");
     if (!s_.graphml_at.empty()) std::filesystem::create_directories(s_.out / "graphs");

@@ -28,7 +28,7 @@ struct PaperParameters {
   std::size_t filaments = 1000, motors = 1000, crosslinkers = 1000, multilinkers = 1000;
   int valency = 6;           ///< hands per multilinker, 2 to 7 (Tammes placements)
   double box = 2.0;          ///< side of the confining cube (µm)
-  bool steric = true;        ///< steric repulsion between filaments and multilinkers
+  bool steric = true;        ///< steric repulsion between the multilinkers (the filaments are phantom)
   std::uint64_t seed = 1;    ///< placement and every random draw of the run
   FiberParameters fibers{};  ///< the paper's filaments: 0.5 µm in 0.1 µm segments, rigidity 0.075 pN·µm²
 

@@ -32,7 +32,7 @@ class Box {
     return p;
   }
 
-  /// Confinement of one point by a one-sided spring of stiffness k towards the box (SPEC §3):
+  /// Confinement of one point by a one-sided spring of stiffness k towards the box (docs/model.md):
   /// each axis outside is pulled back independently. Writes the force, the stiffness matrix
   /// ∂f/∂x, returns the energy; returns false when the point is inside.
   bool confine(const Vec<Dim>& p, double k, Vec<Dim>& force, Eigen::Matrix<double, Dim, Dim>& stiffness,

@@ -28,8 +28,8 @@ class Sphere {
       if (p.squaredNorm() <= r * r) return p;
     }
   }
-  /// Confinement by a one-sided spring k × (|p| − R) along the radius (SPEC §3). The stiffness
-  /// is the exact Hessian of ½k(|p| − R)²: k[n nᵀ + (1 − R/|p|)(I − n nᵀ)], negated.
+  /// Confinement by a one-sided spring k × (|p| − R) along the radius (docs/model.md). The
+  /// stiffness is the exact Hessian of ½k(|p| − R)²: k[n nᵀ + (1 − R/|p|)(I − n nᵀ)], negated.
   bool confine(const Vec<Dim>& p, double k, Vec<Dim>& force, Eigen::Matrix<double, Dim, Dim>& stiffness,
                double& energy) const {
     const double distance = p.norm();
