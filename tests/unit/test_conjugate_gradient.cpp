@@ -176,7 +176,7 @@ TEST_CASE("a solid's Gram solve agrees with the pseudo-inverse, collinear and si
     const Eigen::VectorXd f = random_matrix(static_cast<Eigen::Index>(3 * points), 1, generator);
     const auto load = objects.solid_load(s, f.data());  // Jᵀf: no part along a motionless rotation
     const Eigen::Matrix<double, 6, 1> expected = gram.completeOrthogonalDecomposition().pseudoInverse() * load;
-    const Objects<3>::GramSolver solver(objects, s);
+    const Objects<3>::GramSolver solver(objects.solid_arms(s));
     const Eigen::Matrix<double, 6, 1> y = solver.solve(load);
     CHECK((gram * y - load).norm() < 1e-10 * load.norm());
     // matrix() is what solve() inverts: JᵀJ, plus the motionless rotations' projector if any.

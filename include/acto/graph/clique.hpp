@@ -218,109 +218,122 @@ inline std::vector<std::uint32_t> greedy_clique(const BitMatrix& adj, std::size_
   return best;
 }
 
+// The dense path (n within the global bit rows): renumbered densest core first, each vertex's
+// clique among its later neighbours in the degeneracy order searched on the global bit matrix.
+inline void maximum_clique_dense(const NetworkGraph& g, const Degeneracy& d, std::vector<std::uint32_t>& best_clique) {
+  const std::size_t n = g.vertex_count();
+  std::size_t best = best_clique.size();
+  // Renumber so that index i is the i-th vertex from the end of the peeling (densest core first);
+  // the clique through i among lower indices (i's later neighbours in the degeneracy order, at
+  // most core(i) of them) is searched with the candidates as a bit mask of the global rows.
+  std::vector<std::uint32_t> old_of(d.order.rbegin(), d.order.rend()), new_of(n);
+  for (std::size_t i = 0; i < n; ++i) new_of[old_of[i]] = std::uint32_t(i);
+  BitMatrix adj(n, BitMatrix::words_for(n));
+  for (std::size_t v = 0; v < n; ++v)
+    for (auto u : g.neighbors(v)) adj.set(new_of[v], new_of[u]);
+  // A good clique first makes the core and colour bounds prune most searches at once.
+  best_clique = greedy_clique(adj, std::min<std::size_t>(n, 8));
+  for (auto& v : best_clique) v = old_of[v];
+  best = best_clique.size();
+  MaxCliqueSearch search(adj);
+  std::vector<std::uint64_t> P(adj.words());
+  for (std::size_t i = 1; i < n; ++i) {
+    if (d.core[old_of[i]] + 1 <= best) continue;
+    const std::uint64_t* row = adj.row(i);
+    std::size_t count = 0;
+    for (std::size_t k = 0; k < P.size(); ++k) {
+      const std::size_t lo = k << 6;
+      P[k] = lo + 64 <= i ? row[k] : (lo < i ? row[k] & ((std::uint64_t(1) << (i - lo)) - 1) : 0);
+      count += std::size_t(std::popcount(P[k]));
+    }
+    if (count + 1 <= best) continue;
+    if (search.run(P, 1, best)) {
+      best_clique = {old_of[i]};
+      for (auto v : search.clique()) best_clique.push_back(old_of[v]);
+    }
+  }
+}
+
+// Removes from P (and its local degrees ldeg) every candidate with fewer than best - 1 neighbours
+// in P, repeatedly; `local` maps a vertex to its index in P (UINT32_MAX elsewhere), cleared on return.
+inline void peel_candidates(const NetworkGraph& g, std::size_t best, std::vector<std::uint32_t>& P, std::vector<std::uint32_t>& ldeg,
+                            std::vector<std::uint32_t>& local) {
+  std::vector<std::uint32_t> stack;
+  std::vector<char> gone(P.size(), 0);
+  for (std::size_t k = 0; k < P.size(); ++k)
+    if (ldeg[k] + 1 < best) stack.push_back(std::uint32_t(k)), gone[k] = 1;
+  while (!stack.empty()) {
+    const auto k = stack.back();
+    stack.pop_back();
+    for (auto u : g.neighbors(P[k])) {
+      const auto j = local[u];
+      if (j == UINT32_MAX || gone[j]) continue;
+      if (--ldeg[j] + 1 < best) stack.push_back(j), gone[j] = 1;
+    }
+  }
+  for (auto u : P) local[u] = UINT32_MAX;
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < P.size(); ++k)
+    if (!gone[k]) P[kept] = P[k], ldeg[kept++] = ldeg[k];
+  P.resize(kept);
+  ldeg.resize(kept);
+}
+
+// The sparse path (large graphs): each vertex's clique among its later neighbours in the
+// degeneracy order, in a small local bit matrix (size <= core number).
+inline void maximum_clique_sparse(const NetworkGraph& g, const Degeneracy& d, std::vector<std::uint32_t>& best_clique) {
+  const std::size_t n = g.vertex_count();
+  std::size_t best = best_clique.size();
+  std::vector<std::uint32_t> pos(n), local(n, UINT32_MAX);
+  for (std::size_t i = 0; i < n; ++i) pos[d.order[i]] = std::uint32_t(i);
+  for (std::size_t i = n; i-- > 0;) {
+    const auto v = d.order[i];
+    if (d.core[v] + 1 <= best) continue;
+    std::vector<std::uint32_t> P;
+    for (auto u : g.neighbors(v))
+      if (pos[u] > i) P.push_back(u);
+    if (P.size() + 1 <= best) continue;
+    for (std::size_t k = 0; k < P.size(); ++k) local[P[k]] = std::uint32_t(k);
+    std::vector<std::uint32_t> ldeg(P.size(), 0);
+    for (std::size_t k = 0; k < P.size(); ++k)
+      for (auto u : g.neighbors(P[k]))
+        if (local[u] != UINT32_MAX) ++ldeg[k];
+    // A member of a clique larger than `best` through v has >= best - 1 neighbours in P.
+    peel_candidates(g, best, P, ldeg, local);
+    if (P.size() + 1 <= best) continue;
+    {
+      std::vector<std::uint32_t> idx(P.size());
+      for (std::size_t k = 0; k < P.size(); ++k) idx[k] = std::uint32_t(k);
+      // The candidates in reverse degeneracy order.
+      std::sort(idx.begin(), idx.end(), [&](auto a, auto b) { return pos[P[a]] > pos[P[b]]; });
+      std::vector<std::uint32_t> Q(P.size());
+      for (std::size_t k = 0; k < P.size(); ++k) Q[k] = P[idx[k]];
+      P.swap(Q);
+    }
+    for (std::size_t k = 0; k < P.size(); ++k) local[P[k]] = std::uint32_t(k);
+    BitMatrix adj(P.size(), BitMatrix::words_for(P.size()));
+    for (std::size_t k = 0; k < P.size(); ++k)
+      for (auto u : g.neighbors(P[k]))
+        if (local[u] != UINT32_MAX) adj.set(k, local[u]);
+    std::vector<std::uint64_t> all(adj.words(), ~std::uint64_t(0));
+    if (P.size() % 64) all.back() = (std::uint64_t(1) << (P.size() % 64)) - 1;
+    MaxCliqueSearch search(adj);
+    if (search.run(all, 1, best)) {
+      best_clique = {v};
+      for (auto k : search.clique()) best_clique.push_back(P[k]);
+    }
+    for (auto u : P) local[u] = UINT32_MAX;
+  }
+}
+
 inline std::vector<std::uint32_t> maximum_clique_kernel(const NetworkGraph& g, std::size_t bit_limit) {
   const std::size_t n = g.vertex_count();
   if (n == 0) return {};
   if (g.edge_count() == 0) return {0};
   const Degeneracy d = degeneracy(g);
-  std::vector<std::uint32_t> best_clique;
-  std::size_t best = 0;
-  best = 1;
-  best_clique = {0};
-  if (n <= bit_limit) {
-    // Renumber so that index i is the i-th vertex from the end of the peeling (densest core first);
-    // the clique through i among lower indices (i's later neighbours in the degeneracy order, at
-    // most core(i) of them) is searched with the candidates as a bit mask of the global rows.
-    std::vector<std::uint32_t> old_of(d.order.rbegin(), d.order.rend()), new_of(n);
-    for (std::size_t i = 0; i < n; ++i) new_of[old_of[i]] = std::uint32_t(i);
-    BitMatrix adj(n, BitMatrix::words_for(n));
-    for (std::size_t v = 0; v < n; ++v)
-      for (auto u : g.neighbors(v)) adj.set(new_of[v], new_of[u]);
-    // A good clique first makes the core and colour bounds prune most searches at once.
-    best_clique = greedy_clique(adj, std::min<std::size_t>(n, 8));
-    for (auto& v : best_clique) v = old_of[v];
-    best = best_clique.size();
-    MaxCliqueSearch search(adj);
-    std::vector<std::uint64_t> P(adj.words());
-    for (std::size_t i = 1; i < n; ++i) {
-      if (d.core[old_of[i]] + 1 <= best) continue;
-      const std::uint64_t* row = adj.row(i);
-      std::size_t count = 0;
-      for (std::size_t k = 0; k < P.size(); ++k) {
-        const std::size_t lo = k << 6;
-        P[k] = lo + 64 <= i ? row[k] : (lo < i ? row[k] & ((std::uint64_t(1) << (i - lo)) - 1) : 0);
-        count += std::size_t(std::popcount(P[k]));
-      }
-      if (count + 1 <= best) continue;
-      if (search.run(P, 1, best)) {
-        best_clique = {old_of[i]};
-        for (auto v : search.clique()) best_clique.push_back(old_of[v]);
-      }
-    }
-  } else {
-    // Large sparse graphs: the clique of each vertex among its later neighbours in the
-    // degeneracy order, each in a small local bit matrix (size <= core number).
-    std::vector<std::uint32_t> pos(n), local(n, UINT32_MAX);
-    for (std::size_t i = 0; i < n; ++i) pos[d.order[i]] = std::uint32_t(i);
-    for (std::size_t i = n; i-- > 0;) {
-      const auto v = d.order[i];
-      if (d.core[v] + 1 <= best) continue;
-      std::vector<std::uint32_t> P;
-      for (auto u : g.neighbors(v))
-        if (pos[u] > i) P.push_back(u);
-      if (P.size() + 1 <= best) continue;
-      for (std::size_t k = 0; k < P.size(); ++k) local[P[k]] = std::uint32_t(k);
-      std::vector<std::uint32_t> ldeg(P.size(), 0);
-      for (std::size_t k = 0; k < P.size(); ++k)
-        for (auto u : g.neighbors(P[k]))
-          if (local[u] != UINT32_MAX) ++ldeg[k];
-      // Peel: a member of a clique larger than `best` through v has >= best - 1 neighbours in P.
-      {
-        std::vector<std::uint32_t> stack;
-        std::vector<char> gone(P.size(), 0);
-        for (std::size_t k = 0; k < P.size(); ++k)
-          if (ldeg[k] + 1 < best) stack.push_back(std::uint32_t(k)), gone[k] = 1;
-        while (!stack.empty()) {
-          const auto k = stack.back();
-          stack.pop_back();
-          for (auto u : g.neighbors(P[k])) {
-            const auto j = local[u];
-            if (j == UINT32_MAX || gone[j]) continue;
-            if (--ldeg[j] + 1 < best) stack.push_back(j), gone[j] = 1;
-          }
-        }
-        for (auto u : P) local[u] = UINT32_MAX;
-        std::size_t kept = 0;
-        for (std::size_t k = 0; k < P.size(); ++k)
-          if (!gone[k]) P[kept] = P[k], ldeg[kept++] = ldeg[k];
-        P.resize(kept);
-        ldeg.resize(kept);
-      }
-      if (P.size() + 1 <= best) continue;
-      {
-        std::vector<std::uint32_t> idx(P.size());
-        for (std::size_t k = 0; k < P.size(); ++k) idx[k] = std::uint32_t(k);
-        // The candidates in reverse degeneracy order.
-        std::sort(idx.begin(), idx.end(), [&](auto a, auto b) { return pos[P[a]] > pos[P[b]]; });
-        std::vector<std::uint32_t> Q(P.size());
-        for (std::size_t k = 0; k < P.size(); ++k) Q[k] = P[idx[k]];
-        P.swap(Q);
-      }
-      for (std::size_t k = 0; k < P.size(); ++k) local[P[k]] = std::uint32_t(k);
-      BitMatrix adj(P.size(), BitMatrix::words_for(P.size()));
-      for (std::size_t k = 0; k < P.size(); ++k)
-        for (auto u : g.neighbors(P[k]))
-          if (local[u] != UINT32_MAX) adj.set(k, local[u]);
-      std::vector<std::uint64_t> all(adj.words(), ~std::uint64_t(0));
-      if (P.size() % 64) all.back() = (std::uint64_t(1) << (P.size() % 64)) - 1;
-      MaxCliqueSearch search(adj);
-      if (search.run(all, 1, best)) {
-        best_clique = {v};
-        for (auto k : search.clique()) best_clique.push_back(P[k]);
-      }
-      for (auto u : P) local[u] = UINT32_MAX;
-    }
-  }
+  std::vector<std::uint32_t> best_clique = {0};
+  if (n <= bit_limit) maximum_clique_dense(g, d, best_clique);
+  else maximum_clique_sparse(g, d, best_clique);
   std::sort(best_clique.begin(), best_clique.end());
   return best_clique;
 }

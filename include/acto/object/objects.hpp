@@ -2,7 +2,8 @@
 // Objects<Dim>: the flat storage of every point of a scene, the fibers and solids that own them,
 // and the two operations the integrator needs from bodies: the mobility–projection v = μ P f
 // (Nedelec & Foethke, New J. Phys. 9, 427, 2007, Eq. 4–6) and the exact restoration of the
-// constraints after a step.
+// constraints after a step. Over 400 lines for a reason: those operations' per-body kernels
+// (fibers' projections and Newton restoration, solids' rigid fits) share its private layout.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -17,8 +18,11 @@
 #include "acto/core/random.hpp"
 #include "acto/core/units.hpp"
 #include "acto/core/vector.hpp"
+#include "acto/object/body_ref.hpp"
 #include "acto/object/fiber.hpp"
+#include "acto/object/medium.hpp"
 #include "acto/object/solid.hpp"
+#include "acto/object/solid_gram.hpp"
 
 namespace acto {
 
@@ -33,24 +37,6 @@ struct UpdateStore {
   void operator()(double* out, std::ptrdiff_t k, double value) const { out[k] = base[k] + a * value; }
 };
 }  // namespace detail
-
-/// Physical constants shared by all objects of a scene.
-struct Medium {
-  double kT = units::kT_default;                ///< thermal energy (pN·µm)
-  double viscosity = units::viscosity_paper;    ///< η (pN·s/µm²)
-  void validate() const {
-    require_positive("kT (pN·µm)", kT);
-    require_positive("viscosity (pN·s/µm²)", viscosity);
-  }
-};
-
-/// A body is a fiber or a solid: a contiguous range of points with one mobility–projection.
-struct BodyRef {
-  enum class Kind : std::uint8_t { fiber, solid } kind;
-  std::size_t index;        ///< among the fibers or among the solids
-  std::size_t first_point;
-  std::size_t num_points;
-};
 
 template <int Dim>
   requires valid_dimension<Dim>
@@ -225,92 +211,8 @@ class Objects {
     return j;
   }
   using RigidSquare = Eigen::Matrix<double, rigid_dofs, rigid_dofs>;
-  /// Solves (JᵀJ) y = q for one solid, JᵀJ = Σᵢ JᵢᵀJᵢ at this step's arms rᵢ = xᵢ − c, through
-  /// the Schur complement of its translation block n·I: with s = Σ rᵢ, the rotation solves
-  /// S y_r = q_r − s × q_t / n, S = Σ (|rᵢ|² I − rᵢrᵢᵀ) + [s]×²/n (the inertia of the points
-  /// about their centroid), then y_t = (q_t + s × y_r)/n. S is singular only for rotations that
-  /// move no point (about a collinear solid's axis, or any for a single point): adding their
-  /// projector gives the pseudo-inverse's answer for the loads Jᵀf, which have no such part.
-  class GramSolver {
-   public:
-    GramSolver() = default;
-    GramSolver(const Objects& objects, std::size_t solid) : GramSolver(objects.solid_arms(solid)) {}
-    explicit GramSolver(std::span<const Vec<Dim>> arms) {
-      n_ = static_cast<double>(arms.size());
-      s_.setZero();
-      for (const auto& r : arms) s_ += r;
-      const Vec<Dim> centroid = s_ / n_;
-      // Σ |r|² I − r rᵀ, summed in scalars (the upper triangle, mirrored): summed as Eigen
-      // matrices, the compiler packed the entries through the stack, which stalled on store
-      // forwarding.
-      double sum[Dim][Dim] = {};
-      double reach = 0;
-      Vec<Dim> far = Vec<Dim>::Zero();
-      for (const auto& arm : arms) {
-        const Vec<Dim> r = arm - centroid;
-        const double squared = r.squaredNorm();
-        if constexpr (Dim == 3) {
-          for (int i = 0; i < Dim; ++i) {
-            sum[i][i] += squared - r[i] * r[i];
-            for (int j = i + 1; j < Dim; ++j) sum[i][j] += 0.0 - r[i] * r[j];  // 0 − rᵢrⱼ: as |r|² I − r rᵀ had it
-          }
-        } else {
-          sum[0][0] += squared;
-        }
-        if (squared > reach) reach = (far = r).squaredNorm();
-      }
-      Rotation inertia;
-      for (int i = 0; i < Rotation::RowsAtCompileTime; ++i)
-        for (int j = 0; j < Rotation::RowsAtCompileTime; ++j) inertia(i, j) = i <= j ? sum[i][j] : sum[j][i];
-      if (reach == 0) inertia += Rotation::Identity();
-      else if constexpr (Dim == 3) {
-        const Vec<Dim> axis = far / std::sqrt(reach);
-        bool collinear = true;
-        for (const auto& arm : arms) collinear = collinear && (arm - centroid).cross(axis).squaredNorm() <= 1e-18 * reach;
-        if (collinear) inertia.noalias() += reach * axis * axis.transpose();
-      }
-      inertia_ = inertia;
-      inverse_ = inertia.inverse();
-    }
-    /// JᵀJ itself, with the same motionless rotations made to count: the matrix solve() inverts.
-    RigidSquare matrix() const {
-      RigidSquare m = RigidSquare::Zero();
-      m.template topLeftCorner<Dim, Dim>().diagonal().setConstant(n_);
-      if constexpr (Dim == 3) {
-        Eigen::Matrix3d sx;
-        sx << 0, -s_[2], s_[1], s_[2], 0, -s_[0], -s_[1], s_[0], 0;
-        m.template topRightCorner<3, 3>() = -sx;
-        m.template bottomLeftCorner<3, 3>() = sx;
-        m.template bottomRightCorner<3, 3>() = inertia_ - sx * sx / n_;
-      } else {
-        const Vec<2> u(-s_[1], s_[0]);
-        m.template topRightCorner<2, 1>() = u;
-        m.template bottomLeftCorner<1, 2>() = u.transpose();
-        m(2, 2) = inertia_(0, 0) + u.squaredNorm() / n_;
-      }
-      return m;
-    }
-    RigidVector solve(const RigidVector& q) const {
-      const Vec<Dim> qt = q.template head<Dim>();
-      RigidVector y;
-      if constexpr (Dim == 3) {
-        y.template tail<3>() = inverse_ * (q.template tail<3>() - s_.cross(qt) / n_);
-        y.template head<3>() = (qt + s_.cross(Vec<3>(y.template tail<3>()))) / n_;
-      } else {
-        // 2D: J_i = [I, perp(rᵢ)], perp(r) = (−r_y, r_x); the coupling is perp(s).
-        const Vec<2> u(-s_[1], s_[0]);
-        y[2] = inverse_(0, 0) * (q[2] - u.dot(qt) / n_);
-        y.template head<2>() = (qt - u * y[2]) / n_;
-      }
-      return y;
-    }
-
-   private:
-    using Rotation = Eigen::Matrix<double, rotations, rotations>;
-    double n_ = 1;
-    Vec<Dim> s_ = Vec<Dim>::Zero();
-    Rotation inertia_ = Rotation::Identity(), inverse_ = Rotation::Identity();
-  };
+  /// Solves (JᵀJ) y = q for one solid at this step's arms (object/solid_gram.hpp).
+  using GramSolver = SolidGram<Dim>;
   /// A solid's GramSolver at the last prepare(): the preimage and both solid preconditioners use
   /// it, so it is built once per step, not once per use.
   const GramSolver& gram(std::size_t solid) const { return grams_[solid]; }
