@@ -1,4 +1,9 @@
 cmake_minimum_required(VERSION 3.22)
+# Whether a build type was asked for, read before project() defines CMAKE_BUILD_TYPE (empty): an
+# explicit empty one (the asan preset's, with its own -O1) is the user's and is kept.
+if(DEFINED CMAKE_BUILD_TYPE OR DEFINED ENV{CMAKE_BUILD_TYPE})
+  set(_acto_build_type_given ON)
+endif()
 project(acto VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Header-only actomyosin network mechanics and graph analytics")
 
@@ -7,6 +12,13 @@ if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   set(ACTO_TOP_LEVEL ON)
 else()
   set(ACTO_TOP_LEVEL OFF)
+endif()
+# Release unless told otherwise: acto's programs run about 70x slower unoptimised. Single-config
+# generators only; a multi-config one chooses at build time.
+get_property(_acto_multi_config GLOBAL PROPERTY GENERATOR_IS_MULTI_CONFIG)
+if(ACTO_TOP_LEVEL AND NOT _acto_build_type_given AND NOT _acto_multi_config)
+  message(STATUS "acto: no CMAKE_BUILD_TYPE given, using Release")
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type (Debug, Release, RelWithDebInfo, MinSizeRel)" FORCE)
 endif()
 option(ACTO_BUILD_TESTS "Build acto's tests" ${ACTO_TOP_LEVEL})
 option(ACTO_BUILD_EXAMPLES "Build acto's examples" ${ACTO_TOP_LEVEL})
@@ -51,6 +63,21 @@ install(FILES ${PROJECT_BINARY_DIR}/actoConfig.cmake ${PROJECT_BINARY_DIR}/actoC
 
 if(ACTO_BUILD_TESTS OR ACTO_BUILD_EXAMPLES OR ACTO_BUILD_TOOLS OR ACTO_BUILD_BENCHMARKS)
   include(cmake/actoWarnings.cmake)
+  # The compiler reads CMAKE_CXX_FLAGS, then the build type's flags: the last -O decides.
+  string(TOUPPER "${CMAKE_BUILD_TYPE}" _acto_type)
+  string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_acto_type}}" _acto_flags)
+  string(REGEX MATCHALL "(^| )-O[^ ]*" _acto_levels "${_acto_flags}")
+  set(_acto_level "")
+  if(_acto_levels)
+    list(GET _acto_levels -1 _acto_level)
+    string(STRIP "${_acto_level}" _acto_level)
+  endif()
+  if(NOT _acto_multi_config AND (_acto_level STREQUAL "" OR _acto_level STREQUAL "-O0"))
+    message(WARNING "acto: its programs and tests are built without optimisation (CMAKE_BUILD_TYPE "
+                    "'${CMAKE_BUILD_TYPE}', compiler flags '${_acto_flags}'): they run about 70x slower. "
+                    "Configure with -DCMAKE_BUILD_TYPE=Release for anything but debugging.")
+  endif()
+  add_subdirectory(apps/support)  # acto_app_support: the programs' command line (CLI11)
 endif()
 if(ACTO_BUILD_EXAMPLES)
   add_subdirectory(examples)

@@ -8,6 +8,7 @@ if(NOT (ACTO_BUILD_TESTS OR ACTO_BUILD_EXAMPLES OR ACTO_BUILD_TOOLS OR ACTO_BUIL
   return()
 endif()
 acto_program(accuracy_cost ${CMAKE_CURRENT_LIST_DIR}/accuracy_cost.cpp)
+target_link_libraries(accuracy_cost PRIVATE acto_app_support)
 # Next to the other benchmarks, wherever this file is included from.
 set_target_properties(accuracy_cost PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/benchmarks)
 

@@ -23,7 +23,7 @@
 //  motor          a paper motor hand walking on a held track, its other hand (a binder) on a
 //                 free cargo fiber pulled back by a constant F = 3 pN. In steady state the
 //                 link carries F + ξu (cargo drag ξ), so u = v0(1 − (F + ξu)/Fs), i.e.
-//                 u = v0(1 − F/Fs)/(1 + ξv0/Fs) (SPEC §5, motor under load).
+//                 u = v0(1 − F/Fs)/(1 + ξv0/Fs) (docs/validation.md, motor under load).
 //  paper          the seed paper's scene at 250 filaments (1:1:1:1, V = 6, steric, 2 µm box):
 //                 crosslinker and motor bridging fractions, multilinker hands bound, proximity
 //                 graph density (cutoff 0.2 µm) at T = 8 s (the issue asks 10 s: 8 s is a
@@ -39,6 +39,12 @@
 #include <acto/mechanics.hpp>
 #include <acto/observe/snapshot.hpp>
 #include <acto/scenes/paper.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include "acto_app/flags.hpp"
+#include "acto_app/output.hpp"
+#include "acto_app/program.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -572,35 +578,8 @@ std::vector<Point> points_for(const std::vector<double>& dts, const std::vector<
   return out;
 }
 
-struct UsageError {
-  std::string message;
-};
-
-}  // namespace
-
-int main(int argc, char** argv) {
-  bool quick = false;
-  std::string out, only;
-  try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string flag = argv[i];
-      if (flag == "--quick") quick = true;
-      else if (flag == "--out") {
-        if (i + 1 >= argc || std::strlen(argv[i + 1]) == 0) throw UsageError{"--out: expected a file name"};
-        out = argv[++i];
-      } else if (flag == "--scene") {
-        if (i + 1 >= argc) throw UsageError{"--scene: expected thermal_fiber, crosslinker, motor or paper"};
-        only = argv[++i];
-        if (only != "thermal_fiber" && only != "crosslinker" && only != "motor" && only != "paper")
-          throw UsageError{"--scene " + only + ": expected thermal_fiber, crosslinker, motor or paper"};
-      } else if (flag == "--help" || flag == "-h") throw UsageError{""};
-      else throw UsageError{"unknown flag " + flag};
-    }
-  } catch (const UsageError& e) {
-    if (!e.message.empty()) std::fprintf(stderr, "accuracy_cost: %s\n", e.message.c_str());
-    std::fprintf(stderr, "usage: accuracy_cost [--quick] [--out FILE.csv] [--scene thermal_fiber|crosslinker|motor|paper]\n");
-    return e.message.empty() ? 0 : 2;
-  }
+// Every scene's sweep (or `only` one's); false when a reference was not reached.
+int sweep_all(bool quick, const std::string& out, const std::string& only) {
   const Sizes z = quick ? quick_sizes : full_sizes;
   const auto begin = Clock::now();
   Table table(out);
@@ -654,3 +633,23 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "accuracy_cost: %.0f s\n", std::chrono::duration<double>(Clock::now() - begin).count());
   return ok ? 0 : 1;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli("What accuracy costs in time: each scene's observables against their exact or reference values, "
+               "over time steps, theta, tolerances and solvers.",
+               "accuracy_cost");
+  bool quick = false;
+  std::string out, only;
+  cli.add_flag("--quick", quick, "the reduced sweep CI runs (minutes, not hours)");
+  acto::app::add_text(cli, "--out", out, "write the table as CSV to FILE")->type_name("FILE");
+  acto::app::add_choice(cli, "--scene", only, "only this scene (all when absent)",
+                        {{"thermal_fiber", "thermal_fiber"}, {"crosslinker", "crosslinker"}, {"motor", "motor"}, {"paper", "paper"}});
+  return acto::app::run(argc, argv, cli, [&](acto::app::Run& run) {
+    if (!out.empty()) acto::app::require_writable_file("--out", out);
+    run.begin_stepping();
+    return sweep_all(quick, out, only);
+  });
+}
+

@@ -1,4 +1,4 @@
-// acto_order_parameters: the order parameters of one snapshot (docs/graph.md), as one JSON object.
+// acto_order_parameters: the order parameters of one snapshot (docs/graphs.md), as one JSON object.
 //   acto_order_parameters [--cutoff 0.2] [--links links.csv] [--graphml FILE] vertices.csv
 //   acto_order_parameters --edges edges.csv [--nodes N] [--graphml FILE]
 // vertices.csv: filament,vertex,x,y,z (µm, filaments from 0); edges.csv: u,v (0-based);
@@ -44,7 +44,7 @@ void add_flags(CLI::App& cli, Options& o) {
          "number of nodes, with --edges [default: largest index + 1]")
       ->type_name("INT");
   acto::app::add_text(cli, "--graphml", o.graphml, "also write the graph, with per-vertex metrics, as GraphML")->type_name("FILE");
-  acto::app::add_text(cli, "vertices", o.vertices, "vertices.csv (filament,vertex,x,y,z in µm)")->type_name("vertices.csv");
+  acto::app::add_text(cli, "vertices", o.vertices, "vertices.csv (filament,vertex,x,y,z in µm)")->type_name("FILE");
 }
 
 // What no single flag can check.

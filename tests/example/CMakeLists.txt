@@ -5,3 +5,5 @@ if(TARGET acto_paper_scene)
                                                       ACTO_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   add_dependencies(test_paper_scene acto_paper_scene)
 endif()
+
+include(cli.cmake)  # the programs' command lines: --help, bad flags and values

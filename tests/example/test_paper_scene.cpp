@@ -128,9 +128,38 @@ TEST_CASE("paper scene: a bad flag or value exits with status 2 naming it", "[ex
   CHECK(run("--time") == 2);
 }
 
+TEST_CASE("paper scene: --help on stdout; an earlier run or an unwritable path refused before the first step", "[example]") {
+  const Program run{"refuse"};
+  REQUIRE(run("--help") == 0);
+  CHECK(run.out().find("--filaments") != std::string::npos);
+  CHECK(run.out().find("[default: 1000]") != std::string::npos);
+  CHECK(run.err().empty());
+  const auto dir = std::filesystem::path(ACTO_WORK_DIR) / "refuse_run";
+  std::filesystem::remove_all(dir);
+  const std::string size = "--filaments 20 --motors 20 --crosslinkers 20 --multilinkers 20 --frame-interval 0.04 --out " + dir.string();
+  REQUIRE(run(size + " --time 0.2") == 0);
+  REQUIRE(std::filesystem::exists(dir / "frames" / "000005.csv"));
+  // A shorter rerun into the same directory would leave the old run's later frames beside its own.
+  CHECK(run(size + " --time 0.08") == 2);
+  CHECK(run.err().find("earlier run") != std::string::npos);
+  CHECK(std::filesystem::exists(dir / "frames" / "000005.csv"));  // untouched
+  REQUIRE(run(size + " --time 0.08 --overwrite") == 0);
+  CHECK(std::filesystem::exists(dir / "frames" / "000002.csv"));
+  CHECK_FALSE(std::filesystem::exists(dir / "frames" / "000003.csv"));
+  // /proc takes no new files, even from root: exit 2 before any step, no checkpoint.
+  CHECK(run(size + "_proc --time 0.08 --checkpoint /proc/acto_test/final.ckpt") == 2);
+  CHECK(run.err().find("checkpoint = /proc/acto_test/final.ckpt") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir.string() + "_proc"));
+  CHECK(run("--time 0.08 --out /proc/acto_test") == 2);
+  CHECK(run.err().find("out = /proc/acto_test") != std::string::npos);
+  // The progress goes to a file here: one line per update, no carriage return.
+  REQUIRE(run(size + " --time 0.08 --overwrite") == 0);
+  CHECK(run.err().find('\r') == std::string::npos);
+}
+
 TEST_CASE("paper scene: 2T equals T, --checkpoint, --restart, T, byte for byte, and records written", "[example][checkpoint]") {
   const std::string base = std::string(ACTO_WORK_DIR) + "/restart";
-  std::filesystem::remove_all(base);
+  for (const char* run : {"_a", "_b", "_c", "_d"}) std::filesystem::remove_all(base + run);
   const Program run{"restart"};
   const std::string size = "--filaments 100 --motors 100 --crosslinkers 100 --multilinkers 100 --seed 5 --record-interval 0.2 --frame-interval 0.2 ";
   REQUIRE(run(size + "--time 0.8 --checkpoint " + base + "_a.ckpt --out " + base + "_a --vtk --graphml-at 0.4") == 0);
@@ -165,11 +194,15 @@ TEST_CASE("paper scene: 2T equals T, --checkpoint, --restart, T, byte for byte, 
   REQUIRE(run(size + "--time 0.8 --output-thread off --out " + base + "_d --vtk --graphml-at 0.4") == 0);
   for (const char* file : {"links.csv", "order_parameters.csv", "frames/000004.csv", "vtk/000002.vtk", "graphs/t_0.400.graphml"})
     CHECK(read(base + "_a/" + file) == read(base + "_d/" + file));
-  // A corrupt checkpoint: a clear error (status 1), no crash.
+  // A corrupt checkpoint: a clear error (status 2: bad input), no crash.
   {
     std::ofstream bad(base + "_bad.ckpt", std::ios::binary);
     bad << a.substr(0, a.size() / 2);
   }
-  CHECK(run(size + "--time 0.4 --restart " + base + "_bad.ckpt --out " + base + "_c") == 1);
+  CHECK(run(size + "--time 0.4 --restart " + base + "_bad.ckpt --out " + base + "_c") == 2);
   CHECK(run.err().find("checkpoint") != std::string::npos);
+  // A restart with another time step would mislabel every later time: refused, naming both.
+  CHECK(run(size + "--time 0.4 --dt 0.002 --restart " + base + "_b1.ckpt --out " + base + "_b") == 2);
+  CHECK(run.err().find("dt = 0.004") != std::string::npos);
+  CHECK(run.err().find("dt = 0.002") != std::string::npos);
 }

@@ -1,5 +1,6 @@
-// acto_order_parameters end to end: its JSON keys and values, and its error paths (message with
-// file and line, exit status 2, nothing on stdout, no partial GraphML file).
+// acto_order_parameters end to end: its JSON keys and values, its --help, and its error paths
+// (message naming the flag, or the file and line, exit status 2, nothing on stdout, no partial
+// GraphML file).
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
@@ -119,4 +120,47 @@ TEST_CASE("tool: bad input names file and line, exit 2, no output", "[graph]") {
   check_failure(run("--graphml " + graphml.string() + " --edges " + write("late.csv", "u,v\n0,1\n1,q\n").string()),
                 "late.csv:3:");
   CHECK_FALSE(fs::exists(graphml));
+}
+
+TEST_CASE("tool: --help lists every flag with its meaning and default on stdout, exit 0", "[graph]") {
+  for (const char* flag : {"--help", "-h"}) {
+    const auto r = run(flag);
+    CHECK(r.status == 0);
+    CHECK(r.err.empty());
+    CHECK_THAT(r.out, Catch::Contains("Usage: acto_order_parameters") && Catch::Contains("--cutoff REAL") &&
+                          Catch::Contains("[default: 0.2]") && Catch::Contains("--links FILE") &&
+                          Catch::Contains("--edges FILE") && Catch::Contains("--nodes INT") &&
+                          Catch::Contains("--graphml FILE") && Catch::Contains("vertices.csv (filament,vertex,x,y,z"));
+  }
+}
+
+TEST_CASE("tool: a bad flag or value is named, exit 2, nothing on stdout", "[graph]") {
+  const auto vertices = write("v3.csv", "filament,vertex,x,y,z\n0,0,0,0,0\n0,1,0.1,0,0\n");
+  check_failure(run("--bogus " + vertices.string()), "The following argument was not expected: --bogus");
+  check_failure(run("--cutoff abc " + vertices.string()), "--cutoff = abc is not a number");
+  check_failure(run("--cutoff inf " + vertices.string()), "--cutoff = inf is not finite");
+  check_failure(run("--cutoff " + vertices.string()), "--cutoff");
+  check_failure(run("--edges " + write("e3.csv", "u,v\n0,1\n").string() + " --nodes -1"),
+                "--nodes = -1 is out of range: expected an integer in [0, 2147483647]");
+  check_failure(run("--edges " + write("e4.csv", "u,v\n0,1\n").string() + " --nodes 2.5"), "--nodes = 2.5 is not an integer");
+  check_failure(run(vertices.string() + " " + vertices.string()), "The following argument was not expected");
+  check_failure(run("--nodes 3 " + vertices.string()), "--nodes applies to --edges input");
+  check_failure(run("--links " + vertices.string() + " --edges " + vertices.string()), "--links needs vertices.csv input");
+}
+
+TEST_CASE("tool: an unwritable --graphml is refused before any work", "[graph]") {
+  const auto not_a_dir = write("plain.txt", "a file, not a directory\n");
+  const auto r = run("--graphml " + (not_a_dir / "g.graphml").string() + " --edges " + write("e5.csv", "u,v\n0,1\n").string());
+  check_failure(r, "--graphml = " + (not_a_dir / "g.graphml").string() + ": no directory");
+}
+
+TEST_CASE("tool: numbers written with a leading '+' read as without it", "[graph]") {
+  const auto plain = write("plus0.csv", "filament,vertex,x,y,z\n0,0,0,0,0\n0,1,0.1,0,0\n1,0,0,0.15,0\n1,1,0.1,0.15,0\n");
+  const auto plus = write("plus1.csv", "filament,vertex,x,y,z\n+0,+0,+0,0,0\n0,1,+0.1,0,0\n1,0,0,+0.15,0\n+1,1,0.1,0.15,+0\n");
+  const auto a = run("--cutoff 0.2 " + plain.string()), b = run("--cutoff +0.2 " + plus.string());
+  REQUIRE(a.status == 0);
+  CHECK(b.status == 0);
+  CHECK(b.out == a.out);
+  CHECK_THAT(a.out, Catch::Contains("\"edges\": 1"));
+  check_failure(run("--cutoff ++0.2 " + plain.string()), "--cutoff = ++0.2 is not a number");
 }

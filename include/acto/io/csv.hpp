@@ -61,21 +61,24 @@ class CsvReader {
   }
   /// Field `col` of the current row as text (surrounding blanks removed).
   std::string text(std::size_t col) const { return std::string(trim(fields_[col])); }
-  /// Field `col` of the current row as a finite real.
+  /// Field `col` of the current row as a finite real; a leading '+' is allowed ("+0.3282", as
+  /// Cytosim and C's "%+g" write it).
   double real(std::size_t col) const {
     const std::string_view f = trim(fields_[col]);
+    const std::string_view n = without_plus(f);
     double x = 0;
-    const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), x);
-    if (ec != std::errc() || end != f.data() + f.size() || f.empty() || !std::isfinite(x))
+    const auto [end, ec] = std::from_chars(n.data(), n.data() + n.size(), x);
+    if (ec != std::errc() || end != n.data() + n.size() || n.empty() || !std::isfinite(x))
       throw error(where() + "column '" + header_[col] + "': '" + std::string(f) + "' is not a finite number");
     return x;
   }
-  /// Field `col` of the current row as an integer in [lo, hi].
+  /// Field `col` of the current row as an integer in [lo, hi] (a leading '+' allowed).
   std::int64_t integer(std::size_t col, std::int64_t lo = INT64_MIN, std::int64_t hi = INT64_MAX) const {
     const std::string_view f = trim(fields_[col]);
+    const std::string_view n = without_plus(f);
     std::int64_t x = 0;
-    const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), x);
-    if (ec != std::errc() || end != f.data() + f.size() || f.empty())
+    const auto [end, ec] = std::from_chars(n.data(), n.data() + n.size(), x);
+    if (ec != std::errc() || end != n.data() + n.size() || n.empty())
       throw error(where() + "column '" + header_[col] + "': '" + std::string(f) + "' is not an integer");
     if (x < lo || x > hi)
       throw error(where() + "column '" + header_[col] + "': " + std::to_string(x) + " is out of range [" +
@@ -88,6 +91,11 @@ class CsvReader {
   std::string where() const { return path_.string() + ":" + std::to_string(line_) + ": "; }
 
  private:
+  // from_chars takes no '+': drop one that a digit or '.' follows ("+", "++1", "+-1" stay refused).
+  static std::string_view without_plus(std::string_view s) {
+    if (s.size() > 1 && s[0] == '+' && (s[1] == '.' || (s[1] >= '0' && s[1] <= '9'))) s.remove_prefix(1);
+    return s;
+  }
   static std::string_view trim(std::string_view s) {
     while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
     while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);

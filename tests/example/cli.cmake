@@ -1,0 +1,54 @@
+# The programs' command lines, run as a user would (label example): --help on stdout with exit 0,
+# bad input exit 2 with a message naming the flag and nothing on stdout.
+# acto_cli_test(name program status args [STDOUT texts] [STDERR texts]): '|' between arguments
+# and between the texts that stdout / stderr must hold.
+function(acto_cli_test name program status args)
+  cmake_parse_arguments(T "" "STDOUT;STDERR" "" ${ARGN})
+  set(checks -DPROGRAM=$<TARGET_FILE:${program}> "-DARGS=${args}" -DSTATUS=${status})
+  if(DEFINED T_STDOUT)
+    list(APPEND checks "-DSTDOUT=${T_STDOUT}")
+  endif()
+  if(DEFINED T_STDERR)
+    list(APPEND checks "-DSTDERR=${T_STDERR}")
+  endif()
+  add_test(NAME example/${name} COMMAND ${CMAKE_COMMAND} ${checks} -P ${CMAKE_CURRENT_LIST_DIR}/check_cli.cmake)
+  set_tests_properties(example/${name} PROPERTIES LABELS example TIMEOUT 300)
+endfunction()
+
+if(TARGET acto_crosslinked_network)
+  set(_p acto_crosslinked_network)
+  acto_cli_test(crosslinked_network_help ${_p} 0 "--help" STDOUT
+    "Usage: acto_crosslinked_network|--time REAL|simulated time (s) [default: 4]|--box REAL|[default: 2]|--seed INT|random seed [default: 1]")
+  acto_cli_test(crosslinked_network_h ${_p} 0 "-h" STDOUT "Usage: acto_crosslinked_network")
+  acto_cli_test(crosslinked_network_positional ${_p} 2 "abc" STDERR
+    "acto_crosslinked_network: The following argument was not expected: abc|Run with --help")
+  acto_cli_test(crosslinked_network_negative ${_p} 2 "-1" STDERR "The following argument was not expected: -1")
+  acto_cli_test(crosslinked_network_bad_flag ${_p} 2 "--boxx|2" STDERR "were not expected:|--boxx")
+  acto_cli_test(crosslinked_network_box_zero ${_p} 2 "--box|0" STDERR "--box = 0 is out of range: expected a value in (0, 1000]")
+  acto_cli_test(crosslinked_network_box_negative ${_p} 2 "--box|-1" STDERR "--box = -1 is out of range")
+  acto_cli_test(crosslinked_network_box_text ${_p} 2 "--box|abc" STDERR "--box = abc is not a number")
+  acto_cli_test(crosslinked_network_box_small ${_p} 2 "--box|0.2" STDERR
+    "--box = 0.2: fiber length (µm) = 0.5 is out of range")
+  acto_cli_test(crosslinked_network_time_missing ${_p} 2 "--time" STDERR "--time")
+  acto_cli_test(crosslinked_network_time_inf ${_p} 2 "--time|inf" STDERR "--time = inf is not finite")
+  acto_cli_test(crosslinked_network_seed_negative ${_p} 2 "--seed|-1" STDERR "--seed = -1 is out of range")
+  # Two steps, the last one printed; "+0.008" as Cytosim and printf("%+g") write numbers.
+  acto_cli_test(crosslinked_network_short_run ${_p} 0 "--time|+0.008|--seed|3" STDOUT
+    "# time(s)  crosslinkers: free single double|    0.01    ")
+endif()
+
+if(TARGET acto_thermal_filaments)
+  set(_p acto_thermal_filaments)
+  acto_cli_test(thermal_filaments_help ${_p} 0 "--help" STDOUT
+    "Usage: acto_thermal_filaments|--filaments INT|[default: 1000]|--time REAL|[default: 2]")
+  acto_cli_test(thermal_filaments_bad_flag ${_p} 2 "--filament|10" STDERR "were not expected:|--filament")
+  acto_cli_test(thermal_filaments_count ${_p} 2 "--filaments|0" STDERR
+    "--filaments = 0 is out of range: expected an integer in [1, 1000000]")
+  acto_cli_test(thermal_filaments_time ${_p} 2 "--time|0.001" STDERR "--time = 0.001 is out of range")
+endif()
+
+# The support headers themselves (acto_app/*: flags, run's exit statuses, output checks, progress).
+if(TARGET acto_app_support)
+  acto_test(test_app_support LABEL example SOURCES test_app_support.cpp)
+  target_link_libraries(test_app_support PRIVATE acto_app_support)
+endif()
