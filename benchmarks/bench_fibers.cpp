@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include <acto/integrate/block_stiffness.hpp>
+#include <acto/model/block_stiffness.hpp>
 #include <acto/integrate/body_block_preconditioner.hpp>
 #include <acto/integrate/scene_blocks.hpp>
 #include <acto/mechanics.hpp>
@@ -19,7 +19,7 @@ Box<3> paper_density_box(std::size_t fibers) { return Box<3>(2.0 * std::cbrt(sta
 
 template <class Scene>
 void run(benchmark::State& state, Scene& scene, Preconditioner preconditioner) {
-  bench::run_steps(state, scene, {.dt = 0.004, .preconditioner = preconditioner});
+  bench::run_steps(state, scene, {.dt = 0.004, .preconditioner = preconditioner, .solver = Solver::bicgstab});
   state.counters["vertices"] = static_cast<double>(scene.objects().num_points());  // µs/vertex = time / vertices
 }
 

@@ -3,8 +3,8 @@
 // its energy, and its stiffness product is the derivative of its force, along a displacement u.
 #include <cmath>
 
-#include <acto/effect/effect.hpp>
-#include <acto/integrate/step_context.hpp>
+#include <acto/model/effect.hpp>
+#include <acto/model/step_context.hpp>
 #include <acto/object/objects.hpp>
 
 namespace acto::testing {

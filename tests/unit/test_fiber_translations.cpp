@@ -254,8 +254,9 @@ TEST_CASE("automatic paths choose the coarse one where it saves more than it cos
   // blocks, coarse); the coarse path's step cost decides between it and the eliminated one.
   auto run = [](double coarse_step_cost) {
     CoarseScene scene = coarse_scene();
-    ImplicitEuler integrator({.dt = 0.004, .tolerance = 1e-4, .solver = Solver::conjugate_gradient, .trial_period = 12,
-                              .trial_steps = 2, .block_cost_ratio = 10, .coarse_step_cost = coarse_step_cost, .coarse_cost_ratio = 0});
+    ImplicitEuler integrator({.dt = 0.004, .tolerance = 1e-4, .solver = Solver::conjugate_gradient,
+                              .cost_model = {.trial_period = 12, .trial_steps = 2, .block_cost_ratio = 10,
+                                             .coarse_step_cost = coarse_step_cost, .coarse_cost_ratio = 0}});
     std::vector<StepReport> reports;
     for (int i = 0; i < 12; ++i) reports.push_back(integrator.step(scene));
     return reports;

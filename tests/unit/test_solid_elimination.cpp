@@ -291,11 +291,11 @@ TEST_CASE("automatic paths: trials of the four open each period, their weighed i
                       ML({}, {.binding_rate = 0, .binding_range = 0.006, .unbinding = {.rate = 0}}), Steric{});
     populate(scene);
     ImplicitEuler integrator({.dt = 0.004, .tolerance = 1e-4, .solver = Solver::conjugate_gradient, .eliminate_solids = mode,
-                              .trial_period = 12, .trial_steps = 2, .elimination_cost_ratio = elimination_ratio,
-                              .elimination_fill_ratio = fill_ratio, .block_cost_ratio = block_ratio,
-                              .elimination_step_cost = step_cost, .block_step_cost = step_cost,
-                              .elimination_fill_step_cost = fill_step_cost, .coarse_step_cost = coarse_step_cost,
-                              .coarse_cost_ratio = 0});
+                              .cost_model = {.trial_period = 12, .trial_steps = 2, .elimination_cost_ratio = elimination_ratio,
+                                             .elimination_fill_ratio = fill_ratio, .block_cost_ratio = block_ratio,
+                                             .elimination_step_cost = step_cost, .block_step_cost = step_cost,
+                                             .elimination_fill_step_cost = fill_step_cost, .coarse_step_cost = coarse_step_cost,
+                                             .coarse_cost_ratio = 0}});
     std::vector<StepReport> reports;
     std::vector<Coordinates> states;
     for (int i = 0; i < 16; ++i) {
@@ -367,17 +367,19 @@ TEST_CASE("automatic paths: trials of the four open each period, their weighed i
     REQUIRE(reports[6].iterations + reports[7].iterations >= reports[0].iterations + reports[1].iterations);
     for (int i = 8; i < 12; ++i) CHECK(path_of(reports[i]) == PathTrials::eliminated);
   }
-  CHECK_THROWS_WITH(ImplicitEuler({.trial_period = 7, .trial_steps = 2}),
-                    Catch::Matchers::Contains("trial_period") && Catch::Matchers::Contains("7"));
-  CHECK_THROWS_WITH(ImplicitEuler({.full_trial_every = 0}), Catch::Matchers::Contains("full_trial_every") && Catch::Matchers::Contains(">= 1"));
-  CHECK_THROWS_WITH(ImplicitEuler({.elimination_cost_ratio = 0}), Catch::Matchers::Contains("elimination_cost_ratio"));
-  CHECK_THROWS_WITH(ImplicitEuler({.block_cost_ratio = -1}), Catch::Matchers::Contains("block_cost_ratio"));
-  CHECK_THROWS_WITH(ImplicitEuler({.elimination_fill_ratio = -1}), Catch::Matchers::Contains("elimination_fill_ratio"));
-  CHECK_THROWS_WITH(ImplicitEuler({.elimination_step_cost = -1}), Catch::Matchers::Contains("elimination_step_cost"));
-  CHECK_THROWS_WITH(ImplicitEuler({.block_step_cost = -2}), Catch::Matchers::Contains("block_step_cost") && Catch::Matchers::Contains("-2"));
-  CHECK_THROWS_WITH(ImplicitEuler({.elimination_fill_step_cost = -1}), Catch::Matchers::Contains("elimination_fill_step_cost"));
-  CHECK_THROWS_WITH(ImplicitEuler({.coarse_step_cost = -1}), Catch::Matchers::Contains("coarse_step_cost"));
-  CHECK_THROWS_WITH(ImplicitEuler({.coarse_cost_ratio = -1}), Catch::Matchers::Contains("coarse_cost_ratio"));
+  using Catch::Matchers::Contains;
+  CHECK_THROWS_WITH(ImplicitEuler({.cost_model = {.trial_period = 7, .trial_steps = 2}}),
+                    Contains("cost_model.trial_period = 7") && Contains(">= 4 × trial_steps"));
+  CHECK_THROWS_WITH(ImplicitEuler({.cost_model = {.full_trial_every = 0}}), Contains("cost_model.full_trial_every") && Contains(">= 1"));
+  CHECK_THROWS_WITH(ImplicitEuler({.cost_model = {.elimination_cost_ratio = 0}}), Contains("cost_model.elimination_cost_ratio"));
+  CHECK_THROWS_WITH(ImplicitEuler({.cost_model = {.block_cost_ratio = -1}}), Contains("cost_model.block_cost_ratio"));
+  CHECK_THROWS_WITH(ImplicitEuler({.cost_model = {.elimination_fill_ratio = -1}}), Contains("cost_model.elimination_fill_ratio"));
+  CHECK_THROWS_WITH(ImplicitEuler({.cost_model = {.elimination_step_cost = -1}}), Contains("cost_model.elimination_step_cost"));
+  CHECK_THROWS_WITH(ImplicitEuler({.cost_model = {.block_step_cost = -2}}), Contains("cost_model.block_step_cost = -2"));
+  CHECK_THROWS_WITH(ImplicitEuler({.cost_model = {.elimination_fill_step_cost = -1}}),
+                    Contains("cost_model.elimination_fill_step_cost"));
+  CHECK_THROWS_WITH(ImplicitEuler({.cost_model = {.coarse_step_cost = -1}}), Contains("cost_model.coarse_step_cost"));
+  CHECK_THROWS_WITH(ImplicitEuler({.cost_model = {.coarse_cost_ratio = -1}}), Contains("cost_model.coarse_cost_ratio"));
 }
 
 TEST_CASE("solids without fibers: the eliminated system is empty and the solids' step exact", "[unit][solver]") {

@@ -1,20 +1,16 @@
 #pragma once
 // Right-preconditioned BiCGStab (van der Vorst, SIAM J. Sci. Stat. Comput. 13, 631, 1992),
-// matrix-free, stopping on the infinity norm of the true residual as Cytosim does (SPEC §2).
+// matrix-free, stopping on the infinity norm of the true residual as Cytosim does
+// (docs/numerics.md).
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
 
 #include <Eigen/Core>
 
-namespace acto {
+#include "acto/integrate/krylov_result.hpp"
 
-struct KrylovResult {
-  int iterations = 0;
-  double residual = 0;  ///< ‖b − A x‖∞ at exit
-  bool converged = false;
-  bool breakdown = false;  ///< conjugate gradients: a direction with pᵀÃp ≤ 0 ended the solve
-};
+namespace acto {
 
 /// Marks an unpreconditioned solve: the iteration then skips the copies M⁻¹v = v.
 struct IdentityPreconditioner {};
@@ -24,6 +20,23 @@ struct IdentityPreconditioner {};
 struct BiCGStabWorkspace {
   Eigen::VectorXd r, r0, p, v, s, t, ph, sh;
 };
+
+namespace detail {
+// The vectors of a solve from r = b: r₀ = r, p = v = 0, and s, t (and their preconditioned
+// images, `preconditioned`) sized.
+inline void start_bicgstab(BiCGStabWorkspace& work, bool preconditioned) {
+  const Eigen::Index n = work.r.size();
+  work.r0 = work.r;
+  work.p.setZero(n);
+  work.v.setZero(n);
+  work.s.resize(n);
+  work.t.resize(n);
+  if (preconditioned) {
+    work.ph.resize(n);
+    work.sh.resize(n);
+  }
+}
+}  // namespace detail
 
 /// Solves A x = b from x = 0; apply(v, out): out = A v; precondition(v, out): out ≈ A⁻¹ v (or
 /// IdentityPreconditioner{}). Stops when ‖r‖∞ ≤ threshold or after max_iterations (converged =
@@ -42,15 +55,7 @@ KrylovResult bicgstab(BiCGStabWorkspace& work, Apply&& apply, Precondition&& pre
     result.converged = std::isfinite(result.residual);
     return result;
   }
-  r0 = r;
-  p.setZero(n);
-  v.setZero(n);
-  s.resize(n);
-  t.resize(n);
-  if constexpr (!identity) {
-    ph.resize(n);
-    sh.resize(n);
-  }
+  detail::start_bicgstab(work, !identity);
   double rho = 1, alpha = 1, omega = 1;
   double rho_next = r0.dot(r);
   auto restart = [&] {

@@ -5,8 +5,8 @@
 // 1981, §5) on L's pattern, found first from the elimination tree, nodes in minimum-degree order
 // (Amestoy, Davis & Duff, SIAM J. Matrix Anal. Appl. 17, 886, 1996). For the solids' elimination
 // (integrate/solid_elimination.hpp, solid_contact_factor.hpp): solids joined by steric contacts,
-// where fixed-size block kernels solve about 5× faster than a scalar sparse LDLᵀ of the same
-// matrix.
+// where fixed-size block kernels solve several times faster than a scalar sparse LDLᵀ of the
+// same matrix.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -59,8 +59,8 @@ class BlockSparseLDLT {
     schur_ = diagonal_;
     pivots_.resize(n);
     for (std::size_t k = 0; k < n; ++k) {
-      // Gauss–Jordan without pivots: a pivot ≤ 0 says the block is not positive definite (with
-      // Eigen's LDLT and a solve per column, the solids' factor took 2.4× longer on the paper scene).
+      // Gauss–Jordan without pivots: a pivot ≤ 0 says the block is not positive definite (and it
+      // is cheaper than Eigen's LDLT with a solve per column).
       pivots_[k] = schur_[order_[k]];
       if (!invert_positive_definite_in_place<B>(pivots_[k].data())) return false;
       // Column k of L in place, L_ik = A_ik D_k⁻¹, its A_ik kept for the updates.
@@ -70,9 +70,8 @@ class BlockSparseLDLT {
       for (std::size_t a = 0; a < count; ++a) lower_values_[first + a] = column_[a] * pivots_[k];
       // Schur update of the trailing blocks, A_ij −= L_ik A_jkᵀ for i ≥ j below k. Rows are in
       // order in every column and column j's hold column k's below j (the elimination tree's
-      // structure), so each target is found by walking column j once: the updates had searched
-      // unsorted columns through a row marker, half of them for i < j, and took twice as long
-      // (after 450 s of the paper scene, 16.4% of the step against 8.8%).
+      // structure), so each target is found by walking column j once, not searched for in
+      // unsorted columns through a row marker (twice as long).
       for (std::size_t b = 0; b < count; ++b) {
         const std::size_t j = lower_rows_[first + b];
         const Block& ajk = column_[b];
@@ -99,7 +98,7 @@ class BlockSparseLDLT {
     auto at = [&](std::size_t k) { return node(work_, k); };
     for (std::size_t k = isolated_; k < n; ++k) at(k) = node(h, order_[k]);
     // L's blocks are read from one array in column order, forward and back: with a vector per
-    // column the solve waited on memory at each column's first block (18% of its time at 100 s).
+    // column the solve waited on memory at each column's first block.
     for (std::size_t k = isolated_; k < n; ++k) {  // L w = h
       const Segment wk = at(k);
       for (std::size_t e = lower_start_[k]; e < lower_start_[k + 1]; ++e) at(lower_rows_[e]).noalias() -= lower_values_[e] * wk;
@@ -188,7 +187,7 @@ class BlockSparseLDLT {
     if (!joined_.empty()) {
       // The graph's pattern, diagonal included, straight into compressed columns, each column's
       // rows sorted and unique: what AMDOrdering makes of it by triplets and Aᵀ + A (the same
-      // order), without their two sorts and copies (a quarter of the ordering's time after 600 s).
+      // order), without their two sorts and copies.
       const std::size_t m = joined_.size();
       column_start_.assign(m + 1, 0);
       for (std::size_t i = 0; i < m; ++i) ++column_start_[i + 1];  // the diagonal

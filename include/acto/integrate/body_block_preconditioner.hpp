@@ -11,10 +11,9 @@
 //   solid: its rigid motions z = J w, w = (Ξ − c JᵀK J)⁻¹ Jᵀ r (BlockForm::rigid).
 // It also gives u = M⁺z, which CG carries to form pᵀ(M⁺ − cK)p without applying M⁺: z/μ on a
 // fiber (z satisfies its constraints), J (JᵀJ)⁻¹ Ξ w on a solid (Objects::apply_mobility_preimage).
-// Without the projection in the fiber blocks (A⁻¹ alone, projected) CG needed 46 iterations on the
-// paper scene after 200 s, with it 25, against 63 for the mobility alone. The fibers' blocks
-// alone (factor_fibers) precondition the system left when the solids are eliminated
-// (integrate/solid_elimination.hpp): 20.5 iterations there after 200 s, 57.9 without.
+// The constrained solve matters: without it (A⁻¹ alone, projected) CG needs about twice the
+// iterations on the paper scene. The fibers' blocks alone (factor_fibers) precondition the
+// system left when the solids are eliminated (integrate/eliminated_solve.hpp).
 #include <cstddef>
 #include <vector>
 
@@ -111,8 +110,7 @@ class BodyBlockPreconditioner {
   // Groups of `lanes` fibers with the same fixed point count whose coordinates follow each other
   // (consecutive bodies: every fiber of the paper scene): their blocks are stored interleaved,
   // entry by entry, and applied together, each lane doing one fiber's arithmetic in the same
-  // order as apply_fiber (the same values bit for bit) — the blocks' kernel, 66 µs per 1000
-  // fibers alone, takes 43 µs in 2 SSE2 lanes, 30 in 4 AVX2 lanes (prototype, same machine).
+  // order as apply_fiber (the same values bit for bit), so that the kernel runs in SIMD lanes.
   static constexpr std::size_t lanes = 4;
   struct Group {
     std::size_t first = 0, points = 0, offset = 0;  // lane 0's first coordinate, points per fiber, in lane_values_
@@ -171,8 +169,7 @@ class BodyBlockPreconditioner {
     }
   }
   // Fixed sizes for the common fibers, as in apply_fiber: no allocation, unrolled kernels
-  // (with Gauss–Jordan in place of dynamic-size LLTs, factoring the paper scene's 1000 fibers went
-  // from 1.1 to 0.28 ms per step).
+  // (Gauss–Jordan in place of dynamic-size LLTs, several times cheaper).
   template <int Fixed>
   bool factor_fiber(const Objects<Dim>& objects, const BodyRef& body, const Eigen::Map<Eigen::MatrixXd>& kbar, double c,
                     Entry& e) {
@@ -217,7 +214,7 @@ class BodyBlockPreconditioner {
     return true;
   }
   // y = (A⁻¹ ⊗ I) r; λ = (J A⁻¹ Jᵀ)⁻¹ J y; z = y − (A⁻¹ ⊗ I) Jᵀλ; u = z/μ. Fixed sizes for
-  // the common fibers (the paper's have 6 points): the loops unroll, 2× faster than dynamic ones.
+  // the common fibers (the paper's have 6 points): the loops unroll.
   // shift: the fiber's translation added to z, or none.
   void apply_fiber(const Entry& e, const double* r, double* z, double* u, const double* shift) const {
     switch (e.points) {
@@ -263,8 +260,8 @@ class BodyBlockPreconditioner {
       for (std::size_t j = 0; j < s; ++j) sum += schur_inverse[i * s + j] * t[j];
       lambda[i] = sum;
     }
-    // Jᵀλ into u as scratch (point i: λ_{i−1} d_{i−1} − λ_i d_i, each point written once: a
-    // zeroing pass first was 8% of the kernel), then z = y − A⁻¹Jᵀλ.
+    // Jᵀλ into u as scratch (point i: λ_{i−1} d_{i−1} − λ_i d_i, each point written once, no
+    // zeroing pass first), then z = y − A⁻¹Jᵀλ.
     for (std::size_t i = 0; i < n; ++i)
       for (int k = 0; k < Dim; ++k)
         u[Dim * i + k] = (i > 0 ? lambda[i - 1] * d[Dim * (i - 1) + k] : 0.0) - (i < s ? lambda[i] * d[Dim * i + k] : 0.0);

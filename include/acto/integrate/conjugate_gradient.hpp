@@ -1,7 +1,7 @@
 #pragma once
 // Conjugate gradients for the implicit step (I − c M K) x = b, c = θτ, where the mobility M is
 // symmetric positive semi-definite and the force Jacobian K symmetric negative semi-definite
-// (the Hessian of the elastic energies, SPEC §2). On the range of M this operator is
+// (the Hessian of the elastic energies; docs/numerics.md). On the range of M this operator is
 // self-adjoint and positive in the inner product ⟨u, v⟩ = uᵀM⁺v, so CG applies: it is PCG
 // (Hestenes & Stiefel 1952; Saad, Iterative Methods, 2nd ed., Alg. 9.1) on the symmetric
 // system (M⁺ − cK) x = M⁺b with M as preconditioner (or the bodies' exact blocks,
@@ -9,14 +9,14 @@
 // pass per iteration, where BiCGStab takes two of each; M⁺ is applied once, to b.
 //
 // The preconditioned residual z = M r̃ is the residual b − A x of the original system, so the
-// solve stops on the same ‖b − A x‖∞ ≤ threshold as BiCGStab (SPEC §2).
+// solve stops on the same ‖b − A x‖∞ ≤ threshold as BiCGStab (docs/numerics.md).
 #include <cmath>
 #include <limits>
 #include <type_traits>
 
 #include <Eigen/Core>
 
-#include "acto/integrate/bicgstab.hpp"
+#include "acto/integrate/krylov_result.hpp"
 
 namespace acto {
 
@@ -24,13 +24,63 @@ namespace acto {
 struct MobilityPreconditioner {};
 
 /// The vectors of a conjugate-gradient solve. A caller that solves every step keeps one between
-/// solves: allocated afresh per solve, the body blocks' seven vectors of 39,000 entries (the
-/// paper scene) were mapped from the system at each call and faulted in page by page, ~435 page
-/// faults and ~1.9 ms of kernel time per step (glibc serves blocks over its mmap threshold,
-/// 128 KiB, by mmap; whether a freed block raises that threshold depends on the heap's layout).
+/// solves: allocated afresh per solve, vectors over glibc's mmap threshold (128 KiB) are mapped
+/// from the system at each call and faulted in page by page.
 struct ConjugateGradientWorkspace {
   Eigen::VectorXd r, z, p, u, k, m, v;
 };
+
+namespace detail {
+// pᵀ(u − ck) in one pass over p, u and k (two dot products read p twice).
+inline double curvature(const Eigen::VectorXd& p, const Eigen::VectorXd& u, const Eigen::VectorXd& k, double c) {
+  const Eigen::Index n = p.size();
+  const double *pd = p.data(), *ud = u.data(), *kd = k.data();
+  double sums[4] = {};
+  Eigen::Index i = 0;
+  for (; i + 4 <= n; i += 4)
+    for (int l = 0; l < 4; ++l) sums[l] += pd[i + l] * (ud[i + l] - c * kd[i + l]);
+  for (; i < n; ++i) sums[0] += pd[i] * (ud[i] - c * kd[i]);
+  return (sums[0] + sums[1]) + (sums[2] + sums[3]);
+}
+// x += αp and r −= α(u − ck) in one pass (p read once): the same operations as two.
+inline void advance(Eigen::VectorXd& x, Eigen::VectorXd& r, const Eigen::VectorXd& p, const Eigen::VectorXd& u,
+                    const Eigen::VectorXd& k, double alpha, double c) {
+  double *xd = x.data(), *rd = r.data();
+  const double *pd = p.data(), *ud = u.data(), *kd = k.data();
+  for (Eigen::Index i = 0; i < p.size(); ++i) {
+    xd[i] += alpha * pd[i];
+    rd[i] -= alpha * (ud[i] - c * kd[i]);
+  }
+}
+// u = a + βu and p = z + βp in one pass.
+inline void next_direction(Eigen::VectorXd& u, Eigen::VectorXd& p, const Eigen::VectorXd& a, const Eigen::VectorXd& z,
+                           double beta) {
+  const double *ad = a.data(), *zd = z.data();
+  double *ud = u.data(), *pd = p.data();
+  for (Eigen::Index i = 0; i < p.size(); ++i) {
+    ud[i] = ad[i] + beta * ud[i];
+    pd[i] = zd[i] + beta * pd[i];
+  }
+}
+// With another preconditioner than M, the stopping test's M r is a pass of its own: taken only
+// where ‖M r‖∞ ≈ ρ √(rᵀB r), ρ from the last test, says the threshold is near (within `margin`
+// of it), or every `period` iterations, or after a drop of rᵀBr by 10⁸ in one iteration (a block
+// exact for most of the residual), where rounding has a share in rᵀBr and ρ √(rᵀB r) no longer
+// tracks ‖M r‖∞.
+struct ResidualChecks {
+  static constexpr double margin = 2.0;
+  static constexpr int period = 8;
+  // rᵀBr's rounding floor: the residual's components that B does not see (normal to the fibers'
+  // constraints, of the order of the first residual) times z's rounding there (a fraction of ε
+  // × the first rᵀBr where the blocks are exact).
+  double floor = 0;
+  double ratio = 0;  // ‖M r‖∞ / √(rᵀB r) at the last test
+  int last = 0;      // the iteration of the last test
+  bool due(int iteration, double next, double gamma, double threshold) const {
+    return !(ratio * std::sqrt(next) > margin * threshold) || iteration - last >= period || next < 1e-8 * gamma;
+  }
+};
+}  // namespace detail
 
 /// Solves (I − c M K) x = b from x = 0, given preimage with M·preimage = b (b must lie in the
 /// range of M). stiffness(v, out): out = K v; mobility(f, out): out = M f; precondition(r, z, u):
@@ -67,16 +117,8 @@ KrylovResult conjugate_gradient(ConjugateGradientWorkspace& work, Stiffness&& st
   }
   p = z;
   double gamma = r.dot(z);
-  // rᵀBr's rounding floor: the residual's components that B does not see (normal to the fibers'
-  // constraints, of the order of the first residual) times z's rounding there; measured at
-  // 0.3–0.6 ε × the first rᵀBr where the blocks are exact.
-  [[maybe_unused]] const double floor = 64 * std::numeric_limits<double>::epsilon() * gamma;
-  [[maybe_unused]] double ratio = result.residual / std::sqrt(gamma);  // blocked: ‖M r‖∞ / √(rᵀB r) at the last test
-  [[maybe_unused]] int last_check = 0;
-  // With another preconditioner than M, the residual's test waits until its estimate is within
-  // check_margin × threshold, or for check_period iterations since the last.
-  [[maybe_unused]] constexpr double check_margin = 2.0;
-  [[maybe_unused]] constexpr int check_period = 8;
+  [[maybe_unused]] detail::ResidualChecks checks{64 * std::numeric_limits<double>::epsilon() * gamma,
+                                                 result.residual / std::sqrt(gamma)};
   // The stopping test on the residual b − A x = v: true when the solve is over (converged, or
   // not finite, which the caller reports).
   auto over = [&](const Eigen::VectorXd& v) {
@@ -87,32 +129,14 @@ KrylovResult conjugate_gradient(ConjugateGradientWorkspace& work, Stiffness&& st
   while (result.iterations < max_iterations) {
     ++result.iterations;
     stiffness(p, k);
-    // pᵀ(u − ck) in one pass over p, u and k (two dot products read p twice).
-    double curvature = 0;
-    {
-      const double *pd = p.data(), *ud = u.data(), *kd = k.data();
-      double sums[4] = {};
-      Eigen::Index i = 0;
-      for (; i + 4 <= n; i += 4)
-        for (int l = 0; l < 4; ++l) sums[l] += pd[i + l] * (ud[i + l] - c * kd[i + l]);
-      for (; i < n; ++i) sums[0] += pd[i] * (ud[i] - c * kd[i]);
-      curvature = (sums[0] + sums[1]) + (sums[2] + sums[3]);
-    }
+    const double curvature = detail::curvature(p, u, k, c);
     if (!(curvature > 0) || !std::isfinite(gamma)) {
       result.breakdown = std::isfinite(curvature) && std::isfinite(gamma);
       if (!result.breakdown) result.residual = curvature + gamma;  // non-finite: reported as such
       return result;
     }
     const double alpha = gamma / curvature;
-    // x += αp and r −= α(u − ck) in one pass (p read once): the same operations as two.
-    {
-      double *xd = x.data(), *rd = r.data();
-      const double *pd = p.data(), *ud = u.data(), *kd = k.data();
-      for (Eigen::Index i = 0; i < n; ++i) {
-        xd[i] += alpha * pd[i];
-        rd[i] -= alpha * (ud[i] - c * kd[i]);
-      }
-    }
+    detail::advance(x, r, p, u, k, alpha, c);
     double next;
     if constexpr (plain) {
       mobility(r, z);
@@ -121,40 +145,24 @@ KrylovResult conjugate_gradient(ConjugateGradientWorkspace& work, Stiffness&& st
     } else {
       precondition(r, z, v);
       next = r.dot(z);
-      // At its floor rᵀBr is rounding, which a tolerance near machine precision meets (tested at
-      // 10⁻⁶ × the Brownian step), or a block exact to rounding (one iteration); the solve stops
-      // there, converged only if the last check below passes, else the caller takes another path.
-      // Beyond it a direction of rounding noise would get a step of 10¹³ (seen with a kernel that
-      // rounded otherwise).
-      if (!(next > floor)) break;
-      // The stopping test's M r is a pass of its own: taken only where ‖M r‖∞ ≈ ρ √(rᵀB r),
-      // ρ from the last test, says the threshold is near, or every check_period iterations, or
-      // after a drop of rᵀBr by 10⁸ in one iteration (a block exact for most of the residual),
-      // where rounding has a share in rᵀBr and ρ √(rᵀB r) no longer tracks ‖M r‖∞.
-      const bool due = !(ratio * std::sqrt(next) > check_margin * threshold) ||
-                       result.iterations - last_check >= check_period || next < 1e-8 * gamma;
-      if (due) {
-        last_check = result.iterations;
+      // At its floor rᵀBr is rounding, which a tolerance near machine precision meets, or a block
+      // exact to rounding (one iteration): the solve stops there, converged only if the last check
+      // below passes, else the caller takes another path. Beyond it a direction of rounding noise
+      // would get a huge step.
+      if (!(next > checks.floor)) break;
+      if (checks.due(result.iterations, next, gamma, threshold)) {
+        checks.last = result.iterations;
         mobility(r, m);
         if (over(m)) return result;
-        ratio = result.residual / std::sqrt(next);
+        checks.ratio = result.residual / std::sqrt(next);
       }
     }
     const double beta = next / gamma;
     gamma = next;
-    // u = (r or v) + βu and p = z + βp in one pass.
-    {
-      const double* ad = plain ? r.data() : v.data();
-      const double* zd = z.data();
-      double *ud = u.data(), *pd = p.data();
-      for (Eigen::Index i = 0; i < n; ++i) {
-        ud[i] = ad[i] + beta * ud[i];
-        pd[i] = zd[i] + beta * pd[i];
-      }
-    }
+    detail::next_direction(u, p, plain ? r : v, z, beta);
   }
   if constexpr (!plain) {
-    if (last_check != result.iterations) {
+    if (checks.last != result.iterations) {
       mobility(r, m);
       over(m);  // the residual reported; converged only if this very iterate passes
     }

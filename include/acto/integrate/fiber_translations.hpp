@@ -10,16 +10,15 @@
 // one sparse solve of one unknown per fiber and axis. E is formed from the springs alone, the
 // solids held still: a fiber's drag ξ and the translation stiffness of its own block, −Σᵢⱼ K̄ᵢⱼ
 // (every spring to a solid, the confinement; bending gives none), and the springs between two
-// fibers, which the effects report (add_fiber_couplings, effect/effect.hpp) by the mean of their
+// fibers, which the effects report (add_fiber_couplings, model/effect.hpp) by the mean of their
 // trace, so E = Ẽ ⊗ I: one scalar factor serves every axis. For a negative semi-definite K it is
 // Wᵀ(M⁺ − cK_yy)W averaged over the axes, symmetric positive definite, and for springs an
 // M-matrix (−ck off the diagonal, dominated by it), where its incomplete factor IC(0) exists
 // (incomplete_ldlt.hpp). B + W Ẽ⁻¹ Wᵀ is then a valid CG preconditioner whatever E leaves out
 // (the solids' part of the Schur complement, anisotropy, IC(0)'s dropped fill): those cost
 // iterations, not correctness. A translation satisfies the fibers' constraints, so u = M⁺z gains
-// (ξ/n) W Ẽ⁻¹ Wᵀ r. Paper scene, eliminated path, iterations without and with it: after 450 s
-// 25.0 → 16.5, after 600 s 26.7 → 15.1 (IC(0) as good as an exact factor: 15.8 against 15.7
-// after 300 s, at ~1% of a step instead of ~30%).
+// (ξ/n) W Ẽ⁻¹ Wᵀ r. On the paper scene's late, condensed states it saves about a third of the
+// eliminated path's iterations, IC(0) as well as an exact factor at a small part of its cost.
 #include <algorithm>
 #include <cstddef>
 #include <vector>

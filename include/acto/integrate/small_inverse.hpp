@@ -2,8 +2,7 @@
 // invert_in_place: Gauss–Jordan inversion with partial pivoting of a small row-major n×n matrix
 // (Golub & Van Loan, "Matrix Computations", 4th ed., §3.2 and §3.4), for the fibers' ~6-row
 // preconditioner blocks, one per fiber per step, without the allocations and dispatch of Eigen's
-// dynamic-size LU (with the reduced block forms, building the blocks went from 3.0 to 1.7 ms per
-// step on the paper scene at 20 s).
+// dynamic-size LU.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -16,7 +15,7 @@ namespace detail {
 // the other rows. Column c becomes column c of the inverse as the row operations act on the
 // identity. n is N when fixed, so that the loops unroll.
 // Row c is scaled by the pivot's reciprocal: one division per step instead of n (divisions were
-// most of the time of the ~3000 small inversions of a paper-scene step, 4% of the step).
+// most of the small inversions' time).
 template <int N = 0>
 [[gnu::always_inline]] inline void gauss_jordan_step(double* a, int n, int c, double pivot) {
   if constexpr (N > 0) n = N;

@@ -88,8 +88,7 @@ class SolidContactFactor {
   void solve(const Eigen::VectorXd& h, Eigen::VectorXd& x) const {
     x.resize(h.size());
     auto solid = [](auto& v, std::size_t s) { return v.template segment<R>(static_cast<Eigen::Index>(R * s)); };
-    // Each kind of solid in a loop of its own (branching per solid on its kind: 3.9% of the
-    // step after 300 s where this takes 3.6%).
+    // Each kind of solid in a loop of its own, not a branch per solid on its kind.
     for (std::size_t i = 0; i < lone_.size(); ++i) solid(x, lone_[i]).noalias() = inverses_[i] * solid(h, lone_[i]);
     const std::size_t joined = reduced_.size();
     if (joined == 0) return;

@@ -4,10 +4,9 @@
 // (a solid's points move by J w) the solids' block is
 //     A_ss = Ξ − c JᵀK_ss J,   symmetric positive definite,
 // 6×6 block-diagonal for solids that no stiffness joins, block-sparse over those in contact
-// (the paper's steric contacts: clusters of 2–20 spheres at 20 s, up to 90 at 40 s, when the
-// multilinkers condense), and coupled to the other unknowns y (fibers)
-// by A_sy = −c JᵀK_sy. Block elimination (the Schur complement; Saad, Iterative Methods, 2nd
-// ed., §14.2) leaves
+// (the paper's steric contacts: clusters of spheres that grow as the multilinkers condense), and
+// coupled to the other unknowns y (fibers) by A_sy = −c JᵀK_sy. Block elimination (the Schur
+// complement; Saad, Iterative Methods, 2nd ed., §14.2) leaves
 //     S = A_yy − A_ys A_ss⁻¹ A_sy = M_y⁺ − c (K_yy + c K_ys J A_ss⁻¹ JᵀK_sy),
 // which conjugate gradients solve preconditioned by the fibers' blocks (body_block_preconditioner.hpp,
 // on K_yy alone; M_y where those fail); the solids then follow exactly,
@@ -16,117 +15,19 @@
 // same ‖·‖∞ as without. A bound multilinker is the stiffest body of the paper's scene (its hands
 // give c k/ξ ≈ 85), so taking the solids out of the iteration removes the spectrum's top.
 #include <algorithm>
-#include <cmath>
 #include <cstddef>
-#include <cstdint>
-#include <span>
-#include <string>
 #include <utility>
 #include <vector>
 
 #include <Eigen/Dense>
 
-#include "acto/core/error.hpp"
 #include "acto/integrate/block_sparse_ldlt.hpp"
-#include "acto/model/block_stiffness.hpp"
 #include "acto/integrate/solid_contact_factor.hpp"
-#include "acto/model/link_spring.hpp"
+#include "acto/model/block_stiffness.hpp"
 #include "acto/model/solid_couplings.hpp"
 #include "acto/object/objects.hpp"
 
 namespace acto {
-
-/// Isotropic springs from a solid's point (end a) to a fiber (end b), the effects' anchored_links
-/// (effect/effect.hpp), applied in the solids' rigid coordinates: the eliminated product's
-/// Jᵀ K_sy v in one pass over the springs (take_loads), then K_yy v + K_ys J w in another
-/// (add_product), without passing over the solids' points (which the loads Jᵀ and motions J would
-/// read and write whole: with them, the paper scene's steps took 5–7% more after 1–200 s). The
-/// first pass keeps each spring's force k x_b(v), so that the second spreads k (x_b(v) − J w) on
-/// end b once: spreading in both passes, the springs' products took 13% more instructions.
-/// Moments and motions by cross products: through Objects::arm_jacobian's comma-initialised
-/// matrix, built per spring, the steps took 16–20% more instead.
-template <int Dim>
-class AnchoredLinks {
- public:
-  static constexpr int R = Objects<Dim>::rigid_dofs;
-  void clear() { springs_.clear(); }
-  void add(const Objects<Dim>& objects, std::span<const LinkSpring> links) {
-    for (const LinkSpring& l : links) {
-      const BodyRef& body = objects.bodies()[objects.body_index_of(l.a.point)];
-      if (body.kind != BodyRef::Kind::solid || l.a.weight != 0 || l.rest_length != 0)
-        throw error("anchored_links: the spring from " + objects.describe_point(l.a.point) +
-                    " must start on a solid's point (weight 0) and have rest length 0 (it has " + detail::to_text(l.rest_length) + " µm)");
-      springs_.push_back({static_cast<std::uint32_t>(l.b.point), static_cast<std::uint32_t>(body.index), 1 - l.b.weight,
-                          l.b.weight, l.stiffness, objects.solid_arm(body.index, l.a.point - body.first_point)});
-    }
-    forces_.resize(Dim * springs_.size());
-  }
-  /// loads += Jᵀ K_sy v for these springs, v zero on the solids (loads: R per solid); keeps
-  /// each spring's force for add_product. A run of springs on one solid sums its load first.
-  void take_loads(const Eigen::VectorXd& v, Eigen::VectorXd& loads) {
-    // Two passes: the springs' forces f = k x_b(v), then each solid's load from them. In one
-    // pass, the compiler packed each f through the stack into vectors for the load's sums and the
-    // packing stalled on store forwarding (a third of the loop's time on this processor).
-    const double* x = v.data();
-    double* f = forces_.data();
-    for (std::size_t i = 0; i < springs_.size(); ++i, f += Dim) {
-      const Spring& s = springs_[i];
-      const double w0 = s.w0, w1 = s.w1, stiffness = s.stiffness;  // read once: see add_product
-      const double* b = x + Dim * s.point;
-      if (w1 == 0)
-        for (int k = 0; k < Dim; ++k) f[k] = stiffness * b[k];
-      else
-        for (int k = 0; k < Dim; ++k) f[k] = stiffness * (w0 * b[k] + w1 * b[Dim + k]);
-    }
-    for (std::size_t i = 0; i < springs_.size();) {
-      const std::uint32_t solid = springs_[i].solid;
-      Vec<Dim> force = Vec<Dim>::Zero();
-      Eigen::Matrix<double, Objects<Dim>::rotations, 1> torque;
-      torque.setZero();
-      for (; i < springs_.size() && springs_[i].solid == solid; ++i) {
-        const Eigen::Map<const Vec<Dim>> fi(forces_.data() + Dim * i);
-        torque += Objects<Dim>::moment(springs_[i].arm, Vec<Dim>(fi));
-        force += fi;
-      }
-      auto q = loads.template segment<R>(static_cast<Eigen::Index>(R * solid));
-      q.template head<Dim>() += force;
-      q.template tail<Objects<Dim>::rotations>() += torque;
-    }
-  }
-  /// out's fibers' entries += K_yy v + K_ys J w: the spring's force on end b, −k (x_b(v) − J w),
-  /// with v the last take_loads' and w the solids' rigid motions.
-  void add_product(const Eigen::VectorXd& w, Eigen::VectorXd& out) const {
-    double* o = out.data();
-    for (std::size_t i = 0; i < springs_.size(); ++i) {
-      const Spring& s = springs_[i];
-      const auto ws = w.template segment<R>(static_cast<Eigen::Index>(R * s.solid));
-      const Vec<Dim> motion = ws.template head<Dim>() + Objects<Dim>::cross(ws.template tail<Objects<Dim>::rotations>(), s.arm);
-      // The fields are read into locals first: stores through o could alias the spring's
-      // doubles, and the compiler would read them again after each store.
-      const double w0 = s.w0, w1 = s.w1, stiffness = s.stiffness;
-      const double* f = forces_.data() + Dim * i;
-      double g[Dim];
-      for (int k = 0; k < Dim; ++k) g[k] = f[k] - stiffness * motion[k];
-      double* p = o + Dim * s.point;  // o −= g on end b's points (1 − w, w), as LinkSpring's add_spread
-      for (int k = 0; k < Dim; ++k) p[k] -= w0 * g[k];
-      if (w1 == 0) continue;
-      for (int k = 0; k < Dim; ++k) p[Dim + k] -= w1 * g[k];
-    }
-  }
-
- private:
-  // A spring packed for the two passes of each iteration (56 bytes where the LinkSpring, its
-  // solid and arm took 80): end b's first point and weights, the solid, its anchor's arm.
-  struct Spring {
-    std::uint32_t point;
-    std::uint32_t solid;
-    double w0, w1;  // 1 − w and w of end b
-    double stiffness;
-    Vec<Dim> arm;  // of end a, at the step's start
-  };
-  std::vector<Spring> springs_;
-  std::vector<double> forces_;  // per spring, Dim each: k x_b(v) of the last take_loads
-};
 
 template <int Dim>
 class SolidElimination {
@@ -145,9 +46,8 @@ class SolidElimination {
       if (objects.bodies()[b].kind == BodyRef::Kind::solid) body_of[objects.bodies()[b].index] = b;
     // Where every joining term of a solid acts at one of its points (the steric spheres' centres),
     // the factor works on those points' motions (solid_contact_factor.hpp); otherwise on whole
-    // rigid blocks. Block-sparse, minimum-degree order either way. Paper scene, ms per step at
-    // 40 s (clusters of 74–86 spheres), same run, whole blocks: 18.3; a dense factor per cluster
-    // 56.5 (426 at 100 s); Eigen's scalar SimplicialLDLT 20.4.
+    // rigid blocks. Block-sparse, minimum-degree order either way: on the paper scene's clusters
+    // it beat a dense factor per cluster and Eigen's scalar SimplicialLDLT (docs/performance.md).
     contact_point_.assign(solids, unjoined);
     by_contacts_ = true;
     for (const auto& t : couplings.terms())
@@ -194,9 +94,8 @@ class SolidElimination {
   }
   /// The factor's off-diagonal blocks per solid (BlockSparseLDLT::lower_blocks), counted in
   /// whole rigid blocks (R × R; the contact points' Dim × Dim blocks weigh (Dim/R)² of one): 0
-  /// for solids that touch none; in the paper scene (by contact points) 0.04 after 20 s, 0.26
-  /// after 100 s, 0.50 after 200 s, 0.93 after 300 s, 2.33 after 450 s (one condensate). It
-  /// sets a solve's cost.
+  /// for solids that touch none, growing as the paper scene's multilinkers condense. It sets a
+  /// solve's cost (PathCostModel).
   double fill() const {
     if (solid_body_.empty()) return 0.0;
     constexpr double contact_block = static_cast<double>(Dim * Dim) / static_cast<double>(R * R);

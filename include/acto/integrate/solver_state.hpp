@@ -1,16 +1,16 @@
 #pragma once
-// SolverState: what the integrator learns over steps and a restart must not forget. Scene holds
-// it and checkpoints carry it, so that a run restarted anywhere continues bit for bit.
+// SolverState: what the integrator learns over steps and a restart must not forget.
+// ImplicitEuler::state() holds it and checkpoints carry it, so that a run restarted anywhere
+// continues bit for bit.
 #include <array>
 #include <cstdint>
 
 namespace acto {
 
-/// The automatic choice of conjugate gradients among its paths (IntegratorParameters::
-/// eliminate_solids = automatic): each period opens with trial steps of every path (the dear
-/// ones, unless chosen, every IntegratorParameters::full_trial_every periods); their mean
-/// modelled cost (iterations weighed by their cost on that path, plus its cost per step, in
-/// plain iterations) decides the rest of the period.
+/// The automatic choice of conjugate gradients among its paths (Elimination::automatic,
+/// integrate/path_selection.hpp): each period opens with trial steps of every path (the dear
+/// ones, unless chosen, every PathCostModel::full_trial_every periods); their mean modelled cost
+/// (PathCostModel::step_cost) decides the rest of the period.
 struct PathTrials {
   /// eliminated: the solids solved exactly, CG on the fibers; every_body: the mobility alone as
   /// preconditioner; body_blocks: each body's exact block (integrate/body_block_preconditioner.hpp);

@@ -1,0 +1,109 @@
+#pragma once
+// AnchoredLinks<Dim>: springs from solids to fibers in the solids' rigid coordinates, for the
+// product of the eliminated solve (integrate/eliminated_solve.hpp).
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "acto/core/error.hpp"
+#include "acto/core/vector.hpp"
+#include "acto/model/link_spring.hpp"
+#include "acto/object/objects.hpp"
+
+namespace acto {
+
+/// Isotropic springs from a solid's point (end a) to a fiber (end b), the effects' anchored_links
+/// (model/effect.hpp), applied in the solids' rigid coordinates: the eliminated product's
+/// Jᵀ K_sy v in one pass over the springs (take_loads), then K_yy v + K_ys J w in another
+/// (add_product), without passing over the solids' points, which the loads Jᵀ and motions J
+/// would read and write whole. The first pass keeps each spring's force k x_b(v), so that the
+/// second spreads k (x_b(v) − J w) on end b once; moments and motions go by cross products, not
+/// through a Jacobian matrix built per spring (both measured cheaper: docs/performance.md).
+template <int Dim>
+class AnchoredLinks {
+ public:
+  static constexpr int R = Objects<Dim>::rigid_dofs;
+  void clear() { springs_.clear(); }
+  void add(const Objects<Dim>& objects, std::span<const LinkSpring> links) {
+    for (const LinkSpring& l : links) {
+      const BodyRef& body = objects.bodies()[objects.body_index_of(l.a.point)];
+      if (body.kind != BodyRef::Kind::solid || l.a.weight != 0 || l.rest_length != 0)
+        throw error("anchored_links: the spring from " + objects.describe_point(l.a.point) +
+                    " must start on a solid's point (weight 0) and have rest length 0 (it has " + detail::to_text(l.rest_length) + " µm)");
+      springs_.push_back({static_cast<std::uint32_t>(l.b.point), static_cast<std::uint32_t>(body.index), 1 - l.b.weight,
+                          l.b.weight, l.stiffness, objects.solid_arm(body.index, l.a.point - body.first_point)});
+    }
+    forces_.resize(Dim * springs_.size());
+  }
+  /// loads += Jᵀ K_sy v for these springs, v zero on the solids (loads: R per solid); keeps
+  /// each spring's force for add_product. A run of springs on one solid sums its load first.
+  void take_loads(const Eigen::VectorXd& v, Eigen::VectorXd& loads) {
+    // Two passes: the springs' forces f = k x_b(v), then each solid's load from them. In one
+    // pass, the compiler packed each f through the stack for the load's sums, and the packing
+    // stalled on store forwarding.
+    const double* x = v.data();
+    double* f = forces_.data();
+    for (std::size_t i = 0; i < springs_.size(); ++i, f += Dim) {
+      const Spring& s = springs_[i];
+      const double w0 = s.w0, w1 = s.w1, stiffness = s.stiffness;  // read once: see add_product
+      const double* b = x + Dim * s.point;
+      if (w1 == 0)
+        for (int k = 0; k < Dim; ++k) f[k] = stiffness * b[k];
+      else
+        for (int k = 0; k < Dim; ++k) f[k] = stiffness * (w0 * b[k] + w1 * b[Dim + k]);
+    }
+    for (std::size_t i = 0; i < springs_.size();) {
+      const std::uint32_t solid = springs_[i].solid;
+      Vec<Dim> force = Vec<Dim>::Zero();
+      Eigen::Matrix<double, Objects<Dim>::rotations, 1> torque;
+      torque.setZero();
+      for (; i < springs_.size() && springs_[i].solid == solid; ++i) {
+        const Eigen::Map<const Vec<Dim>> fi(forces_.data() + Dim * i);
+        torque += Objects<Dim>::moment(springs_[i].arm, Vec<Dim>(fi));
+        force += fi;
+      }
+      auto q = loads.template segment<R>(static_cast<Eigen::Index>(R * solid));
+      q.template head<Dim>() += force;
+      q.template tail<Objects<Dim>::rotations>() += torque;
+    }
+  }
+  /// out's fibers' entries += K_yy v + K_ys J w: the spring's force on end b, −k (x_b(v) − J w),
+  /// with v the last take_loads' and w the solids' rigid motions.
+  void add_product(const Eigen::VectorXd& w, Eigen::VectorXd& out) const {
+    double* o = out.data();
+    for (std::size_t i = 0; i < springs_.size(); ++i) {
+      const Spring& s = springs_[i];
+      const auto ws = w.template segment<R>(static_cast<Eigen::Index>(R * s.solid));
+      const Vec<Dim> motion = ws.template head<Dim>() + Objects<Dim>::cross(ws.template tail<Objects<Dim>::rotations>(), s.arm);
+      // The fields are read into locals first: stores through o could alias the spring's
+      // doubles, and the compiler would read them again after each store.
+      const double w0 = s.w0, w1 = s.w1, stiffness = s.stiffness;
+      const double* f = forces_.data() + Dim * i;
+      double g[Dim];
+      for (int k = 0; k < Dim; ++k) g[k] = f[k] - stiffness * motion[k];
+      double* p = o + Dim * s.point;  // o −= g on end b's points (1 − w, w), as LinkSpring's add_spread
+      for (int k = 0; k < Dim; ++k) p[k] -= w0 * g[k];
+      if (w1 == 0) continue;
+      for (int k = 0; k < Dim; ++k) p[Dim + k] -= w1 * g[k];
+    }
+  }
+
+ private:
+  // A spring packed for the two passes of each iteration (smaller than the LinkSpring with its
+  // solid and arm): end b's first point and weights, the solid, its anchor's arm.
+  struct Spring {
+    std::uint32_t point;
+    std::uint32_t solid;
+    double w0, w1;  // 1 − w and w of end b
+    double stiffness;
+    Vec<Dim> arm;  // of end a, at the step's start
+  };
+  std::vector<Spring> springs_;
+  std::vector<double> forces_;  // per spring, Dim each: k x_b(v) of the last take_loads
+};
+
+}  // namespace acto

@@ -1,0 +1,40 @@
+#pragma once
+// IntegratorParameters: what a user sets on ImplicitEuler (integrate/implicit_euler.hpp). The
+// method and the stopping test: docs/numerics.md.
+#include <cstdint>
+
+#include "acto/core/error.hpp"
+#include "acto/integrate/path_cost_model.hpp"
+#include "acto/integrate/solver_options.hpp"
+
+namespace acto {
+
+struct IntegratorParameters {
+  double dt = 0.004;          ///< time step τ (s)
+  double tolerance = 0.05;    ///< ‖r‖∞ ≤ tolerance × the smallest Brownian step of the scene
+  int max_iterations = 1000;  ///< Krylov iteration limit; exceeded → acto::error
+  Preconditioner preconditioner = Preconditioner::none;
+  /// Conjugate gradients: one stiffness product per iteration instead of BiCGStab's two, and
+  /// the solids eliminated where trials show it pays; a step whose Jacobian is not symmetric
+  /// negative semi-definite falls back to BiCGStab by itself (solver_options.hpp).
+  Solver solver = Solver::conjugate_gradient;
+  /// Conjugate gradients' paths (preconditioner none); automatic tries them by cost_model.
+  Elimination eliminate_solids = Elimination::automatic;
+  PathCostModel cost_model{};     ///< how the automatic paths are tried and priced
+  double theta = 1.0;             ///< implicitness: 1 backward Euler (Cytosim), ½ trapezoidal
+  /// Without noise there is no Brownian scale: the threshold is tolerance × ‖rhs‖∞, floored here.
+  double deterministic_floor = 1e-15;
+
+  void validate() const {
+    require_positive("dt (s)", dt);
+    require_positive("tolerance", tolerance);
+    if (max_iterations < 1) throw_parameter("max_iterations", max_iterations, ">= 1");
+    if (!(theta >= 0.5 && theta <= 1)) throw_parameter("theta", theta, "[0.5, 1] (unconditionally stable range)");
+    cost_model.validate();
+    if (solver == Solver::conjugate_gradient && preconditioner != Preconditioner::none && preconditioner != Preconditioner::block)
+      throw_parameter("preconditioner with the conjugate-gradient solver (the default)", static_cast<int>(preconditioner),
+                      "none (0) or block (1); isotropic, solids and schur need solver = Solver::bicgstab");
+  }
+};
+
+}  // namespace acto

@@ -1,0 +1,101 @@
+#pragma once
+// StepAssembly: the linear system of one step of the linearised implicit Euler method
+// (docs/numerics.md),
+//
+//     (I − θτ μP K) Δx = τ μP f(x₀) + Δx_noise,     K = ∂f/∂x at x₀,
+//
+// formed from the effects' hooks (model/effect.hpp) exactly as ImplicitEuler::step forms it:
+// whoever needs the step's system (a benchmark, a test, an experiment on a solver) calls this
+// instead of re-coding it, and gets the integrator's numbers bit for bit.
+#include <algorithm>
+#include <cstdint>
+#include <type_traits>
+
+#include <Eigen/Core>
+
+#include "acto/core/vector.hpp"
+#include "acto/integrate/integrator_parameters.hpp"
+#include "acto/integrate/step_errors.hpp"
+#include "acto/model/effect.hpp"
+
+namespace acto {
+
+class StepAssembly {
+ public:
+  /// Linearises the objects and every effect at x₀ (prepare), sums the forces f(x₀) (an
+  /// acto::error naming the effect if one is not finite), and forms the right-hand side
+  /// τ μP f + noise and the threshold the solve's ‖r‖∞ must reach.
+  template <class Scene>
+  void assemble(Scene& scene, const IntegratorParameters& p) {
+    prepare(scene, p.dt);
+    add_forces(scene);
+    form_rhs(scene, p.dt);
+    threshold_ = threshold(scene, p);
+  }
+  const Eigen::VectorXd& force() const { return force_; }
+  const Eigen::VectorXd& rhs() const { return rhs_; }
+  double threshold() const { return threshold_; }
+
+  /// out = K v, K = ∂f/∂x at x₀: every effect's stiffness, in the scene's order.
+  template <class Scene>
+  static void stiffness(const Scene& scene, const Eigen::VectorXd& v, Eigen::VectorXd& out) {
+    constexpr int Dim = Scene::dimension;
+    out.setZero(scene.objects().positions().size());
+    scene.for_each_effect([&](const auto& e, std::uint32_t) {
+      if constexpr (has_stiffness<std::decay_t<decltype(e)>, Dim>) e.add_stiffness(scene.objects(), v, out);
+    });
+  }
+  /// out = (I − c μP K) v, the step's operator at c = θτ (its stiffness product kept in scratch).
+  template <class Scene>
+  void apply(const Scene& scene, double c, const Eigen::VectorXd& v, Eigen::VectorXd& out) {
+    stiffness(scene, v, work_);
+    out.resize(scene.objects().positions().size());
+    scene.objects().apply_mobility_update(work_, v, -c, out);
+  }
+
+ private:
+  template <class Scene>
+  static void prepare(Scene& scene, double dt) {
+    constexpr int Dim = Scene::dimension;
+    scene.objects().prepare();
+    scene.for_each_effect([&](auto& e, std::uint32_t channel) {
+      if constexpr (has_prepare<std::decay_t<decltype(e)>, Dim>) e.prepare(scene.objects(), scene.context(dt, channel));
+    });
+  }
+  template <class Scene>
+  void add_forces(const Scene& scene) {
+    constexpr int Dim = Scene::dimension;
+    force_.setZero(scene.objects().positions().size());
+    scene.for_each_effect([&](const auto& e, std::uint32_t) {
+      if constexpr (has_force<std::decay_t<decltype(e)>, Dim>) e.add_force(scene.objects(), force_);
+    });
+    if (!all_finite(force_)) blame_force(scene, scene.step_count());
+  }
+  // rhs = τ μP f, then each effect's random displacement.
+  template <class Scene>
+  void form_rhs(Scene& scene, double dt) {
+    constexpr int Dim = Scene::dimension;
+    auto& objects = scene.objects();
+    rhs_.resize(objects.positions().size());
+    objects.apply_mobility(force_, rhs_);
+    rhs_ *= dt;
+    scene.for_each_effect([&](const auto& e, std::uint32_t channel) {
+      if constexpr (has_noise<std::decay_t<decltype(e)>, Dim>) e.add_noise(objects, scene.context(dt, channel), rhs_);
+    });
+  }
+  // A fraction of the smallest Brownian step; without noise, of ‖rhs‖∞ (floored).
+  template <class Scene>
+  double threshold(const Scene& scene, const IntegratorParameters& p) const {
+    if constexpr (Scene::stochastic) {
+      return p.tolerance * scene.objects().min_brownian_displacement(p.dt);
+    } else {
+      const Eigen::Index n = rhs_.size();
+      return std::max(p.tolerance * (n ? rhs_.template lpNorm<Eigen::Infinity>() : 0.0), p.deterministic_floor);
+    }
+  }
+
+  Eigen::VectorXd force_, rhs_, work_;
+  double threshold_ = 0;
+};
+
+}  // namespace acto
