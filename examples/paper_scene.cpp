@@ -28,7 +28,7 @@ struct Options {
   acto::RecorderSettings record;
   std::string out = "paper-run", checkpoint, restart;
   double time = 600;
-  acto::IntegratorParameters integrator{.dt = 0.004, .tolerance = 0.05, .solver = acto::Solver::conjugate_gradient};
+  acto::IntegratorParameters integrator{.dt = 0.004, .tolerance = 0.05};  // conjugate gradients, the default
 };
 
 // Every flag, its meaning and its default; the values land in `o`.

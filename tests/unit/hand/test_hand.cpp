@@ -10,7 +10,7 @@
 
 #include <acto/mechanics.hpp>
 
-#include "../physics/test_couples_support.hpp"
+#include "../../physics/test_couples_support.hpp"
 
 namespace unit_hands {  // each file its own namespace: a folder's files compile as one unit
 

@@ -4,7 +4,7 @@
 
 #include <acto/mechanics.hpp>
 
-#include "../support/finite_difference.hpp"
+#include "../../support/finite_difference.hpp"
 
 namespace unit_gradients {  // each file its own namespace: a folder's files compile as one unit
 
