@@ -22,4 +22,4 @@
 #include "acto/link/single.hpp"
 #include "acto/object/multilinker_solid.hpp"
 #include "acto/object/tammes.hpp"
-#include "acto/space/neighbour_grid.hpp"
+#include "acto/core/cell_list.hpp"

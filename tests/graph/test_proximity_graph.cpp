@@ -46,12 +46,22 @@ TEST_CASE("cell list == all pairs on random 3D snapshots", "[graph]") {
   }
 }
 
-TEST_CASE("cell list == all pairs in 2D and on a spread-out snapshot (widened cells)", "[graph]") {
+TEST_CASE("cell list == all pairs in 2D and on a spread-out snapshot", "[graph]") {
   check_same(random_snapshot<2>(300, 1.5, 9), 0.2);
   auto far = random_snapshot<3>(50, 1.0, 10);
-  for (auto& p : far.points) p *= 200.0;  // 200 µm box: cells are widened to bound memory
+  for (auto& p : far.points) p *= 200.0;  // 200 µm box: 10^9 cells of 0.2 µm, 250 of them used
   check_same(far, 0.2);
   check_same(far, 30.0);
+}
+
+TEST_CASE("cell list == all pairs on crowded snapshots (many centres a cell)", "[graph]") {
+  // 400 filaments in a 0.5 µm box: ~30 segment centres a 0.2 µm cell, cells sharing buckets.
+  const auto dense = random_snapshot<3>(400, 0.5, 11);
+  check_same(dense, 0.2);
+  check_same(dense, 0.05);
+  check_same(random_snapshot<2>(400, 0.4, 12), 0.2);
+  const auto g = acto::proximity_graph(dense, 0.2);
+  CHECK(g.edge_count() > 400 * 399 / 5);  // density above 0.4: a crowded snapshot indeed
 }
 
 TEST_CASE("pairs straddling cell borders at the cutoff", "[graph]") {

@@ -13,7 +13,7 @@
 #include "acto/integrate/implicit_euler.hpp"
 #include "acto/object/multilinker_solid.hpp"
 #include "acto/scene.hpp"
-#include "acto/space/neighbour_grid.hpp"
+#include "acto/core/cell_list.hpp"
 
 #include "../support/finite_difference.hpp"
 
@@ -37,12 +37,12 @@ void fill_random(Scene& scene, int spheres, int fibers, double side, std::uint64
 // The grid's own contract, in 2D and 3D, about the origin (negative cells): every pair closer
 // than the cutoff exactly once, as (i, j) with i < j, and none farther.
 template <int Dim>
-void check_neighbour_grid(int points, double side, double cutoff) {
+void check_cell_list(int points, double side, double cutoff) {
   acto::RandomStream random(11, Dim, 0, 0);
   std::vector<acto::Vec<Dim>> x(static_cast<std::size_t>(points));
   for (auto& p : x)
     for (int d = 0; d < Dim; ++d) p[d] = side * (random.uniform() - 0.5);
-  acto::NeighbourGrid<Dim> grid;
+  acto::CellList<Dim> grid;
   grid.rebuild(x, cutoff);
   std::vector<std::pair<std::size_t, std::size_t>> found, expected;
   grid.for_each_pair([&](std::size_t i, std::size_t j) { found.emplace_back(i, j); });
@@ -55,9 +55,9 @@ void check_neighbour_grid(int points, double side, double cutoff) {
   CHECK(found == expected);
 }
 
-TEST_CASE("Neighbour grid visits every pair within the cutoff once, and no other", "[physics][steric]") {
-  check_neighbour_grid<2>(2000, 1.0, 0.02);
-  check_neighbour_grid<3>(2000, 0.3, 0.02);
+TEST_CASE("The cell list visits every pair within the cutoff once, and no other", "[physics][steric]") {
+  check_cell_list<2>(2000, 1.0, 0.02);
+  check_cell_list<3>(2000, 0.3, 0.02);
 }
 
 TEST_CASE("Steric grid finds the same candidate pairs as brute force", "[physics][steric]") {
@@ -163,7 +163,7 @@ TEST_CASE("Steric rejects invalid parameters, naming them", "[physics][steric]")
   CHECK_THROWS_WITH(acto::Steric({.pull_stiffness = -1}), Catch::Contains("pull_stiffness"));
   CHECK_THROWS_WITH(acto::Steric({.range = NAN}), Catch::Contains("range"));
   CHECK_THROWS_WITH(acto::Steric({.fiber_radius = 0}), Catch::Contains("fiber_radius"));
-  CHECK_THROWS_AS(acto::NeighbourGrid<3>().rebuild({}, -1.0), acto::error);
+  CHECK_THROWS_AS(acto::CellList<3>().rebuild({}, -1.0), acto::error);
 }
 
 }  // namespace physics_steric

@@ -1,7 +1,7 @@
 #pragma once
-// Steric: piecewise-linear excluded volume (SPEC §3; the seed paper's SI Eq. 2). Two elements at
-// closest distance d with contact distance d0 = Rᵢ + Rⱼ interact through a spring of rest length
-// d0: stiffness k_push for d < d0, k_pull for d0 ≤ d < d0 + range, nothing beyond:
+// Steric: piecewise-linear excluded volume (docs/model.md; the seed paper's SI Eq. 2). Two
+// elements at closest distance d with contact distance d0 = Rᵢ + Rⱼ interact through a spring of
+// rest length d0: stiffness k_push for d < d0, k_pull for d0 ≤ d < d0 + range, nothing beyond:
 //     f = k (d0 − d) n on the first element (n from the second to the first), E = ½ k (d − d0)².
 // Elements: spheres (every solid point with a radius: the multilinker centres, the paper's only
 // steric objects) and, as an option, fiber segments of radius `fiber_radius`, by closest
@@ -14,7 +14,8 @@
 // force is finite: k_push·d0.
 // Linearisation: ∂f/∂δ = −k [n nᵀ + max(0, 1 − d0/d)(I − n nᵀ)]; the transverse term, which
 // would destabilise the implicit step when compressed, is dropped there (as for link springs).
-// Candidates come from a hashed cell grid (space/neighbour_grid.hpp) rebuilt each step in O(n).
+// Candidates come from a hashed cell list (core/cell_list.hpp) rebuilt each step in O(n); its
+// pair order is the order the contacts' forces are summed in.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -26,6 +27,7 @@
 
 #include <Eigen/Core>
 
+#include "acto/core/cell_list.hpp"
 #include "acto/core/error.hpp"
 #include "acto/core/vector.hpp"
 #include "acto/model/block_stiffness.hpp"
@@ -33,7 +35,6 @@
 #include "acto/model/solid_couplings.hpp"
 #include "acto/model/step_context.hpp"
 #include "acto/object/objects.hpp"
-#include "acto/space/neighbour_grid.hpp"
 
 namespace acto {
 
@@ -166,7 +167,7 @@ class Steric {
       for (std::size_t i = 0; i < s.centre.size(); ++i)
         for (std::size_t j = i + 1; j < s.centre.size(); ++j) keep(i, j);
     } else if (!s.centre.empty()) {
-      NeighbourGrid<Dim> grid;
+      CellList<Dim> grid;
       grid.rebuild(s.centre, s.cutoff);
       grid.for_each_pair(keep);
     }
@@ -184,7 +185,7 @@ class Steric {
     std::vector<std::size_t> body;
     std::vector<std::uint8_t> last_segment;  // owns its end vertex
     double cutoff = 0;  // largest centre distance at which two elements can touch
-    NeighbourGrid<Dim> grid;
+    CellList<Dim> grid;
   };
   template <int Dim>
   std::vector<StericContact<Dim>>& own_contacts() {

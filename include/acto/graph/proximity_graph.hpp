@@ -1,17 +1,19 @@
 #pragma once
-// The proximity graph of a snapshot (paper §E.1, SPEC §4): one vertex per filament, an edge between
-// filaments v and w when the minimum distance between the centres of their segments is < d_cut.
-// Built with a cell list of segment centres (cells >= d_cut wide, so only adjacent cells can hold
-// a partner): cost ~ linear in the number of segments at fixed density, never all pairs.
+// The proximity graph of a snapshot (paper §E.1, docs/graphs.md): one vertex per filament, an
+// edge between filaments v and w when the minimum distance between the centres of their segments
+// is < d_cut. The pairs of centres closer than d_cut come from the cell list of core/cell_list.hpp
+// (cells d_cut wide): cost ~ linear in the number of segments at fixed density, never all pairs,
+// and memory linear in the number of segments whatever the volume they span.
 #include <algorithm>
-#include <array>
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
+#include "acto/core/cell_list.hpp"
 #include "acto/core/error.hpp"
+#include "acto/core/vector.hpp"
 #include "acto/graph/filament_snapshot.hpp"
 #include "acto/graph/network_graph.hpp"
 
@@ -39,6 +41,36 @@ void segment_centres(const FilamentSnapshot<Dim>& s, std::vector<Vec<Dim>>& cent
   }
 }
 inline void check_cutoff(double cutoff) { require_positive("cutoff", cutoff); }
+/// Squared distance summed axis by axis: the all-pairs reference computes it the same way, so
+/// both decide a pair at exactly d_cut alike.
+template <int Dim>
+double centre_distance2(const Vec<Dim>& a, const Vec<Dim>& b) {
+  double s2 = 0;
+  for (int d = 0; d < Dim; ++d) {
+    const double t = a[d] - b[d];
+    s2 += t * t;
+  }
+  return s2;
+}
+/// The distinct pairs among `found` (lower << 32 | higher, repeats allowed), grouped by the
+/// lower filament in a counting sort and kept once each by a stamp: linear in found.size().
+inline std::vector<std::pair<std::uint32_t, std::uint32_t>> distinct_pairs(const std::vector<std::uint64_t>& found,
+                                                                           std::size_t filaments) {
+  std::vector<std::uint32_t> start(filaments + 1, 0), higher(found.size());
+  for (const std::uint64_t key : found) ++start[(key >> 32) + 1];
+  for (std::size_t f = 0; f < filaments; ++f) start[f + 1] += start[f];
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  for (const std::uint64_t key : found) higher[fill[key >> 32]++] = std::uint32_t(key);
+  std::vector<std::uint32_t> stamp(filaments, UINT32_MAX);  // stamp[g] == f: (f, g) already kept
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  for (std::uint32_t f = 0; f < filaments; ++f)
+    for (std::uint32_t e = start[f]; e < start[f + 1]; ++e)
+      if (stamp[higher[e]] != f) {
+        stamp[higher[e]] = f;
+        pairs.emplace_back(f, higher[e]);
+      }
+  return pairs;
+}
 }  // namespace detail
 
 /// Proximity graph of `snapshot` with cutoff d_cut (µm) by a cell list.
@@ -46,100 +78,25 @@ template <int Dim>
 NetworkGraph proximity_graph(const FilamentSnapshot<Dim>& snapshot, double cutoff = default_proximity_cutoff) {
   detail::check_cutoff(cutoff);
   snapshot.validate();
-  const std::size_t nf = snapshot.filaments();
   std::vector<Vec<Dim>> centre;
   std::vector<std::uint32_t> owner;
   detail::segment_centres(snapshot, centre, owner);
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> edge_list;
-  if (centre.empty()) return NetworkGraph(nf, edge_list);
-
-  Vec<Dim> lo = centre[0], hi = centre[0];
-  for (const auto& c : centre) {
-    lo = lo.cwiseMin(c);
-    hi = hi.cwiseMax(c);
-  }
-  // Cells at least d_cut wide; widen them if a sparse, spread-out snapshot would need more cells
-  // than a few per centre (memory stays O(segments)).
-  double width = cutoff;
-  std::array<std::size_t, 3> dims{1, 1, 1};
-  for (;;) {
-    std::size_t cells = 1;
-    for (int d = 0; d < Dim; ++d) {
-      dims[d] = std::max<std::size_t>(1, std::size_t(std::floor((hi[d] - lo[d]) / width)));
-      cells *= dims[d];
-    }
-    if (cells <= 4 * centre.size() + 64) break;
-    width *= 1.5;
-  }
-  auto cell_coord = [&](const Vec<Dim>& c, int d) {
-    const double extent = hi[d] - lo[d];
-    if (extent <= 0) return std::size_t(0);
-    return std::min(dims[d] - 1, std::size_t((c[d] - lo[d]) / extent * double(dims[d])));
-  };
-  auto cell_of = [&](const std::array<std::size_t, 3>& x) { return (x[2] * dims[1] + x[1]) * dims[0] + x[0]; };
-  const std::size_t cells = dims[0] * dims[1] * dims[2];
-  std::vector<std::uint32_t> start(cells + 1, 0), cell(centre.size());
-  for (std::size_t i = 0; i < centre.size(); ++i) {
-    std::array<std::size_t, 3> x{0, 0, 0};
-    for (int d = 0; d < Dim; ++d) x[d] = cell_coord(centre[i], d);
-    cell[i] = std::uint32_t(cell_of(x));
-    ++start[cell[i] + 1];
-  }
-  for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
-  // Centres sorted by cell, coordinates stored per axis: the inner loop over one cell is a
-  // contiguous, branch-free distance computation.
-  std::array<std::vector<double>, Dim> xs;
-  for (auto& a : xs) a.resize(centre.size());
-  std::vector<std::uint32_t> sorted_owner(centre.size());
-  {
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < centre.size(); ++i) {
-      const auto k = fill[cell[i]]++;
-      for (int d = 0; d < Dim; ++d) xs[d][k] = centre[i][d];
-      sorted_owner[k] = owner[i];
-    }
-  }
+  // Cells a hair wider than d_cut: the list's own test (distance <= width) then passes every pair
+  // the strict test below accepts, whatever the rounding of either.
+  CellList<Dim> cells;
+  cells.rebuild(centre, std::min(cutoff * (1 + 1e-9), std::numeric_limits<double>::max()));
   const double cut2 = cutoff * cutoff;
-  std::vector<std::uint32_t> stamp(nf, UINT32_MAX);  // stamp[g] == f: edge (f, g) already found
-  std::vector<std::uint32_t> hits;
-  std::size_t i = 0;
-  for (std::size_t f = 0; f < nf; ++f) {
-    for (; i < centre.size() && owner[i] == f; ++i) {
-      std::array<std::size_t, 3> lo_c{0, 0, 0}, hi_c{0, 0, 0};
-      {
-        const std::size_t c = cell[i];
-        const std::array<std::size_t, 3> x{c % dims[0], (c / dims[0]) % dims[1], c / (dims[0] * dims[1])};
-        for (int d = 0; d < Dim; ++d) {
-          lo_c[d] = x[d] > 0 ? x[d] - 1 : 0;
-          hi_c[d] = std::min(dims[d] - 1, x[d] + 1);
-        }
-      }
-      for (std::size_t cz = lo_c[2]; cz <= hi_c[2]; ++cz)
-        for (std::size_t cy = lo_c[1]; cy <= hi_c[1]; ++cy) {
-          // cells cx = lo..hi of one row are consecutive in memory: one range
-          const std::uint32_t first = start[cell_of({lo_c[0], cy, cz})], last = start[cell_of({hi_c[0], cy, cz}) + 1];
-          // branch-free compaction of the hits (they are ~15% and unpredictable)
-          hits.resize(last - first + 1);
-          std::size_t count = 0;
-          for (std::uint32_t k = first; k < last; ++k) {
-            double s2 = 0;
-            for (int d = 0; d < Dim; ++d) {
-              const double t = xs[d][k] - centre[i][d];
-              s2 += t * t;
-            }
-            hits[count] = k;
-            count += s2 < cut2;
-          }
-          for (std::size_t h = 0; h < count; ++h) {
-            const auto g = sorted_owner[hits[h]];
-            if (g <= f || stamp[g] == f) continue;
-            stamp[g] = std::uint32_t(f);
-            edge_list.emplace_back(std::uint32_t(f), g);
-          }
-        }
-    }
-  }
-  return NetworkGraph(nf, edge_list);
+  // Filament pairs met, with repeats: a pair of filaments has many pairs of segments in reach, and
+  // a table of the pairs met last (by a hash of the pair) drops most repeats before they are kept.
+  std::vector<std::uint64_t> found, recent(4096, ~std::uint64_t(0));
+  cells.for_each_pair([&](std::size_t i, std::size_t j) {
+    const std::uint32_t f = owner[i], g = owner[j];
+    if (f == g || !(detail::centre_distance2<Dim>(centre[i], centre[j]) < cut2)) return;
+    const std::uint64_t key = f < g ? std::uint64_t(f) << 32 | g : std::uint64_t(g) << 32 | f;
+    std::uint64_t& seen = recent[(key * 0x9E3779B97F4A7C15ull) >> 52];
+    if (seen != key) found.push_back(seen = key);
+  });
+  return NetworkGraph(snapshot.filaments(), detail::distinct_pairs(found, snapshot.filaments()));
 }
 
 /// The same graph by testing every pair of segment centres: O(segments²), the reference the
@@ -154,7 +111,7 @@ NetworkGraph proximity_graph_all_pairs(const FilamentSnapshot<Dim>& snapshot, do
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edge_list;
   for (std::size_t i = 0; i < centre.size(); ++i)
     for (std::size_t j = i + 1; j < centre.size(); ++j)
-      if (owner[i] != owner[j] && (centre[i] - centre[j]).squaredNorm() < cutoff * cutoff)
+      if (owner[i] != owner[j] && detail::centre_distance2<Dim>(centre[i], centre[j]) < cutoff * cutoff)
         edge_list.emplace_back(owner[i], owner[j]);
   return NetworkGraph(snapshot.filaments(), edge_list);
 }

@@ -1,5 +1,5 @@
 #pragma once
-// The binding and unbinding rules of a hand, as Cytosim applies them (SPEC §3), shared by
+// The binding and unbinding rules of a hand, as Cytosim applies them (docs/model.md), shared by
 // couples and singles.
 //
 // Binding: a free hand at p with range r gathers every fiber segment whose orthogonal

@@ -1,11 +1,14 @@
 #pragma once
-// SegmentGrid<Dim>: a uniform cell grid over the fiber segments of a scene (SPEC §3). Each
-// segment is registered once, in the cell of its midpoint, with cells at least `reach` + half the
-// longest segment wide: a segment within `reach` of a point p has its midpoint within one cell of
-// p on every axis, so p's cell and its neighbours (3^Dim) list it (and a few more). Rebuilt in
-// O(segments + cells) by a counting sort over flat arrays: one entry per segment, no per-cell
-// allocation. (Registering each segment in every cell its grown bounding box touched, as before
-// 2026-12-17, made 15 entries per segment and cost 0.55 ms per step on the paper scene.)
+// Kept apart from core/cell_list.hpp: on it (same cells and order) a binding attempt cost 4x, a rebuild 1.7x.
+// SegmentGrid<Dim>: a uniform cell grid over the fiber segments of a scene, for the binding
+// search (hand/binding.hpp, docs/model.md). Each segment is registered once, in the cell of its
+// midpoint, with cells at least `reach` + half the longest segment wide: a segment within `reach`
+// of a point p has its midpoint within one cell of p on every axis, so p's cell and its
+// neighbours (3^Dim) list it (and a few more). Rebuilt in O(segments + cells) by a counting sort
+// over flat arrays: one entry per segment, no per-cell allocation. The cells are dense, so that
+// the 3^(Dim-1) rows of neighbouring cells are runs in memory: a binding attempt skips through
+// them to its marked segments without reading the others (a hashed bucket may mix cells, so
+// every entry of it would have to be read and tested for its cell).
 #include <algorithm>
 #include <array>
 #include <cmath>
