@@ -18,7 +18,7 @@ TEST_CASE("segment count is the one whose length is closest to the segmentation"
   CHECK(p.segments() == 1);
 }
 
-TEST_CASE("fiber drag follows the orientation-averaged cylinder of SPEC §2", "[unit][fiber]") {
+TEST_CASE("fiber drag follows the orientation-averaged cylinder of docs/model.md", "[unit][fiber]") {
   // ξ = π η · 3L / (ln(L/2r) + 0.32) = 0.711 pN·s/µm for L = 0.5, r = 0.0125, η = 0.5.
   CHECK(fiber_drag(0.5, 0.0125, 0.5) == Approx(0.7106).epsilon(2e-4));
   // Very short fibers: a sphere of radius max(r, L/2), continuous where the cylinder formula

@@ -36,7 +36,7 @@ TEST_CASE("MultilinkerSolid: anchors on the sphere, Stokes drag of the centre", 
   }
   const double eta = o.medium().viscosity, r = 0.006;
   CHECK(s.drag_translation() == Approx(6 * acto::units::pi * eta * r));
-  CHECK(s.drag_translation() == Approx(0.0565).epsilon(1e-3));  // SPEC §1
+  CHECK(s.drag_translation() == Approx(0.0565).epsilon(1e-3));  // the paper's multilinker (docs/model.md)
   CHECK(s.drag_rotation() == Approx(8 * acto::units::pi * eta * r * r * r));
   CHECK((s.centre() - c).norm() < 1e-15);
 }
