@@ -34,7 +34,7 @@ function(acto_test_folder label)
   acto_test(test_${label} LABEL ${label} SOURCES ${sources})
 endfunction()
 
-set(ACTO_TEST_FOLDERS unit physics stability graph stats package example compile_fail readme CACHE STRING "Test folders to build")
+set(ACTO_TEST_FOLDERS unit physics stability graph stats package example compile_fail readme campaign CACHE STRING "Test folders to build")
 foreach(dir ${ACTO_TEST_FOLDERS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

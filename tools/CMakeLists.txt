@@ -5,3 +5,12 @@ foreach(src ${_tool_sources})
   acto_program(${name} ${src})
   target_link_libraries(${name} PRIVATE acto_app_support)
 endforeach()
+
+# acto_campaign (tools/campaign/): plans, runs (acto_paper_scene as child processes), follows and
+# summarises campaigns; its campaign files are JSON (Debian's nlohmann-json3-dev).
+find_package(nlohmann_json 3 REQUIRED)
+acto_program(acto_campaign ${CMAKE_CURRENT_SOURCE_DIR}/campaign/acto_campaign.cpp)
+target_link_libraries(acto_campaign PRIVATE acto_app_support nlohmann_json::nlohmann_json)
+if(TARGET acto_paper_scene)  # its default program when none lies beside it (the build tree)
+  target_compile_definitions(acto_campaign PRIVATE ACTO_CAMPAIGN_PAPER_SCENE="$<TARGET_FILE:acto_paper_scene>")
+endif()
