@@ -6,6 +6,13 @@ foreach(src ${_tool_sources})
   target_link_libraries(${name} PRIVATE acto_app_support)
 endforeach()
 
+# acto_draw_graph (the paper's Fig. 4, docs/campaigns.md): the glob above builds it while it takes
+# every *.cpp; declared here otherwise, so that the program stays whatever the glob becomes.
+if(NOT TARGET acto_draw_graph)
+  acto_program(acto_draw_graph ${CMAKE_CURRENT_SOURCE_DIR}/acto_draw_graph.cpp)
+  target_link_libraries(acto_draw_graph PRIVATE acto_app_support)
+endif()
+
 # acto_campaign (tools/campaign/): plans, runs (acto_paper_scene as child processes), follows and
 # summarises campaigns; its campaign files are JSON (Debian's nlohmann-json3-dev).
 find_package(nlohmann_json 3 REQUIRED)

@@ -128,7 +128,7 @@ TEST_CASE("paper scene: a bad flag or value exits with status 2 naming it", "[ex
   CHECK(run("--time") == 2);
 }
 
-TEST_CASE("paper scene: --help on stdout; an earlier run or an unwritable path refused before the first step", "[example]") {
+TEST_CASE("paper scene: --help on stdout, an earlier run or an unwritable path refused before the first step", "[example]") {
   const Program run{"refuse"};
   REQUIRE(run("--help") == 0);
   CHECK(run.out().find("--filaments") != std::string::npos);
