@@ -12,3 +12,11 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/figures.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/figures.cmake)
 endif()
+# The Snakemake workflow gives the same files as acto_campaign run (where snakemake is installed).
+find_program(ACTO_SNAKEMAKE snakemake)
+if(ACTO_SNAKEMAKE AND TARGET acto_campaign AND TARGET acto_paper_scene)
+  add_test(NAME campaign/snakemake_same_files
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/snakemake_same.sh $<TARGET_FILE:acto_campaign> $<TARGET_FILE:acto_paper_scene>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/snakemake)
+  set_tests_properties(campaign/snakemake_same_files PROPERTIES LABELS campaign TIMEOUT 600)
+endif()
