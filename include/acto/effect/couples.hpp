@@ -1,6 +1,8 @@
 #pragma once
 // Couples<HandA, HandB>: a population of couples, two hands joined by a Hookean link
 // (docs/model.md): α-actinin crosslinkers (two binders), myosin minifilaments (two motors).
+// Over 400 lines for a reason: one population's mechanics, kinetics (binding, walking, fast
+// diffusion) and checkpoint share its state arrays; split, each part would reach into the others.
 //
 // Mechanics: every doubly bound couple is a LinkSpring between its hands' interpolated
 // positions, implicit in the solve (force, Jacobian–vector product, and the per-body blocks of
