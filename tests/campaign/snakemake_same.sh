@@ -6,6 +6,7 @@ set -euo pipefail
 campaign=$1 scene=$2 source=$3 work=$4
 tiny=$source/tests/campaign/fixtures/workflow/tiny.json
 rm -rf "$work/by_snakemake" "$work/by_run"
+mkdir -p "$work"
 snakemake -j 2 -q --snakefile "$source/workflow/Snakefile" --directory "$work" \
   --config campaign="$tiny" out="$work/by_snakemake" acto_campaign="$campaign" > "$work/snakemake.log" 2>&1 ||
   { cat "$work/snakemake.log"; exit 1; }
