@@ -27,4 +27,11 @@ inline bool all_finite(const Eigen::VectorXd& x) { return (x.array() * 0.0).sum(
 template <int Dim>
 concept valid_dimension = (Dim == 2 || Dim == 3);
 
+/// A rigid body's rotational degrees of freedom in Dim dimensions (3 in 3D, 1 in 2D), and all of
+/// its rigid ones (translations then rotations).
+template <int Dim>
+inline constexpr int rotation_dofs = Dim == 3 ? 3 : 1;
+template <int Dim>
+inline constexpr int rigid_body_dofs = Dim + rotation_dofs<Dim>;
+
 }  // namespace acto

@@ -24,8 +24,8 @@ namespace acto {
 template <int Dim>
 class SolidContactFactor {
  public:
-  static constexpr int rotations = Dim == 3 ? 3 : 1;
-  static constexpr int R = Dim + rotations;
+  static constexpr int rotations = rotation_dofs<Dim>;
+  static constexpr int R = rigid_body_dofs<Dim>;
   using Square = Eigen::Matrix<double, R, R>;  // a solid's block in its rigid coordinates (v, ω)
   using Block = Eigen::Matrix<double, Dim, Dim>;
   using ArmJacobian = Eigen::Matrix<double, Dim, rotations>;  // A of the contact point: ω × a = A ω

@@ -171,8 +171,8 @@ class Objects {
     else move_solid(solids_[b.index], f, v, store);
   }
   /// A solid's rigid coordinates: translation then rotation (Dim + 1 in 2D, 6 in 3D).
-  static constexpr int rotations = Dim == 3 ? 3 : 1;
-  static constexpr int rigid_dofs = Dim + rotations;
+  static constexpr int rotations = rotation_dofs<Dim>;
+  static constexpr int rigid_dofs = rigid_body_dofs<Dim>;
   using RigidVector = Eigen::Matrix<double, rigid_dofs, 1>;
   using RigidJacobian = Eigen::Matrix<double, Dim, rigid_dofs>;
   /// Point i of a solid less its centre, at the last prepare(): the arm of its rigid motions.
@@ -281,7 +281,7 @@ class Objects {
         Vec<Dim> dv;
         for (int d = 0; d < Dim; ++d) dv[d] = std::sqrt(2 * medium_.kT * dt / s.drag_translation) * random.gaussian();
         const double sr = std::sqrt(2 * medium_.kT * dt / s.drag_rotation);
-        Eigen::Matrix<double, Dim == 3 ? 3 : 1, 1> dtheta;
+        Eigen::Matrix<double, rotations, 1> dtheta;
         for (int d = 0; d < dtheta.size(); ++d) dtheta[d] = sr * random.gaussian();
         for (std::size_t i = 0; i < body.num_points; ++i) {
           const Vec<Dim> r = point(body.first_point + i) - s.centre;

@@ -20,8 +20,8 @@ namespace acto {
 template <int Dim>
 class SolidGram {
  public:
-  static constexpr int rotations = Dim == 3 ? 3 : 1;
-  static constexpr int rigid_dofs = Dim + rotations;
+  static constexpr int rotations = rotation_dofs<Dim>;
+  static constexpr int rigid_dofs = rigid_body_dofs<Dim>;
   using RigidVector = Eigen::Matrix<double, rigid_dofs, 1>;
   using RigidSquare = Eigen::Matrix<double, rigid_dofs, rigid_dofs>;
 
