@@ -42,6 +42,9 @@ include(GNUInstallDirs)  # before the target: its install interface names CMAKE_
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)  # io/background_job.hpp: the paper scene's output thread
+# oneTBB for the threads inside a step and an analysis (core/parallel.hpp): one pool for the
+# process, so the output thread's analysis shares the cores with the step instead of spinning.
+find_package(TBB REQUIRED)
 
 add_library(acto INTERFACE)
 add_library(acto::acto ALIAS acto)
@@ -49,7 +52,8 @@ target_compile_features(acto INTERFACE cxx_std_20)
 target_include_directories(acto INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(acto INTERFACE Eigen3::Eigen Boost::boost Threads::Threads)
+target_link_libraries(acto INTERFACE Eigen3::Eigen Boost::boost Threads::Threads TBB::tbb)
+target_compile_definitions(acto INTERFACE ACTO_WITH_TBB)
 
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/acto DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
