@@ -21,6 +21,7 @@ namespace {
 struct Options {
   double time = 4, box = 2;
   std::uint64_t seed = 1;
+  int threads = 1;  // inside each step
 };
 
 int simulate(const Options& o, acto::app::Run& run) {
@@ -40,7 +41,7 @@ int simulate(const Options& o, acto::app::Run& run) {
     throw app::usage_error("--box = " + std::string(side) + ": " + e.what());
   }
 
-  ImplicitEuler integrate({.dt = 0.004});
+  ImplicitEuler integrate({.dt = 0.004, .threads = o.threads});
   app::print_step_warnings(std::cerr, step_warnings(scene, integrate.parameters()));
   const auto steps = static_cast<long>(o.time / 0.004 + 0.5);
   const long every = 100;  // 0.4 s
@@ -74,5 +75,6 @@ int main(int argc, char** argv) {
   acto::app::add_positive(cli, "--time", o.time, "simulated time (s)", 1e6);
   acto::app::add_positive(cli, "--box", o.box, "side of the cubic box (µm)", 1e3);
   acto::app::add_count(cli, "--seed", o.seed, "random seed", std::uint64_t(0), UINT64_MAX);
+  acto::app::add_threads(cli, o.threads);
   return acto::app::run(argc, argv, cli, [&](acto::app::Run& run) { return simulate(o, run); });
 }

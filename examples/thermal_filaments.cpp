@@ -28,14 +28,14 @@ double persistence_from_r2(double r2, double length) {
   return std::sqrt(lo * hi);
 }
 
-double measure(std::size_t filaments, double duration, double theta) {
+double measure(std::size_t filaments, double duration, double theta, int threads) {
   using namespace acto;
   const Box<3> box(2.0);
   Scene<3, Bending, Confinement<Box<3>>, Brownian> scene({.medium = {}, .seed = 1}, Bending{},
                                                           Confinement<Box<3>>(box, 100.0), Brownian{});
   const FiberParameters fiber;  // the paper's: 0.5 µm, 5 segments, κ = 0.075 pN·µm²
   place_fibers(scene.objects(), filaments, fiber, box, 1);
-  ImplicitEuler integrate({.dt = 0.004, .theta = theta});
+  ImplicitEuler integrate({.dt = 0.004, .theta = theta, .threads = threads});
   app::print_step_warnings(std::cerr, step_warnings(scene, integrate.parameters()));
   const int steps = static_cast<int>(duration / 0.004), burn_in = steps / 5;
   double r2 = 0;
@@ -64,16 +64,18 @@ int main(int argc, char** argv) {
                "acto_thermal_filaments"};
   std::size_t filaments = 1000;
   double duration = 2.0;
+  int threads = 1;
   acto::app::add_count(cli, "--filaments", filaments, "number of filaments (0.5 um each)", std::size_t(1), std::size_t(1'000'000));
   acto::app::add_real(cli, "--time", duration, "simulated time per integrator (s), at least a step; the first fifth is burn-in",
                       0.004, 1e6);
+  acto::app::add_threads(cli, threads);
   return acto::app::run(argc, argv, cli, [&](acto::app::Run& run) {
     const double expected = 0.075 / 0.0042;
     run.begin_stepping();
     std::printf("%zu filaments of 0.5 um in a 2 um box, dt = 4 ms, %.1f s: persistence length from <R^2>\n", filaments, duration);
     std::printf("  kappa/kT                        = %6.1f um\n", expected);
     for (double theta : {1.0, 0.5}) {
-      const double lp = measure(filaments, duration, theta);
+      const double lp = measure(filaments, duration, theta, threads);
       std::printf("  measured, theta = %.1f %-10s = %6.1f um (%+.0f%%)\n", theta, theta == 1 ? "(Cytosim)" : "(trapez.)", lp,
                   100 * (lp / expected - 1));
     }

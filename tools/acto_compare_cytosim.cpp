@@ -161,11 +161,12 @@ Species acto_species(const Scene& scene) {
   return s;
 }
 
-Measures acto_measures(const acto::CymScene& cym, std::uint64_t seed, double time) {
+Measures acto_measures(const acto::CymScene& cym, std::uint64_t seed, double time, int threads) {
   acto::PaperParameters p = cym.parameters;
   p.seed = seed;
   acto::IntegratorParameters ip;
   ip.dt = cym.time_step;
+  ip.threads = threads;
   return acto::with_paper_scene(p, [&](auto& scene) {
     acto::ImplicitEuler integrate(ip);
     for (std::uint64_t s = acto::steps_in(time, ip.dt); s > 0; --s) integrate.step(scene);
@@ -200,11 +201,13 @@ int main(int argc, char** argv) {
   std::size_t seeds = 8;
   std::uint64_t first_seed = 1;
   std::int64_t frame = -1;
+  int threads = 1;
   acto::AnchorPlacement anchors = acto::AnchorPlacement::random;
   cli.add_option("--cym", cym_file, "the scene, as a Cytosim configuration file")->required()->check(CLI::ExistingFile);
   cli.add_option("--cytosim", dir, "the directory of Cytosim's reports of a run of that file")->required()->check(CLI::ExistingDirectory);
   acto::app::add_count(cli, "--seeds", seeds, "acto runs, seeds first-seed, first-seed + 1, ...", std::size_t(1), std::size_t(1000));
   acto::app::add_count(cli, "--first-seed", first_seed, "the first acto run's seed", std::uint64_t(1), std::uint64_t(1) << 62);
+  acto::app::add_threads(cli, threads);
   cli.add_option("--frame", frame, "Cytosim's frame compared [default: the last]")->check(CLI::NonNegativeNumber);
   acto::app::add_choice(cli, "--anchors", anchors, "acto's multilinker anchors (Cytosim's are random)",
                         {{"random", acto::AnchorPlacement::random}, {"tammes", acto::AnchorPlacement::tammes}});
@@ -216,7 +219,7 @@ int main(int argc, char** argv) {
     run.begin_stepping();
     std::vector<Measures> runs;
     for (std::size_t k = 0; k < seeds; ++k) {
-      runs.push_back(acto_measures(cym, first_seed + k, cytosim.time));
+      runs.push_back(acto_measures(cym, first_seed + k, cytosim.time, threads));
       std::fprintf(stderr, "seed %llu done\n", static_cast<unsigned long long>(first_seed + k));
     }
     print_table(runs, cytosim, anchors == acto::AnchorPlacement::random ? "random" : "tammes");

@@ -24,6 +24,7 @@
 namespace {
 
 struct Options {
+  int threads = 1;  // inside each step (--threads)
   std::size_t filaments = 200, complexes = 400, bins = 8;
   double radius = 2.5, length = 2, motor_speed = 0.5, time = 40, dt = 0.01, interval = 1;
   std::uint64_t seed = 1;
@@ -95,7 +96,7 @@ int simulate(const Options& o, const ComplexHand& hand, acto::app::Run& run) {
   const FiberParameters filament{.length = o.length, .segmentation = 0.25, .rigidity = 0.075, .radius = 0.0125};
   place_fibers(scene.objects(), o.filaments, filament, cell, o.seed);
 
-  ImplicitEuler integrate({.dt = o.dt});
+  ImplicitEuler integrate({.dt = o.dt, .threads = o.threads});
   Recorder<3> record(o.record);
   record.start(scene, integrate);
   const AsterShape start = aster_shape(scene.objects());
@@ -134,6 +135,7 @@ int main(int argc, char** argv) {
   add_count(cli, "--bins", o.bins, "shells of the radial profile, out to twice the radius", std::size_t(1), std::size_t(1000));
   add_positive(cli, "--time", o.time, "simulated time (s)", 1e6);
   add_positive(cli, "--dt", o.dt, "time step (s)", 1);
+  add_threads(cli, o.threads);
   add_positive(cli, "--interval", o.interval, "frames, links and order parameters every T s", 1e6);
   add_count(cli, "--seed", o.seed, "random seed (placement and every draw)", std::uint64_t(0), std::uint64_t(10'000'000));
   add_text(cli, "--out", o.out, "output directory")->type_name("DIR");

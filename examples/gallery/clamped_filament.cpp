@@ -26,6 +26,7 @@ namespace {
 using List = std::vector<double>;
 
 struct Options {
+  int threads = 1;  // inside each step (--threads)
   List forces{0.084, 0.21, 0.42, 0.84};
   std::size_t per_force = 8;
   double length = 1, rigidity = 0.0042, segmentation = 0.1, time = 60, equilibration = 5, dt = 0.001, interval = 1;
@@ -112,7 +113,7 @@ int simulate(const Options& o, acto::app::Run& run) {
     clamps.fix(scene.objects(), ScenePoint::minus_end(f));
     clamps.pull(scene.objects(), ScenePoint::plus_end(f), Vec3(o.forces[f / o.per_force], 0, 0));
   }
-  ImplicitEuler integrate({.dt = o.dt});
+  ImplicitEuler integrate({.dt = o.dt, .threads = o.threads});
   Recorder<3> record(o.record);
   record.start(scene, integrate);
   List extension(filaments, 0.0);
@@ -162,6 +163,7 @@ int main(int argc, char** argv) {
   add_positive(cli, "--time", o.time, "simulated time (s)", 1e6);
   add_positive(cli, "--equilibration", o.equilibration, "time before the extension is averaged (s)", 1e6);
   add_positive(cli, "--dt", o.dt, "time step (s)", 1);
+  add_threads(cli, o.threads);
   add_positive(cli, "--interval", o.interval, "frames and order parameters every T s", 1e6);
   add_count(cli, "--seed", o.seed, "random seed", std::uint64_t(0), std::uint64_t(10'000'000));
   add_text(cli, "--out", o.out, "output directory")->type_name("DIR");

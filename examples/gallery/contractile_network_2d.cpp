@@ -23,6 +23,7 @@
 namespace {
 
 struct Options {
+  int threads = 1;  // inside each step (--threads)
   std::size_t filaments = 250, motors = 250, crosslinkers = 250;
   double length = 2, box = 7, motor_speed = 1, stall_force = 4, time = 30, dt = 0.01, interval = 1;
   bool end_dwelling = true;
@@ -67,7 +68,7 @@ int simulate(const Options& o, const MyosinHand& myosin_hand, acto::app::Run& ru
   const FiberParameters actin{.length = o.length, .segmentation = 0.1, .rigidity = 0.075, .radius = 0.0125};
   place_fibers(scene.objects(), o.filaments, actin, box, o.seed);
 
-  ImplicitEuler integrate({.dt = o.dt});
+  ImplicitEuler integrate({.dt = o.dt, .threads = o.threads});
   Recorder<2> record(o.record);
   record.start(scene, integrate);
   const Schedule sample(o.interval, o.dt);
@@ -111,6 +112,7 @@ int main(int argc, char** argv) {
   add_switch(cli, "--end-dwelling", o.end_dwelling, "motors stay at the plus ends they reach (off: they detach there)");
   add_positive(cli, "--time", o.time, "simulated time (s)", 1e6);
   add_positive(cli, "--dt", o.dt, "time step (s)", 1);
+  add_threads(cli, o.threads);
   add_positive(cli, "--interval", o.interval, "frames, links, order parameters and Rg samples every T s", 1e6);
   add_count(cli, "--seed", o.seed, "random seed (placement and every draw)", std::uint64_t(0), std::uint64_t(10'000'000));
   add_text(cli, "--out", o.out, "output directory")->type_name("DIR");

@@ -28,6 +28,7 @@ using Carpet = acto::GraftedSingles<3, acto::Hand<acto::Motor>>;
 using List = std::vector<double>;
 
 struct Options {
+  int threads = 1;  // inside each step (--threads)
   std::size_t filaments = 20;
   List loads{0, 5, 10, 20, 40};
   double density = 400, range = 0.005, stiffness = 100, length = 2, side = 10, speed = 0.2, stall = 6;
@@ -140,7 +141,7 @@ int simulate(const Options& o, acto::app::Run& run) {
     scene.objects().add_fiber(actin, minus, axis);
     scene.effect<Clamps<3>>().pull(scene.objects(), ScenePoint::plus_end(f), o.loads[f % o.loads.size()] * axis);
   }
-  ImplicitEuler integrate({.dt = o.dt});
+  ImplicitEuler integrate({.dt = o.dt, .threads = o.threads});
   Recorder<3> record(o.record);
   record.start(scene, integrate);
   Glide glide(o.filaments, scene.effect<Carpet>().size());
@@ -183,6 +184,7 @@ int main(int argc, char** argv) {
   add_positive(cli, "--time", o.time, "simulated time (s)", 1e6);
   add_positive(cli, "--landing", o.landing, "time before the speeds are measured (s)", 1e6);
   add_positive(cli, "--dt", o.dt, "time step (s)", 1);
+  add_threads(cli, o.threads);
   add_positive(cli, "--interval", o.interval, "frames, links and order parameters every T s", 1e6);
   add_count(cli, "--seed", o.seed, "random seed (carpet, placement and every draw)", std::uint64_t(0), std::uint64_t(10'000'000));
   add_text(cli, "--out", o.out, "output directory")->type_name("DIR");

@@ -32,6 +32,7 @@ if(TARGET acto_crosslinked_network)
   acto_cli_test(crosslinked_network_time_missing ${_p} 2 "--time" STDERR "--time")
   acto_cli_test(crosslinked_network_time_inf ${_p} 2 "--time|inf" STDERR "--time = inf is not finite")
   acto_cli_test(crosslinked_network_seed_negative ${_p} 2 "--seed|-1" STDERR "--seed = -1 is out of range")
+  acto_cli_test(crosslinked_network_threads_zero ${_p} 2 "--threads|0" STDERR "--threads = 0 is out of range: expected an integer in [1, 1024]")
   # Two steps, the last one printed; "+0.008" as Cytosim and printf("%+g") write numbers.
   acto_cli_test(crosslinked_network_short_run ${_p} 0 "--time|+0.008|--seed|3" STDOUT
     "# time(s)  crosslinkers: free single double|    0.01    "
@@ -66,6 +67,7 @@ if(TARGET acto_paper_scene)
     STDERR "cym_refused.cym:4: key 'dim' = 2 of simul 'system': acto's paper scene is three-dimensional (accepted: 3)")
   acto_cli_test(paper_scene_cym_missing ${_p} 2 "--cym|no/such.cym" STDERR "--cym|no/such.cym")
   acto_cli_test(paper_scene_anchors_bad ${_p} 2 "--anchors|hexagonal" STDERR "--anchors")
+  acto_cli_test(paper_scene_threads_text ${_p} 2 "--threads|two" STDERR "--threads = two is not an integer")
 endif()
 
 # The support headers themselves (acto_app/*: flags, run's exit statuses, output checks, progress).

@@ -6,6 +6,8 @@
 #include <acto/abp.hpp>
 #include <acto/mechanics.hpp>
 
+#include "stiff_scene.hpp"
+
 namespace stability_hard_cases {  // each file its own namespace: a folder's files compile as one unit
 
 using namespace acto;
@@ -26,15 +28,7 @@ void check_state(const Scene& scene, double confinement_slack, double half_side)
 }  // namespace
 
 TEST_CASE("the paper scene at dt = 0.016 s with every stiffness ×4 stays finite and constrained", "[stability][hard]") {
-  const Box<3> box(1.0);  // the text's 1 µm box: dense, binding within the test's second
-  using ML = Multilinkers<6>;
-  Scene<3, Bending, Confinement<Box<3>>, Brownian, Crosslinkers, Motors, ML, Steric> scene(
-      {.medium = {}, .seed = 2}, Bending{}, Confinement<Box<3>>(box, 400.0), Brownian{},
-      Crosslinkers(150, box, {.stiffness = 1000}, paper_binder(), paper_binder()),
-      Motors(150, box, {.stiffness = 1000}, paper_motor(), paper_motor()), ML({.stiffness = 800}),
-      Steric({.push_stiffness = 2000}));
-  place_fibers(scene.objects(), 150, FiberParameters{.length = 0.5, .segmentation = 0.1, .rigidity = 0.3, .radius = 0.0125}, box, 2);
-  scene.effect<ML>().place(scene.objects(), 150, box, 2);
+  auto scene = stability_support::make_stiff_scene();
   const Solver solver = GENERATE(Solver::bicgstab, Solver::conjugate_gradient);
   CAPTURE(static_cast<int>(solver));
   ImplicitEuler integrate({.dt = 0.016, .solver = solver});

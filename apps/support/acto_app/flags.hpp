@@ -21,6 +21,8 @@
 #include <utility>
 #include <vector>
 
+#include "acto/integrate/integrator_parameters.hpp"
+
 namespace acto::app {
 
 namespace detail {
@@ -207,6 +209,13 @@ inline CLI::Option* add_text(CLI::App& app, const std::string& flag, std::string
           },
           detail::with_default(what, target))
       ->type_name("TEXT");
+}
+
+/// --threads N: the threads inside each step (IntegratorParameters::threads); the trajectory is
+/// the same bit for bit for any N (docs/threads.md).
+inline CLI::Option* add_threads(CLI::App& app, int& threads) {
+  return add_count(app, "--threads", threads, "threads inside each step (the same trajectory for any number)", 1,
+                   IntegratorParameters::max_threads);
 }
 
 }  // namespace acto::app

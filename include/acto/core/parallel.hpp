@@ -135,7 +135,7 @@ void parallel_chunks(std::size_t n, std::size_t grain, Body&& body) {
 
 /// The fixed chunk of a sum over a vector's entries: its bits depend on it, never on the threads.
 /// A vector of at most this many entries is summed exactly as in one pass.
-inline constexpr std::size_t reduction_chunk = 8192;
+inline constexpr std::size_t reduction_chunk = 4096;
 
 /// Σ partial(begin, end) over [0, n) in chunks of reduction_chunk, the partials added in chunk
 /// order: the same value for any thread count.

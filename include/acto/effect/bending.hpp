@@ -2,8 +2,10 @@
 // Bending: elastic energy of every fiber, E = (κ / 2ℓ³) Σᵢ |xᵢ₊₁ − 2xᵢ + xᵢ₋₁|², free ends
 // (docs/model.md; Nedelec & Foethke 2007, Eq. 9). Linear in x, so its Jacobian is exact and constant:
 // K = −(κ/ℓ³) D₂ᵀD₂ on each axis.
+#include <cstddef>
 #include <string_view>
 
+#include "acto/core/parallel.hpp"
 #include "acto/core/vector.hpp"
 #include "acto/model/block_stiffness.hpp"
 #include "acto/object/objects.hpp"
@@ -46,9 +48,14 @@ struct Bending {
 
  private:
   // out += −(κ/ℓ³) D₂ᵀ D₂ u on every fiber: the force for u = x, the Jacobian product for u = v.
+  // Fibers on the threads of the enclosing with_threads: each writes its own points only.
   template <int Dim>
   static void apply(const Objects<Dim>& objects, const Coordinates& u, Coordinates& out) {
-    for (std::size_t i = 0; i < objects.num_fibers(); ++i) {
+    parallel_chunks(objects.num_fibers(), 64, [&](std::size_t begin, std::size_t end) { apply(objects, u, out, begin, end); });
+  }
+  template <int Dim>
+  static void apply(const Objects<Dim>& objects, const Coordinates& u, Coordinates& out, std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
       const auto fiber = objects.fiber(i);
       const double k = fiber.bending_stiffness();
       const auto first = static_cast<Eigen::Index>(fiber.first_point());

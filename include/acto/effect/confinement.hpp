@@ -2,10 +2,12 @@
 // Confinement<Shape>: a one-sided Hookean spring k × (distance to the boundary) on every
 // confined point outside the shape (fiber vertices; solid points with a radius), implicit
 // (docs/model.md). Linearised at the step's start: the set of points outside and their Jacobians.
+#include <cstddef>
 #include <string_view>
 #include <vector>
 
 #include "acto/core/error.hpp"
+#include "acto/core/parallel.hpp"
 #include "acto/core/vector.hpp"
 #include "acto/model/block_stiffness.hpp"
 #include "acto/model/step_context.hpp"
@@ -45,15 +47,18 @@ class Confinement {
   }
   template <int Dim>
   void add_force(const Objects<Dim>& objects, Coordinates& f) const {
-    // Evaluated at the current positions (not the cached set), so it is also right in tests.
-    for (std::size_t i = 0; i < objects.num_points(); ++i) {
-      if (!objects.confined(i)) continue;
-      Vec<Dim> force;
-      Eigen::Matrix<double, Dim, Dim> k;
-      double e;
-      if (shape_.confine(Vec<Dim>(objects.point(i)), stiffness_, force, k, e))
-        f.template segment<Dim>(static_cast<Eigen::Index>(Dim * i)) += force;
-    }
+    // Evaluated at the current positions (not the cached set), so it is also right in tests; point
+    // by point on the threads of the enclosing with_threads.
+    parallel_chunks(objects.num_points(), 1024, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        if (!objects.confined(i)) continue;
+        Vec<Dim> force;
+        Eigen::Matrix<double, Dim, Dim> k;
+        double e;
+        if (shape_.confine(Vec<Dim>(objects.point(i)), stiffness_, force, k, e))
+          f.template segment<Dim>(static_cast<Eigen::Index>(Dim * i)) += force;
+      }
+    });
   }
   template <int Dim>
   void add_stiffness(const Objects<Dim>&, const Coordinates& v, Coordinates& out) const {

@@ -43,6 +43,7 @@
 #include <vector>
 
 #include "acto/core/error.hpp"
+#include "acto/core/parallel.hpp"
 #include "acto/core/random.hpp"
 #include "acto/core/units.hpp"
 #include "acto/core/vector.hpp"
@@ -281,46 +282,60 @@ class Couples {
   template <int Dim>
   void after_step(Objects<Dim>& objects, const StepContext<Dim>& context) {
     check_dimension<Dim>();
-    const double dt = context.dt;
-    const SegmentGrid<Dim>* grid = nullptr;
-    auto segment_grid = [&]() -> const SegmentGrid<Dim>& {
-      if (!grid) grid = &context.segment_grid();
-      return *grid;
-    };
     // The reservoir is the couples free at the start of the kinetics: one transition per step.
     pool_.clear();
     if (p_.fast_diffusion)
       for (std::size_t i = 0; i < couples_.size(); ++i)
         if (couples_[i].free()) pool_.push_back(static_cast<std::uint32_t>(i));
 
-    for (std::size_t i = 0; i < couples_.size(); ++i) {
-      CoupleState& c = couples_[i];
-      const int bound = c.num_bound();
-      if (bound == 0 && p_.fast_diffusion) continue;
-      RandomStream random = context.random(static_cast<std::uint32_t>(i));
-      if (bound == 0) {
-        const Vec<Dim> q = diffuse<Dim>(c, random, dt);
-        const int hand = static_cast<int>(random.below(2));
-        try_bind(objects, segment_grid(), c, hand, q, random, dt);
-        continue;
-      }
-      const Vec<Dim> fa = bound == 2 ? c.link(p_.stiffness, p_.rest_length).template force_on_a<Dim>(objects.positions())
-                                     : Vec<Dim>::Zero();
-      const int searching = bound == 1 ? (c.hands[0].bound() ? 1 : 0) : -1;
-      for (int h = 0; h < 2; ++h) {
-        if (!c.hands[static_cast<std::size_t>(h)].bound()) continue;
-        with_hand(h, [&](const auto& hand) { act(objects, c, h, hand, h == 0 ? fa : Vec<Dim>(-fa), dt); });
-      }
-      if (searching >= 0) {
-        const HandState& holder = c.hands[static_cast<std::size_t>(1 - searching)];
-        if (holder.bound())
-          try_bind(objects, segment_grid(), c, searching, holder.at.template position<Dim>(objects.positions()), random, dt);
-      }
-    }
+    // Couples on the threads of the enclosing with_threads: each changes its own state, from its
+    // own stream; the grid, if any couple may search it, is built before, once.
+    const SegmentGrid<Dim>* grid = may_search() ? &context.segment_grid() : nullptr;
+    parallel_chunks(couples_.size(), couples_per_task, [&](std::size_t begin, std::size_t end) {
+      std::vector<BindingCandidate> scratch;
+      for (std::size_t i = begin; i < end; ++i) kinetics(objects, context, grid, i, scratch);
+    });
     if (p_.fast_diffusion) bind_from_reservoir(objects, context);
   }
 
  private:
+  static constexpr std::size_t couples_per_task = 256;
+  // Whether a hand may look for a site this step (else the grid is not built).
+  bool may_search() const {
+    for (const auto& c : couples_) {
+      const int bound = c.num_bound();
+      if (bound == 1 || (bound == 0 && !p_.fast_diffusion)) return true;
+    }
+    return false;
+  }
+  // One couple after the step: its bound hands act or let go, a free hand may bind.
+  template <int Dim>
+  void kinetics(const Objects<Dim>& objects, const StepContext<Dim>& context, const SegmentGrid<Dim>* grid, std::size_t i,
+                std::vector<BindingCandidate>& scratch) {
+    const double dt = context.dt;
+    CoupleState& c = couples_[i];
+    const int bound = c.num_bound();
+    if (bound == 0 && p_.fast_diffusion) return;
+    RandomStream random = context.random(static_cast<std::uint32_t>(i));
+    if (bound == 0) {
+      const Vec<Dim> q = diffuse<Dim>(c, random, dt);
+      const int hand = static_cast<int>(random.below(2));
+      try_bind(objects, *grid, c, hand, q, random, dt, scratch);
+      return;
+    }
+    const Vec<Dim> fa = bound == 2 ? c.link(p_.stiffness, p_.rest_length).template force_on_a<Dim>(objects.positions())
+                                   : Vec<Dim>::Zero();
+    const int searching = bound == 1 ? (c.hands[0].bound() ? 1 : 0) : -1;
+    for (int h = 0; h < 2; ++h) {
+      if (!c.hands[static_cast<std::size_t>(h)].bound()) continue;
+      with_hand(h, [&](const auto& hand) { act(objects, c, h, hand, h == 0 ? fa : Vec<Dim>(-fa), dt); });
+    }
+    if (searching >= 0) {
+      const HandState& holder = c.hands[static_cast<std::size_t>(1 - searching)];
+      if (holder.bound())
+        try_bind(objects, *grid, c, searching, holder.at.template position<Dim>(objects.positions()), random, dt, scratch);
+    }
+  }
   static void check_hand(int hand) {
     if (hand != 0 && hand != 1) throw_parameter("hand index", hand, "0 (hand A) or 1 (hand B)");
   }
@@ -373,12 +388,12 @@ class Couples {
   }
   template <int Dim>
   void try_bind(const Objects<Dim>& objects, const SegmentGrid<Dim>& grid, CoupleState& c, int h, const Vec<Dim>& from,
-                RandomStream& random, double dt) {
+                RandomStream& random, double dt, std::vector<BindingCandidate>& scratch) {
     with_hand(h, [&](const auto& hand) {
       if (hand.binding_rate == 0) return;
       const HandState& other = c.hands[static_cast<std::size_t>(1 - h)];
       const auto site = attempt_binding(objects, grid, from, hand.binding_range,
-                                        binding_probability(hand.binding_rate, dt), random, scratch_,
+                                        binding_probability(hand.binding_rate, dt), random, scratch,
                                         [&](std::uint32_t f, double s) { return allowed(other, f, s); });
       if (site) bind(objects, c, h, site->fiber, site->abscissa, draw_unbinding_counter(random));
     });
@@ -446,7 +461,6 @@ class Couples {
   std::vector<double> tangents_;
   std::vector<std::uint32_t> pool_;
   std::vector<double> cumulative_;
-  std::vector<BindingCandidate> scratch_;
 };
 
 /// Couples whose type names their space: CouplesIn<Sphere<3>, Hand<Binder>> in a 3D scene only.

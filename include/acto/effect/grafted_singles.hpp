@@ -211,16 +211,7 @@ class GraftedSingles {
       RandomStream random = context.random(static_cast<std::uint32_t>(i));
       if (s.bound()) {
         const Vec<Dim> force = s.link(p_.stiffness).template force<Dim>(objects.positions());
-        if (spend_unbinding_counter(s.hand.counter, hand_.unbinding.rate_at(force.norm()), dt)) {
-          s.hand = HandState{};
-          continue;
-        }
-        const auto fiber = objects.fiber(s.hand.fiber);
-        if (!hand_.activity.act(fiber, s.hand.abscissa, force, dt)) {
-          s.hand = HandState{};
-          continue;
-        }
-        s.hand.at = fiber.interpolate(s.hand.abscissa);
+        hold_on(hand_, s.hand, objects.fiber(s.hand.fiber), force, dt);
       } else if (hand_.binding_rate > 0 && objects.num_fibers() > 0) {
         if (!grid) grid = &context.segment_grid();
         if (const auto site = attempt_binding(objects, *grid, to_vec(s.anchor), hand_.binding_range, probability, random, scratch_))

@@ -30,6 +30,7 @@
 #include <Eigen/Geometry>
 
 #include "acto/core/error.hpp"
+#include "acto/core/parallel.hpp"
 #include "acto/core/random.hpp"
 #include "acto/core/units.hpp"
 #include "acto/core/vector.hpp"
@@ -295,36 +296,36 @@ class Multilinkers {
   template <int Dim>
   void after_step(Objects<Dim>& objects, const StepContext<Dim>& context) {
     check_dimension(Dim);
-    const double dt = context.dt;
-    const double probability = binding_probability(hand_.binding_rate, dt);
-    const SegmentGrid<Dim>* grid = nullptr;
-    for (std::size_t m = 0; m < size(); ++m) {
-      RandomStream random = context.random(static_cast<std::uint32_t>(m));
-      for (int a = 0; a < V; ++a) {
-        SingleState& s = singles_[index(m, a)];
-        if (s.bound()) {
-          const Vec<Dim> force = -s.link(p_.stiffness).template force_on_a<Dim>(objects.positions());
-          if (spend_unbinding_counter(s.hand.counter, hand_.unbinding.rate_at(force.norm()), dt)) {
-            s.hand = HandState{};
-            continue;
-          }
-          const auto fiber = objects.fiber(s.hand.fiber);
-          if (!hand_.activity.act(fiber, s.hand.abscissa, force, dt)) {
-            s.hand = HandState{};
-            continue;
-          }
-          s.hand.at = fiber.interpolate(s.hand.abscissa);
-        } else if (hand_.binding_rate > 0 && objects.num_fibers() > 0) {
-          if (!grid) grid = &context.segment_grid();
-          if (const auto site = attempt_binding(objects, *grid, Vec<Dim>(objects.point(s.anchor)), hand_.binding_range, probability,
-                                                random, scratch_))
-            bind(objects, s.hand, site->fiber, site->abscissa, draw_unbinding_counter(random));
-        }
-      }
-    }
+    // Multilinkers on the threads of the enclosing with_threads: each changes its own hands, from
+    // its own stream; the grid is built before, once.
+    const SegmentGrid<Dim>* grid = hand_.binding_rate > 0 && objects.num_fibers() > 0 && size() > 0 ? &context.segment_grid() : nullptr;
+    parallel_chunks(size(), multilinkers_per_task, [&](std::size_t begin, std::size_t end) {
+      std::vector<BindingCandidate> scratch;
+      for (std::size_t m = begin; m < end; ++m) kinetics(objects, context, grid, m, scratch);
+    });
   }
 
  private:
+  static constexpr std::size_t multilinkers_per_task = 128;
+  // One multilinker's hands after the step: unbinding, the hand's activity, binding.
+  template <int Dim>
+  void kinetics(const Objects<Dim>& objects, const StepContext<Dim>& context, const SegmentGrid<Dim>* grid, std::size_t m,
+                std::vector<BindingCandidate>& scratch) {
+    const double dt = context.dt;
+    const double probability = binding_probability(hand_.binding_rate, dt);
+    RandomStream random = context.random(static_cast<std::uint32_t>(m));
+    for (int a = 0; a < V; ++a) {
+      SingleState& s = singles_[index(m, a)];
+      if (s.bound()) {
+        const Vec<Dim> force = -s.link(p_.stiffness).template force_on_a<Dim>(objects.positions());
+        hold_on(hand_, s.hand, objects.fiber(s.hand.fiber), force, dt);
+      } else if (grid) {
+        if (const auto site = attempt_binding(objects, *grid, Vec<Dim>(objects.point(s.anchor)), hand_.binding_range, probability,
+                                              random, scratch))
+          bind(objects, s.hand, site->fiber, site->abscissa, draw_unbinding_counter(random));
+      }
+    }
+  }
   std::size_t record(const solid_type& m) {
     solids_.push_back(m);
     for (int a = 0; a < V; ++a) singles_.push_back(SingleState{m.anchor_point(a), HandState{}});
@@ -380,7 +381,6 @@ class Multilinkers {
   std::vector<solid_type> solids_;
   std::vector<SingleState> singles_;
   std::vector<LinkSpring> links_;
-  std::vector<BindingCandidate> scratch_;
 };
 
 }  // namespace acto

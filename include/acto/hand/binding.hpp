@@ -23,6 +23,7 @@
 
 #include "acto/core/random.hpp"
 #include "acto/core/vector.hpp"
+#include "acto/hand/hand.hpp"
 #include "acto/object/objects.hpp"
 #include "acto/space/segment_grid.hpp"
 
@@ -54,6 +55,18 @@ inline double draw_unbinding_counter(RandomStream& random) { return random.expon
 inline bool spend_unbinding_counter(double& counter, double rate, double dt) {
   counter -= rate * dt;
   return counter < 0;
+}
+
+/// A bound hand after a step under `force` (pN, Dim values): it lets go when its unbinding counter
+/// runs out or its activity leaves the fiber (h freed, false); else its attachment follows.
+template <class H, class FiberView, class Force>
+bool hold_on(const H& hand, HandState& h, const FiberView& fiber, const Force& force, double dt) {
+  if (spend_unbinding_counter(h.counter, hand.unbinding.rate_at(force.norm()), dt) || !hand.activity.act(fiber, h.abscissa, force, dt)) {
+    h = HandState{};
+    return false;
+  }
+  h.at = fiber.interpolate(h.abscissa);
+  return true;
 }
 
 /// Accepts every site (no exclusion).

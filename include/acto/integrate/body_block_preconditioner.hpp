@@ -14,12 +14,14 @@
 // The constrained solve matters: without it (A⁻¹ alone, projected) CG needs about twice the
 // iterations on the paper scene. The fibers' blocks alone (factor_fibers) precondition the
 // system left when the solids are eliminated (integrate/eliminated_solve.hpp).
+#include <atomic>
 #include <cstddef>
 #include <vector>
 
 #include <Eigen/Dense>
 
 #include "acto/core/cpu_dispatch.hpp"
+#include "acto/core/parallel.hpp"
 #include "acto/model/block_stiffness.hpp"
 #include "acto/integrate/small_inverse.hpp"
 #include "acto/object/objects.hpp"
@@ -53,23 +55,15 @@ class BodyBlockPreconditioner {
              const double* shift = nullptr) const {
     z.resize(r.size());
     u.resize(r.size());
+    // Bodies and groups on the threads of the enclosing with_threads: each writes its own entries.
     const auto& bodies = objects.bodies();
-    for (std::size_t b = 0; b < bodies.size(); ++b) {
-      const Entry& e = entries_[b];
-      const double* in = r.data() + e.first;
-      if (bodies[b].kind == BodyRef::Kind::fiber) {
-        if (!e.in_group) apply_fiber(e, in, z.data() + e.first, u.data() + e.first, shift ? shift + Dim * b : nullptr);
-        continue;
-      }
-      if (!with_solids_) continue;
-      using Square = Eigen::Map<const Eigen::Matrix<double, R, R, Eigen::RowMajor>>;
-      const auto q = objects.solid_load(bodies[b].index, in);
-      objects.solid_motion(bodies[b].index, Square(values_.data() + e.offset) * q, z.data() + e.first);
-      objects.solid_motion(bodies[b].index, Square(values_.data() + e.offset + R * R) * q, u.data() + e.first);
-    }
-    if (groups_.empty()) return;
-    if (shift) detail::with_avx2([&] { apply_groups<true>(r.data(), z.data(), u.data(), shift); });
-    else detail::with_avx2([&] { apply_groups<false>(r.data(), z.data(), u.data(), shift); });
+    parallel_chunks(bodies.size(), 64, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t b = begin; b < end; ++b) apply_body(objects, b, r, z, u, shift);
+    });
+    parallel_chunks(groups_.size(), 16, [&](std::size_t begin, std::size_t end) {
+      if (shift) detail::with_avx2([&] { apply_groups<true>(begin, end, r.data(), z.data(), u.data(), shift); });
+      else detail::with_avx2([&] { apply_groups<false>(begin, end, r.data(), z.data(), u.data(), shift); });
+    });
   }
 
  private:
@@ -85,20 +79,38 @@ class BodyBlockPreconditioner {
       entries_[b].points = bodies[b].num_points;
     }
     form_groups(bodies);
-    values_.clear();
+    // values_ holds the bodies outside groups, each at its offset; a grouped fiber's go to its lane.
+    std::size_t size = 0;
     for (std::size_t b = 0; b < bodies.size(); ++b) {
-      const BodyRef& body = bodies[b];
-      if (body.kind == BodyRef::Kind::solid && !with_solids) continue;
       Entry& e = entries_[b];
-      e.offset = values_.size();
-      const auto k = blocks.block(b);
-      if (body.kind == BodyRef::Kind::fiber) {
-        if (blocks.form(b) != BlockForm::per_axis || !factor_fiber(objects, body, k, c, e)) return false;
-        if (e.in_group) to_lanes(e);
-      } else {
-        if (blocks.form(b) != BlockForm::rigid || !factor_solid(objects, body.index, k, c)) return false;
-      }
+      e.offset = size;
+      if (bodies[b].kind == BodyRef::Kind::fiber) size += e.in_group ? 0 : fiber_values(e.points);
+      else if (with_solids) size += 2 * R * R;
     }
+    values_.resize(size);
+    // Bodies on the threads of the enclosing with_threads: each writes its own values.
+    std::atomic<bool> factored{true};
+    parallel_chunks(bodies.size(), 32, [&](std::size_t begin, std::size_t end) {
+      std::vector<double> scratch;  // a grouped fiber's values on their way to its lane
+      for (std::size_t b = begin; b < end; ++b)
+        if (!factor_body(objects, blocks, b, c, scratch)) factored = false;
+    });
+    return factored;
+  }
+  // One body's block factored into values_ (or its group's lane): false if it is not definite.
+  bool factor_body(const Objects<Dim>& objects, BlockStiffness<Dim>& blocks, std::size_t b, double c, std::vector<double>& scratch) {
+    const BodyRef& body = objects.bodies()[b];
+    Entry& e = entries_[b];
+    const auto k = blocks.block(b);
+    if (body.kind == BodyRef::Kind::solid) {
+      if (!with_solids_) return true;
+      return blocks.form(b) == BlockForm::rigid && factor_solid(objects, body.index, k, c, values_.data() + e.offset);
+    }
+    if (blocks.form(b) != BlockForm::per_axis) return false;
+    if (!e.in_group) return factor_fiber(objects, body, k, c, e, values_.data() + e.offset);
+    scratch.resize(fiber_values(e.points));
+    if (!factor_fiber(objects, body, k, c, e, scratch.data())) return false;
+    to_lanes(e, scratch.data());
     return true;
   }
   struct Entry {
@@ -144,41 +156,38 @@ class BodyBlockPreconditioner {
     }
     lane_values_.resize(size);
   }
-  // A grouped fiber's values, factored into values_, moved into its lane (values_ reused).
-  void to_lanes(const Entry& e) {
+  // A grouped fiber's values, factored into `values`, moved into its lane.
+  void to_lanes(const Entry& e, const double* values) {
     const Group& g = groups_[e.group];
     const std::size_t count = fiber_values(e.points);
     double* out = lane_values_.data() + g.offset + e.lane;
-    for (std::size_t i = 0; i < count; ++i) out[i * lanes] = values_[e.offset + i];
+    for (std::size_t i = 0; i < count; ++i) out[i * lanes] = values[i];
     out[count * lanes] = 1 / e.mobility;
-    values_.resize(e.offset);
   }
   // values_ per fiber: A⁻¹ (n², row-major), (J A⁻¹ Jᵀ)⁻¹ ((n−1)²), the unit segment directions
   // (Dim (n−1)); per solid: C = (Ξ − cJᵀKJ)⁻¹ and (JᵀJ)⁻¹ Ξ C (R² each, row-major).
   bool factor_fiber(const Objects<Dim>& objects, const BodyRef& body, const Eigen::Map<Eigen::MatrixXd>& kbar, double c,
-                    Entry& e) {
+                    Entry& e, double* values) {
     switch (body.num_points) {
-      case 2: return factor_fiber<2>(objects, body, kbar, c, e);
-      case 3: return factor_fiber<3>(objects, body, kbar, c, e);
-      case 4: return factor_fiber<4>(objects, body, kbar, c, e);
-      case 5: return factor_fiber<5>(objects, body, kbar, c, e);
-      case 6: return factor_fiber<6>(objects, body, kbar, c, e);
-      case 7: return factor_fiber<7>(objects, body, kbar, c, e);
-      case 8: return factor_fiber<8>(objects, body, kbar, c, e);
-      default: return factor_fiber<0>(objects, body, kbar, c, e);
+      case 2: return factor_fiber<2>(objects, body, kbar, c, e, values);
+      case 3: return factor_fiber<3>(objects, body, kbar, c, e, values);
+      case 4: return factor_fiber<4>(objects, body, kbar, c, e, values);
+      case 5: return factor_fiber<5>(objects, body, kbar, c, e, values);
+      case 6: return factor_fiber<6>(objects, body, kbar, c, e, values);
+      case 7: return factor_fiber<7>(objects, body, kbar, c, e, values);
+      case 8: return factor_fiber<8>(objects, body, kbar, c, e, values);
+      default: return factor_fiber<0>(objects, body, kbar, c, e, values);
     }
   }
   // Fixed sizes for the common fibers, as in apply_fiber: no allocation, unrolled kernels
   // (Gauss–Jordan in place of dynamic-size LLTs, several times cheaper).
   template <int Fixed>
   bool factor_fiber(const Objects<Dim>& objects, const BodyRef& body, const Eigen::Map<Eigen::MatrixXd>& kbar, double c,
-                    Entry& e) {
+                    Entry& e, double* values) {
     const auto fiber = objects.fiber(body.index);
     const std::size_t n = body.num_points, s = n - 1;
     e.mobility = static_cast<double>(n) / fiber.drag();
-    const std::size_t at = values_.size();
-    values_.resize(at + fiber_values(n));
-    double* inverse = values_.data() + at;
+    double* inverse = values;
     double* schur = inverse + n * n;
     double* d = schur + s * s;
     // A = μ⁻¹ − cK̄ (symmetric, so K̄'s column-major storage reads as row-major), inverted.
@@ -198,12 +207,10 @@ class BodyBlockPreconditioner {
       }
     return invert_positive_definite_in_place<Fixed ? Fixed - 1 : 0>(schur, static_cast<int>(s));
   }
-  bool factor_solid(const Objects<Dim>& objects, std::size_t solid, const Eigen::Map<Eigen::MatrixXd>& jkj, double c) {
+  bool factor_solid(const Objects<Dim>& objects, std::size_t solid, const Eigen::Map<Eigen::MatrixXd>& jkj, double c, double* values) {
     using Square = Eigen::Matrix<double, R, R, Eigen::RowMajor>;
     const auto drag = objects.solid_drag(solid);
-    const std::size_t at = values_.size();
-    values_.resize(at + 2 * R * R);
-    Eigen::Map<Square> inverse(values_.data() + at), preimage(values_.data() + at + R * R);
+    Eigen::Map<Square> inverse(values), preimage(values + R * R);
     inverse = -c * jkj;  // symmetric: either storage order
     inverse.diagonal() += drag;
     if (!invert_positive_definite_in_place<R>(inverse.data())) return false;
@@ -236,8 +243,9 @@ class BodyBlockPreconditioner {
     const double* d = schur_inverse + s * s;
     constexpr std::size_t stack = Fixed ? Fixed : 1;
     double y_fixed[Dim * stack], t_fixed[stack], lambda_fixed[stack];
-    if constexpr (!Fixed) scratch_.resize(Dim * n + 2 * s);
-    double* y = Fixed ? y_fixed : scratch_.data();
+    thread_local std::vector<double> scratch;  // long fibers' work, one per thread (bodies run in parallel)
+    if constexpr (!Fixed) scratch.resize(Dim * n + 2 * s);
+    double* y = Fixed ? y_fixed : scratch.data();
     double* t = Fixed ? t_fixed : y + Dim * n;
     double* lambda = Fixed ? lambda_fixed : t + s;
     // out = ±(A⁻¹ ⊗ I) in (+ out when accumulating).
@@ -274,9 +282,26 @@ class BodyBlockPreconditioner {
     for (std::size_t i = 0; i < Dim * n; ++i) u[i] = z[i] * drag;
   }
 
+  // apply() on one body that is not in a group.
+  void apply_body(const Objects<Dim>& objects, std::size_t b, const Eigen::VectorXd& r, Eigen::VectorXd& z, Eigen::VectorXd& u,
+                  const double* shift) const {
+    const auto& bodies = objects.bodies();
+    const Entry& e = entries_[b];
+    const double* in = r.data() + e.first;
+    if (bodies[b].kind == BodyRef::Kind::fiber) {
+      if (!e.in_group) apply_fiber(e, in, z.data() + e.first, u.data() + e.first, shift ? shift + Dim * b : nullptr);
+      return;
+    }
+    if (!with_solids_) return;
+    using Square = Eigen::Map<const Eigen::Matrix<double, R, R, Eigen::RowMajor>>;
+    const auto q = objects.solid_load(bodies[b].index, in);
+    objects.solid_motion(bodies[b].index, Square(values_.data() + e.offset) * q, z.data() + e.first);
+    objects.solid_motion(bodies[b].index, Square(values_.data() + e.offset + R * R) * q, u.data() + e.first);
+  }
   template <bool Shifted>
-  void apply_groups(const double* r, double* z, double* u, const double* shift) const {
-    for (const Group& g : groups_) {
+  void apply_groups(std::size_t begin, std::size_t end, const double* r, double* z, double* u, const double* shift) const {
+    for (std::size_t i = begin; i < end; ++i) {
+      const Group& g = groups_[i];
       switch (g.points) {
         case 2: apply_group<2, Shifted>(g, r, z, u, shift); break;
         case 3: apply_group<3, Shifted>(g, r, z, u, shift); break;
@@ -349,7 +374,6 @@ class BodyBlockPreconditioner {
   std::vector<double> lane_values_;
   bool with_solids_ = true;
   std::vector<double> values_;
-  mutable std::vector<double> scratch_;
 };
 
 }  // namespace acto

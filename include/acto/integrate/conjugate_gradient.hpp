@@ -11,11 +11,14 @@
 // The preconditioned residual z = M r̃ is the residual b − A x of the original system, so the
 // solve stops on the same ‖b − A x‖∞ ≤ threshold as BiCGStab (docs/numerics.md).
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <type_traits>
 
 #include <Eigen/Core>
 
+#include "acto/core/parallel.hpp"
+#include "acto/core/vector_ops.hpp"
 #include "acto/integrate/krylov_result.hpp"
 
 namespace acto {
@@ -31,36 +34,46 @@ struct ConjugateGradientWorkspace {
 };
 
 namespace detail {
-// pᵀ(u − ck) in one pass over p, u and k (two dot products read p twice).
+// The vector kernels below run on the threads of the enclosing with_threads (core/parallel.hpp),
+// their values independent of the thread count (sums in fixed chunks, core/vector_ops.hpp).
+inline constexpr std::size_t entries_per_task = 4096;
+// pᵀ(u − ck) in one pass over p, u and k (two dot products read p twice); four partial sums
+// per chunk (the chunk is a multiple of four long).
 inline double curvature(const Eigen::VectorXd& p, const Eigen::VectorXd& u, const Eigen::VectorXd& k, double c) {
-  const Eigen::Index n = p.size();
   const double *pd = p.data(), *ud = u.data(), *kd = k.data();
-  double sums[4] = {};
-  Eigen::Index i = 0;
-  for (; i + 4 <= n; i += 4)
-    for (int l = 0; l < 4; ++l) sums[l] += pd[i + l] * (ud[i + l] - c * kd[i + l]);
-  for (; i < n; ++i) sums[0] += pd[i] * (ud[i] - c * kd[i]);
-  return (sums[0] + sums[1]) + (sums[2] + sums[3]);
+  return ordered_sum(std::size_t(p.size()), [&](std::size_t begin, std::size_t end) {
+    double sums[4] = {};
+    std::size_t i = begin;
+    for (; i + 4 <= end; i += 4)
+      for (std::size_t l = 0; l < 4; ++l) sums[l] += pd[i + l] * (ud[i + l] - c * kd[i + l]);
+    for (; i < end; ++i) sums[0] += pd[i] * (ud[i] - c * kd[i]);
+    return (sums[0] + sums[1]) + (sums[2] + sums[3]);
+  });
 }
+static_assert(reduction_chunk % 4 == 0);
 // x += αp and r −= α(u − ck) in one pass (p read once): the same operations as two.
 inline void advance(Eigen::VectorXd& x, Eigen::VectorXd& r, const Eigen::VectorXd& p, const Eigen::VectorXd& u,
                     const Eigen::VectorXd& k, double alpha, double c) {
   double *xd = x.data(), *rd = r.data();
   const double *pd = p.data(), *ud = u.data(), *kd = k.data();
-  for (Eigen::Index i = 0; i < p.size(); ++i) {
-    xd[i] += alpha * pd[i];
-    rd[i] -= alpha * (ud[i] - c * kd[i]);
-  }
+  parallel_chunks(std::size_t(p.size()), entries_per_task, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      xd[i] += alpha * pd[i];
+      rd[i] -= alpha * (ud[i] - c * kd[i]);
+    }
+  });
 }
 // u = a + βu and p = z + βp in one pass.
 inline void next_direction(Eigen::VectorXd& u, Eigen::VectorXd& p, const Eigen::VectorXd& a, const Eigen::VectorXd& z,
                            double beta) {
   const double *ad = a.data(), *zd = z.data();
   double *ud = u.data(), *pd = p.data();
-  for (Eigen::Index i = 0; i < p.size(); ++i) {
-    ud[i] = ad[i] + beta * ud[i];
-    pd[i] = zd[i] + beta * pd[i];
-  }
+  parallel_chunks(std::size_t(p.size()), entries_per_task, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      ud[i] = ad[i] + beta * ud[i];
+      pd[i] = zd[i] + beta * pd[i];
+    }
+  });
 }
 // With another preconditioner than M, the stopping test's M r is a pass of its own: taken only
 // where ‖M r‖∞ ≈ ρ √(rᵀB r), ρ from the last test, says the threshold is near (within `margin`
@@ -97,7 +110,7 @@ KrylovResult conjugate_gradient(ConjugateGradientWorkspace& work, Stiffness&& st
   const Eigen::Index n = b.size();
   x.setZero(n);
   KrylovResult result;
-  result.residual = n ? b.lpNorm<Eigen::Infinity>() : 0.0;
+  result.residual = parallel_max_abs(b);
   if (!(result.residual > threshold)) {
     result.converged = std::isfinite(result.residual);
     return result;
@@ -116,13 +129,13 @@ KrylovResult conjugate_gradient(ConjugateGradientWorkspace& work, Stiffness&& st
     m.resize(n);
   }
   p = z;
-  double gamma = r.dot(z);
+  double gamma = parallel_dot(r, z);
   [[maybe_unused]] detail::ResidualChecks checks{64 * std::numeric_limits<double>::epsilon() * gamma,
                                                  result.residual / std::sqrt(gamma)};
   // The stopping test on the residual b − A x = v: true when the solve is over (converged, or
   // not finite, which the caller reports).
   auto over = [&](const Eigen::VectorXd& v) {
-    result.residual = v.template lpNorm<Eigen::Infinity>();
+    result.residual = parallel_max_abs(v);
     result.converged = result.residual <= threshold;
     return result.converged || !std::isfinite(result.residual);
   };
@@ -141,10 +154,10 @@ KrylovResult conjugate_gradient(ConjugateGradientWorkspace& work, Stiffness&& st
     if constexpr (plain) {
       mobility(r, z);
       if (over(z)) return result;
-      next = r.dot(z);
+      next = parallel_dot(r, z);
     } else {
       precondition(r, z, v);
-      next = r.dot(z);
+      next = parallel_dot(r, z);
       // At its floor rᵀBr is rounding, which a tolerance near machine precision meets, or a block
       // exact to rounding (one iteration): the solve stops there, converged only if the last check
       // below passes, else the caller takes another path. Beyond it a direction of rounding noise

@@ -17,12 +17,14 @@
 // effects' kinetics. The integrator knows effects only through the hooks of model/effect.hpp;
 // its errors name the step and the culprit (step_errors.hpp).
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <tuple>
 #include <type_traits>
 
 #include <Eigen/Core>
 
+#include "acto/core/parallel.hpp"
 #include "acto/core/vector.hpp"
 #include "acto/integrate/bicgstab.hpp"
 #include "acto/integrate/bicgstab_preconditioner.hpp"
@@ -49,6 +51,15 @@ class ImplicitEuler {
   /// step and the culprit on a non-finite state or a solve that does not converge.
   template <class Scene>
   StepReport step(Scene& scene) {
+    StepReport report;
+    with_threads(std::size_t(p_.threads), [&] { report = step_here(scene); });
+    return report;
+  }
+
+ private:
+  // The step, on the threads with_threads gives it.
+  template <class Scene>
+  StepReport step_here(Scene& scene) {
     auto& objects = scene.objects();
     const std::uint64_t step = scene.step_count();
     check_finite_positions(objects, step, "at the start of the step");
@@ -62,8 +73,6 @@ class ImplicitEuler {
     return {step, scene.time(), s.solve.iterations, s.solve.residual, assembly_.threshold(), s.fell_back,
             s.cg.eliminated && cg, s.cg.blocked && cg, s.cg.coarse && cg};
   }
-
- private:
   struct Solved {
     ConjugateGradientOutcome cg{};  // what conjugate gradients did (solver conjugate_gradient)
     KrylovResult solve{};           // the solve that gave dx, its iterations counting a failed CG's

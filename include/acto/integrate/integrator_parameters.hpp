@@ -22,6 +22,10 @@ struct IntegratorParameters {
   Elimination eliminate_solids = Elimination::automatic;
   PathCostModel cost_model{};     ///< how the automatic paths are tried and priced
   double theta = 1.0;             ///< implicitness: 1 backward Euler (Cytosim), ½ trapezoidal
+  /// Threads inside each step (oneTBB, core/parallel.hpp): the trajectory is the same bit for
+  /// bit for any number (docs/threads.md). 1 keeps a campaign at one trajectory per core.
+  int threads = 1;
+  static constexpr int max_threads = 1024;
   /// Without noise there is no Brownian scale: the threshold is tolerance × ‖rhs‖∞, floored here.
   double deterministic_floor = 1e-15;
 
@@ -29,6 +33,7 @@ struct IntegratorParameters {
     require_positive("dt (s)", dt);
     require_positive("tolerance", tolerance);
     if (max_iterations < 1) throw_parameter("max_iterations", max_iterations, ">= 1");
+    if (threads < 1 || threads > max_threads) throw_parameter("threads", threads, "[1, 1024]");
     if (!(theta >= 0.5 && theta <= 1)) throw_parameter("theta", theta, "[0.5, 1] (unconditionally stable range)");
     cost_model.validate();
     if (solver == Solver::conjugate_gradient && preconditioner != Preconditioner::none && preconditioner != Preconditioner::block)

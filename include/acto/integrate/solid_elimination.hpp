@@ -21,6 +21,7 @@
 
 #include <Eigen/Dense>
 
+#include "acto/core/parallel.hpp"
 #include "acto/integrate/block_sparse_ldlt.hpp"
 #include "acto/integrate/solid_contact_factor.hpp"
 #include "acto/model/block_stiffness.hpp"
@@ -124,8 +125,10 @@ class SolidElimination {
   void apply_mobility(const Objects<Dim>& objects, const Eigen::VectorXd& f, Eigen::VectorXd& out) const {
     out.resize(reduced_size());
     const auto& bodies = objects.bodies();
-    for (std::size_t b = 0; b < bodies.size(); ++b)
-      if (bodies[b].kind == BodyRef::Kind::fiber) objects.apply_body_mobility(b, f.data() + compact_[b], out.data() + compact_[b]);
+    parallel_chunks(bodies.size(), 32, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t b = begin; b < end; ++b)
+        if (bodies[b].kind == BodyRef::Kind::fiber) objects.apply_body_mobility(b, f.data() + compact_[b], out.data() + compact_[b]);
+    });
   }
   /// motion = A_ss⁻¹ h, both in rigid coordinates (R per solid, by solid).
   void solve_rigid(const Eigen::VectorXd& h, Eigen::VectorXd& motion) const {
@@ -145,10 +148,15 @@ class SolidElimination {
       return q;
     };
     h_.resize(static_cast<Eigen::Index>(R * solid_body_.size()));
-    for (std::size_t s = 0; s < solid_body_.size(); ++s) h_.template segment<R>(static_cast<Eigen::Index>(R * s)) = rigid(s);
+    // Solid by solid on the threads of the enclosing with_threads; the factor's solve in order.
+    parallel_chunks(solid_body_.size(), 64, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t s = begin; s < end; ++s) h_.template segment<R>(static_cast<Eigen::Index>(R * s)) = rigid(s);
+    });
     solve_rigid(h_, y_);
-    for (std::size_t s = 0; s < solid_body_.size(); ++s)
-      objects.solid_motion(s, y_.template segment<R>(static_cast<Eigen::Index>(R * s)), out.data() + offset(s));
+    parallel_chunks(solid_body_.size(), 64, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t s = begin; s < end; ++s)
+        objects.solid_motion(s, y_.template segment<R>(static_cast<Eigen::Index>(R * s)), out.data() + offset(s));
+    });
   }
 
  private:

@@ -15,6 +15,7 @@
 #include <Eigen/Dense>
 
 #include "acto/core/error.hpp"
+#include "acto/core/parallel.hpp"
 #include "acto/core/random.hpp"
 #include "acto/core/units.hpp"
 #include "acto/core/vector.hpp"
@@ -148,22 +149,22 @@ class Objects {
   /// Refreshes the per-step caches at the current positions (segment directions, JJᵀ factors,
   /// solid centres and rotational drag). Called once per step before any projection.
   void prepare() {
-    for (auto& f : fibers_) prepare_fiber(f);
-    for (std::size_t s = 0; s < solids_.size(); ++s) prepare_solid(s);
+    for_each(fibers_.size(), [&](std::size_t i) { prepare_fiber(fibers_[i]); });
+    for_each(solids_.size(), [&](std::size_t i) { prepare_solid(i); });
   }
   /// v = μ P f for every body (v may not alias f).
   void apply_mobility(const Coordinates& f, Coordinates& v) const {
-    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    for_each(bodies_.size(), [&](std::size_t b) {
       const std::size_t first = Dim * bodies_[b].first_point;
       apply_body_mobility(b, f.data() + first, v.data() + first);
-    }
+    });
   }
   /// out = v + a μ P f in one pass (v may alias out, f may not): the implicit operator's update.
   void apply_mobility_update(const Coordinates& f, const Coordinates& v, double a, Coordinates& out) const {
-    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    for_each(bodies_.size(), [&](std::size_t b) {
       const std::size_t first = Dim * bodies_[b].first_point;
       apply_body_mobility(b, f.data() + first, out.data() + first, detail::UpdateStore{v.data() + first, a});
-    }
+    });
   }
   /// v = μ P f for one body; f and v point at the body's first coordinate (Store: how v is
   /// written, see detail::UpdateStore).
@@ -224,7 +225,8 @@ class Objects {
   /// on a solid. The conjugate-gradient solve starts from it.
   void apply_mobility_preimage(const Coordinates& v, Coordinates& f) const {
     f.resize(v.size());
-    for (const BodyRef& b : bodies_) {
+    for_each(bodies_.size(), [&](std::size_t body) {
+      const BodyRef& b = bodies_[body];
       const std::size_t first = Dim * b.first_point;
       if (b.kind == BodyRef::Kind::fiber) {
         const auto& fiber = fibers_[b.index];
@@ -238,7 +240,7 @@ class Objects {
         w.array() *= solid_drag(b.index).array();
         rigid_motion(s, gram.solve(w), f.data() + first);
       }
-    }
+    });
   }
   /// Jᵀ f over a solid's points (f points at its first coordinate): force and torque about c.
   RigidVector solid_load(std::size_t solid, const double* f) const { return load(solids_[solid], f); }
@@ -266,39 +268,20 @@ class Objects {
   /// for a solid a random rigid motion with ⟨dv²⟩ = 2kT dt/ξₜ per axis and ⟨dθ²⟩ = 2kT dt/ξᵣ per
   /// rotation axis.
   void add_brownian_displacement(double dt, std::uint64_t seed, std::uint64_t step, Coordinates& dx) const {
-    std::vector<double> force, motion;
-    for (std::size_t b = 0; b < bodies_.size(); ++b) {
-      const BodyRef& body = bodies_[b];
-      RandomStream random(seed, step, channel::noise, static_cast<std::uint32_t>(b));
-      const std::size_t n = Dim * body.num_points;
-      if (body.kind == BodyRef::Kind::fiber) {
-        const auto& f = fibers_[body.index];
-        const double sigma = std::sqrt(2 * medium_.kT * (f.drag / static_cast<double>(body.num_points)) / dt);
-        force.resize(n);
-        motion.resize(n);
-        for (auto& value : force) value = sigma * random.gaussian();
-        project_fiber(f, force.data(), motion.data());
-        for (std::size_t k = 0; k < n; ++k) dx[Dim * body.first_point + k] += dt * motion[k];
-      } else {
-        const auto& s = solids_[body.index];
-        Vec<Dim> dv;
-        for (int d = 0; d < Dim; ++d) dv[d] = std::sqrt(2 * medium_.kT * dt / s.drag_translation) * random.gaussian();
-        const double sr = std::sqrt(2 * medium_.kT * dt / s.drag_rotation);
-        Eigen::Matrix<double, rotations, 1> dtheta;
-        for (int d = 0; d < dtheta.size(); ++d) dtheta[d] = sr * random.gaussian();
-        for (std::size_t i = 0; i < body.num_points; ++i) {
-          const Vec<Dim> r = point(body.first_point + i) - s.centre;
-          dx.template segment<Dim>(Dim * (body.first_point + i)) += dv + cross(dtheta, r);
-        }
-      }
-    }
+    for_each_chunk(bodies_.size(), [&](std::size_t begin, std::size_t end) {
+      std::vector<double> force, motion;  // a chunk's scratch
+      for (std::size_t b = begin; b < end; ++b) add_brownian_displacement(b, dt, seed, step, force, motion, dx);
+    });
   }
   /// Restores exact segment lengths (Newton iterations along the segments) and exact solid
   /// shapes (best-fit rotation about the drag centre). Throws acto::error naming the body if it
   /// cannot.
   void restore_constraints(std::uint64_t step) {
-    for (auto& f : fibers_) restore_fiber(f, step);
-    for (std::size_t i = 0; i < solids_.size(); ++i) restore_solid(solids_[i]);
+    for_each(fibers_.size(), [&](std::size_t i) { restore_fiber(fibers_[i], step); });
+    for_each_chunk(solids_.size(), [&](std::size_t begin, std::size_t end) {
+      std::vector<Vec<Dim>> now;  // a chunk's scratch
+      for (std::size_t i = begin; i < end; ++i) restore_solid(solids_[i], now);
+    });
   }
   /// Largest relative segment length error |ℓᵢ − ℓ| / ℓ over all fibers.
   double max_segment_error() const {
@@ -323,6 +306,46 @@ class Objects {
   }
 
  private:
+  // fn(i) for i in [0, count), on the threads of the enclosing with_threads (core/parallel.hpp):
+  // each i touches only its own body's entries, so the values never depend on the threads.
+  static constexpr std::size_t bodies_per_task = 32;
+  template <class Fn>
+  static void for_each(std::size_t count, Fn&& fn) {
+    parallel_chunks(count, bodies_per_task, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) fn(i);
+    });
+  }
+  template <class Fn>
+  static void for_each_chunk(std::size_t count, Fn&& fn) {
+    parallel_chunks(count, bodies_per_task, fn);
+  }
+  // One body's Brownian displacement into dx, from its own stream (force, motion: scratch).
+  void add_brownian_displacement(std::size_t b, double dt, std::uint64_t seed, std::uint64_t step, std::vector<double>& force,
+                                 std::vector<double>& motion, Coordinates& dx) const {
+    const BodyRef& body = bodies_[b];
+    RandomStream random(seed, step, channel::noise, static_cast<std::uint32_t>(b));
+    const std::size_t n = Dim * body.num_points;
+    if (body.kind == BodyRef::Kind::fiber) {
+      const auto& f = fibers_[body.index];
+      const double sigma = std::sqrt(2 * medium_.kT * (f.drag / static_cast<double>(body.num_points)) / dt);
+      force.resize(n);
+      motion.resize(n);
+      for (auto& value : force) value = sigma * random.gaussian();
+      project_fiber(f, force.data(), motion.data());
+      for (std::size_t k = 0; k < n; ++k) dx[Dim * body.first_point + k] += dt * motion[k];
+      return;
+    }
+    const auto& s = solids_[body.index];
+    Vec<Dim> dv;
+    for (int d = 0; d < Dim; ++d) dv[d] = std::sqrt(2 * medium_.kT * dt / s.drag_translation) * random.gaussian();
+    const double sr = std::sqrt(2 * medium_.kT * dt / s.drag_rotation);
+    Eigen::Matrix<double, rotations, 1> dtheta;
+    for (int d = 0; d < dtheta.size(); ++d) dtheta[d] = sr * random.gaussian();
+    for (std::size_t i = 0; i < body.num_points; ++i) {
+      const Vec<Dim> r = point(body.first_point + i) - s.centre;
+      dx.template segment<Dim>(Dim * (body.first_point + i)) += dv + cross(dtheta, r);
+    }
+  }
   static void check_point(const char* what, const Vec<Dim>& q) {
     if (!q.allFinite()) throw error(std::string(what) + " is not finite");
   }
@@ -497,8 +520,7 @@ class Objects {
   // 1/(6πηΣR), and its rotation (to first order, as any fit point would). Refitting about the
   // centroid g ≠ c moved c by (I + [ω]× − R)(g − c) ≈ −½[ω]×²(g − c) besides: on average
   // 2 D_r dt (g − c) a step in 3D, a drift whatever dt.
-  void restore_solid(detail::SolidRecord<Dim>& s) {
-    std::vector<Vec<Dim>>& now = restore_scratch_;  // no allocation per solid and step
+  void restore_solid(detail::SolidRecord<Dim>& s, std::vector<Vec<Dim>>& now) {
     now.resize(s.num_points());
     const Vec<Dim> pivot = s.centroid_pivot ? centroid(s) : drag_centre(s);
     for (std::size_t i = 0; i < s.num_points(); ++i) now[i] = point(s.first_point + i) - pivot;
@@ -518,7 +540,6 @@ class Objects {
   // first_arm): flat, so that the solids' loads and motions read them in order.
   std::vector<Vec<Dim>> arms_;
   std::vector<GramSolver> grams_;  // one per solid, at arms_
-  std::vector<Vec<Dim>> restore_scratch_;
 };
 
 }  // namespace acto
