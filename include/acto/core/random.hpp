@@ -133,6 +133,9 @@ namespace channel {
 inline constexpr std::uint32_t noise = 1;
 inline constexpr std::uint32_t setup = 2;
 inline constexpr std::uint32_t effect_base = 16;
+/// Or-ed onto an effect's channel: its random forces of the compensated noise
+/// (integrate/noise_scheme.hpp), streams apart from every draw of the default scheme.
+inline constexpr std::uint32_t thermal_force = 0x8000;
 }  // namespace channel
 
 }  // namespace acto

@@ -2,10 +2,14 @@
 // Bending: elastic energy of every fiber, E = (κ / 2ℓ³) Σᵢ |xᵢ₊₁ − 2xᵢ + xᵢ₋₁|², free ends
 // (docs/model.md; Nedelec & Foethke 2007, Eq. 9). Linear in x, so its Jacobian is exact and constant:
 // K = −(κ/ℓ³) D₂ᵀD₂ on each axis.
+#include <cmath>
+#include <cstdint>
 #include <string_view>
 
 #include "acto/core/vector.hpp"
 #include "acto/model/block_stiffness.hpp"
+#include "acto/model/step_context.hpp"
+#include "acto/model/thermal_force.hpp"
 #include "acto/object/objects.hpp"
 
 namespace acto {
@@ -31,6 +35,25 @@ struct Bending {
       const double k = fiber.bending_stiffness();
       const std::size_t body = blocks.body_of(fiber.first_point());
       for (int c = 1; c < fiber.num_segments(); ++c) blocks.add_isotropic_outer(body, fiber.first_point() + c - 1, w, 3, -k);
+    }
+  }
+  /// g += √(kT κ/ℓ³) D₂ᵀ η per fiber and axis, of covariance kT(−K): the compensated noise's
+  /// random force (integrate/noise_scheme.hpp), one stream per fiber.
+  template <int Dim>
+  void add_thermal_force(const Objects<Dim>& objects, const StepContext<Dim>& context, Coordinates& g) const {
+    const double kT = objects.medium().kT;
+    for (std::size_t i = 0; i < objects.num_fibers(); ++i) {
+      const auto fiber = objects.fiber(i);
+      RandomStream random = context.thermal_random(static_cast<std::uint32_t>(i));
+      const double s = std::sqrt(kT * fiber.bending_stiffness());
+      const auto first = static_cast<Eigen::Index>(fiber.first_point());
+      for (int c = 1; c < fiber.num_segments(); ++c) {
+        const Eigen::Index p = Dim * (first + c);
+        const Vec<Dim> eta = s * gaussian_vector<Dim>(random);
+        g.template segment<Dim>(p - Dim) += eta;
+        g.template segment<Dim>(p) -= 2 * eta;
+        g.template segment<Dim>(p + Dim) += eta;
+      }
     }
   }
   template <int Dim>

@@ -21,10 +21,12 @@
 #include <vector>
 
 #include "acto/core/error.hpp"
+#include "acto/core/random.hpp"
 #include "acto/core/vector.hpp"
 #include "acto/link/ground_link.hpp"
 #include "acto/link/scene_point.hpp"
 #include "acto/model/block_stiffness.hpp"
+#include "acto/model/step_context.hpp"
 #include "acto/object/interpolation.hpp"
 #include "acto/object/objects.hpp"
 
@@ -121,6 +123,16 @@ class Clamps {
   void add_stiffness(const Objects<D>&, const Coordinates& v, Coordinates& out) const {
     check<D>();
     for (const auto& s : springs_) s.template add_stiffness<Dim>(v, out);
+  }
+  /// g += each spring's random force of covariance kT(−K): the compensated noise's
+  /// (integrate/noise_scheme.hpp), one stream per spring.
+  template <int D>
+  void add_thermal_force(const Objects<D>& objects, const StepContext<D>& context, Coordinates& g) const {
+    check<D>();
+    for (std::size_t i = 0; i < springs_.size(); ++i) {
+      RandomStream random = context.thermal_random(static_cast<std::uint32_t>(i));
+      springs_[i].template add_thermal_force<Dim>(objects.medium().kT, random, g);
+    }
   }
   template <int D>
   void add_preconditioner(const Objects<D>&, BlockStiffness<D>& blocks) const {

@@ -2,6 +2,7 @@
 // Confinement<Shape>: a one-sided Hookean spring k × (distance to the boundary) on every
 // confined point outside the shape (fiber vertices; solid points with a radius), implicit
 // (docs/model.md). Linearised at the step's start: the set of points outside and their Jacobians.
+#include <cstdint>
 #include <string_view>
 #include <vector>
 
@@ -9,6 +10,7 @@
 #include "acto/core/vector.hpp"
 #include "acto/model/block_stiffness.hpp"
 #include "acto/model/step_context.hpp"
+#include "acto/model/thermal_force.hpp"
 #include "acto/object/objects.hpp"
 
 namespace acto {
@@ -65,6 +67,17 @@ class Confinement {
   template <int Dim>
   void add_preconditioner(const Objects<Dim>&, BlockStiffness<Dim>& blocks) const {
     for (std::size_t n = 0; n < outside_.size(); ++n) blocks.add(outside_[n], outside_[n], matrix<Dim>(n));
+  }
+  /// g += √kT (−K)^½ η on every point outside, of covariance kT(−K): the compensated noise's
+  /// random force (integrate/noise_scheme.hpp), one stream per point.
+  template <int Dim>
+  void add_thermal_force(const Objects<Dim>& objects, const StepContext<Dim>& context, Coordinates& g) const {
+    const double kT = objects.medium().kT;
+    for (std::size_t n = 0; n < outside_.size(); ++n) {
+      RandomStream random = context.thermal_random(static_cast<std::uint32_t>(outside_[n]));
+      const Eigen::Matrix<double, Dim, Dim> root = stiffness_root<Dim>(Eigen::Matrix<double, Dim, Dim>(-kT * matrix<Dim>(n)));
+      g.template segment<Dim>(static_cast<Eigen::Index>(Dim * outside_[n])) += root * gaussian_vector<Dim>(random);
+    }
   }
   template <int Dim>
   double energy(const Objects<Dim>& objects) const {

@@ -52,6 +52,7 @@
 #include "acto/model/block_stiffness.hpp"
 #include "acto/model/fiber_couplings.hpp"
 #include "acto/model/step_context.hpp"
+#include "acto/model/thermal_force.hpp"
 #include "acto/link/couple.hpp"
 #include "acto/model/link_spring.hpp"
 #include "acto/object/objects.hpp"
@@ -259,6 +260,15 @@ class Couples {
       for (const auto& l : links_) l.template add_preconditioner<Dim>(blocks);
     } else {
       for (std::size_t i = 0; i < links_.size(); ++i) links_[i].template add_preconditioner<Dim>(tangents_.data() + Dim * Dim * i, blocks);
+    }
+  }
+  /// g += each doubly bound link's random force of covariance kT(−K): the compensated noise's
+  /// (integrate/noise_scheme.hpp), one stream per link in the prepared order.
+  template <int Dim>
+  void add_thermal_force(const Objects<Dim>& objects, const StepContext<Dim>& context, Coordinates& g) const {
+    for (std::size_t i = 0; i < links_.size(); ++i) {
+      RandomStream random = context.thermal_random(static_cast<std::uint32_t>(i));
+      links_[i].template add_thermal_force<Dim>(objects.positions(), objects.medium().kT, random, g);
     }
   }
   /// Each link between two fibers, by its mean stiffness (the tangent's trace / Dim).

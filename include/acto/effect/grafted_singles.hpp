@@ -185,6 +185,16 @@ class GraftedSingles {
     check<D>();
     for (const auto& l : links_) l.template add_stiffness<Dim>(v, out);
   }
+  /// g += each bound single's random force of covariance kT(−K): the compensated noise's
+  /// (integrate/noise_scheme.hpp), one stream per link in the prepared order.
+  template <int D>
+  void add_thermal_force(const Objects<D>& objects, const StepContext<D>& context, Coordinates& g) const {
+    check<D>();
+    for (std::size_t i = 0; i < links_.size(); ++i) {
+      RandomStream random = context.thermal_random(static_cast<std::uint32_t>(i));
+      links_[i].template add_thermal_force<Dim>(objects.medium().kT, random, g);
+    }
+  }
   template <int D>
   void add_preconditioner(const Objects<D>&, BlockStiffness<D>& blocks) const {
     check<D>();

@@ -269,6 +269,15 @@ class Multilinkers {
   void add_stiffness(const Objects<Dim>&, const Coordinates& v, Coordinates& out) const {
     for (const auto& l : links_) l.template add_stiffness<Dim>(v, out);
   }
+  /// g += each bound hand's random force of covariance kT(−K): the compensated noise's
+  /// (integrate/noise_scheme.hpp), one stream per link in the prepared order.
+  template <int Dim>
+  void add_thermal_force(const Objects<Dim>& objects, const StepContext<Dim>& context, Coordinates& g) const {
+    for (std::size_t i = 0; i < links_.size(); ++i) {
+      RandomStream random = context.thermal_random(static_cast<std::uint32_t>(i));
+      links_[i].template add_thermal_force<Dim>(objects.positions(), objects.medium().kT, random, g);
+    }
+  }
   /// Its whole stiffness: each bound hand's spring, end a its anchor, end b its fiber.
   std::span<const LinkSpring> anchored_links() const { return links_; }
   /// The fibers' part of K v for v zero on the fibers (the eliminated solids' motion): each

@@ -34,6 +34,7 @@
 #include "acto/model/fiber_couplings.hpp"
 #include "acto/model/solid_couplings.hpp"
 #include "acto/model/step_context.hpp"
+#include "acto/model/thermal_force.hpp"
 #include "acto/object/objects.hpp"
 
 namespace acto {
@@ -103,6 +104,20 @@ class Steric {
       const Vec<Dim> df = k.jacobian * dv;
       for (std::size_t m = 0; m < 4; ++m)
         if (k.c[m] != 0) out.template segment<Dim>(static_cast<Eigen::Index>(Dim * k.point[m])) += k.c[m] * df;
+    }
+  }
+  /// g += each contact's random force of covariance kT(−K) = kT c cᵀ ⊗ (−J): c_m √kT (−J)^½ η,
+  /// the compensated noise's (integrate/noise_scheme.hpp), one stream per contact in its order.
+  template <int Dim>
+  void add_thermal_force(const Objects<Dim>& objects, const StepContext<Dim>& context, Coordinates& g) const {
+    const double kT = objects.medium().kT;
+    const auto& found = contacts<Dim>();
+    for (std::size_t i = 0; i < found.size(); ++i) {
+      const auto& k = found[i];
+      RandomStream random = context.thermal_random(static_cast<std::uint32_t>(i));
+      const Vec<Dim> force = stiffness_root<Dim>(Eigen::Matrix<double, Dim, Dim>(-kT * k.jacobian)) * gaussian_vector<Dim>(random);
+      for (std::size_t m = 0; m < 4; ++m)
+        if (k.c[m] != 0) g.template segment<Dim>(static_cast<Eigen::Index>(Dim * k.point[m])) += k.c[m] * force;
     }
   }
   /// The fibers' part of K v for v zero on the fibers: nothing between spheres alone (the

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "acto/core/error.hpp"
+#include "acto/integrate/noise_scheme.hpp"
 #include "acto/integrate/path_cost_model.hpp"
 #include "acto/integrate/solver_options.hpp"
 
@@ -22,6 +23,9 @@ struct IntegratorParameters {
   Elimination eliminate_solids = Elimination::automatic;
   PathCostModel cost_model{};     ///< how the automatic paths are tried and priced
   double theta = 1.0;             ///< implicitness: 1 backward Euler (Cytosim), ½ trapezoidal
+  /// The noise's covariance: Cytosim's, or compensated for θ's damping of the linear modes
+  /// (integrate/noise_scheme.hpp); every effect with a stiffness then needs add_thermal_force.
+  NoiseScheme noise = NoiseScheme::cytosim;
   /// Without noise there is no Brownian scale: the threshold is tolerance × ‖rhs‖∞, floored here.
   double deterministic_floor = 1e-15;
 
@@ -31,6 +35,8 @@ struct IntegratorParameters {
     if (max_iterations < 1) throw_parameter("max_iterations", max_iterations, ">= 1");
     if (!(theta >= 0.5 && theta <= 1)) throw_parameter("theta", theta, "[0.5, 1] (unconditionally stable range)");
     cost_model.validate();
+    if (noise != NoiseScheme::cytosim && noise != NoiseScheme::compensated)
+      throw_parameter("noise", static_cast<int>(noise), "NoiseScheme::cytosim (0) or NoiseScheme::compensated (1)");
     if (solver == Solver::conjugate_gradient && preconditioner != Preconditioner::none && preconditioner != Preconditioner::block)
       throw_parameter("preconditioner with the conjugate-gradient solver (the default)", static_cast<int>(preconditioner),
                       "none (0) or block (1); isotropic, solids and schur need solver = Solver::bicgstab");

@@ -11,8 +11,13 @@
 // With points held fixed (integrate/fixed_points.hpp) the mobility is the constrained one,
 // M_W = R M, in the right-hand side, the operator and mobility(): a scene whose type can fix no
 // point compiles none of it, and one that fixes none at a step takes the unconstrained arithmetic.
+//
+// With NoiseScheme::compensated the right-hand side also takes τ√(2θ − 1) M g, g the effects'
+// random forces of covariance kT(−K) (add_thermal_force; integrate/noise_scheme.hpp).
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <string>
 #include <tuple>
 #include <type_traits>
 
@@ -46,6 +51,7 @@ class StepAssembly {
     if constexpr (detail::fixes_points<Scene>()) fixed_points<Scene::dimension>().prepare(scene);
     add_forces(scene);
     form_rhs(scene, p.dt);
+    if (p.noise == NoiseScheme::compensated) add_compensating_noise(scene, p);
     threshold_ = threshold(scene, p);
   }
   const Eigen::VectorXd& force() const { return force_; }
@@ -124,6 +130,28 @@ class StepAssembly {
     });
     if constexpr (detail::fixes_points<Scene>()) fixed<Dim>().project(rhs_);
   }
+  // rhs += τ√(2θ − 1) M g, g = Σ the effects' random forces of covariance kT(−K): the
+  // stationary covariance of the step is then kT(−K)⁻¹ for linear forces (docs/numerics.md).
+  // An effect with a stiffness but no such force would leave its modes damped: an error.
+  template <class Scene>
+  void add_compensating_noise(Scene& scene, const IntegratorParameters& p) {
+    constexpr int Dim = Scene::dimension;
+    if constexpr (Scene::stochastic) {
+      const auto& objects = scene.objects();
+      thermal_.setZero(objects.positions().size());
+      scene.for_each_effect([&](const auto& e, std::uint32_t channel) {
+        using E = std::decay_t<decltype(e)>;
+        if constexpr (has_thermal_force<E, Dim>) e.add_thermal_force(objects, scene.context(p.dt, channel), thermal_);
+        else if constexpr (has_stiffness<E, Dim>)
+          throw error("noise = compensated: effect " + std::string(E::name) +
+                      " has a stiffness but no add_thermal_force (its random force of covariance kT(-K)); "
+                      "use NoiseScheme::cytosim or give it the hook (model/effect.hpp)");
+      });
+      moved_.resize(thermal_.size());
+      mobility(scene, thermal_, moved_);
+      rhs_ += (std::sqrt(2 * p.theta - 1) * p.dt) * moved_;
+    }
+  }
   // A fraction of the smallest Brownian step; without noise, of ‖rhs‖∞ (floored).
   template <class Scene>
   double threshold(const Scene& scene, const IntegratorParameters& p) const {
@@ -138,7 +166,7 @@ class StepAssembly {
   template <int Dim>
   FixedPoints<Dim>& fixed_points() { return std::get<FixedPoints<Dim>>(fixed_); }
 
-  Eigen::VectorXd force_, rhs_, work_, moved_;
+  Eigen::VectorXd force_, rhs_, work_, moved_, thermal_;
   double threshold_ = 0;
   std::tuple<FixedPoints<2>, FixedPoints<3>> fixed_;
 };

@@ -5,12 +5,15 @@
 // flanking points by its weights c = (1 − w, w); ∂f_m/∂x_n = −k c_m c_n I. Only b moves, so the
 // stiffness stays inside b's body: it joins no two bodies, and the preconditioners take it whole.
 #include <array>
+#include <cmath>
 #include <cstddef>
 
 #include <Eigen/Core>
 
+#include "acto/core/random.hpp"
 #include "acto/core/vector.hpp"
 #include "acto/model/block_stiffness.hpp"
+#include "acto/model/thermal_force.hpp"
 #include "acto/object/interpolation.hpp"
 
 namespace acto {
@@ -49,6 +52,13 @@ struct GroundLink {
     at.position<Dim>(v.data(), u);
     for (int k = 0; k < Dim; ++k) u[k] *= -stiffness;
     spread<Dim>(u, out.data());
+  }
+  /// g += its random force of covariance kT(−K) = kT k c cᵀ ⊗ I, the compensated noise's
+  /// (model/thermal_force.hpp): c_m √(kT k) η on b's flanking points, η from `random` (Dim draws).
+  template <int Dim>
+  void add_thermal_force(double kT, RandomStream& random, Coordinates& g) const {
+    const Vec<Dim> u = std::sqrt(kT * stiffness) * gaussian_vector<Dim>(random);
+    spread<Dim>(u.data(), g.data());
   }
   /// The same terms into b's body block: K(m, n) += −k c_m c_n I.
   template <int Dim>

@@ -42,6 +42,13 @@ template <class E, int Dim>
 concept has_noise = requires(const E& e, const Objects<Dim>& o, const StepContext<Dim>& c, Coordinates& dx) {
   e.add_noise(o, c, dx);
 };
+/// add_thermal_force(objects, context, g): g += a random force of covariance kT(−K), K its
+/// stiffness at x₀, drawn from context.thermal_random(): the compensated noise
+/// (integrate/noise_scheme.hpp). Every effect with add_stiffness needs it for that scheme.
+template <class E, int Dim>
+concept has_thermal_force = requires(const E& e, const Objects<Dim>& o, const StepContext<Dim>& c, Coordinates& g) {
+  e.add_thermal_force(o, c, g);
+};
 /// binding_reach(): the range its kinetics search (asks for the segment grid).
 template <class E>
 concept has_binding_reach = requires(const E& e) { { e.binding_reach() } -> std::convertible_to<double>; };

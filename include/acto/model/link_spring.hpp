@@ -17,8 +17,10 @@
 
 #include <Eigen/Core>
 
+#include "acto/core/random.hpp"
 #include "acto/core/vector.hpp"
 #include "acto/model/block_stiffness.hpp"
+#include "acto/model/thermal_force.hpp"
 #include "acto/object/interpolation.hpp"
 
 namespace acto {
@@ -106,6 +108,22 @@ struct LinkSpring {
   template <int Dim>
   void add_stiffness(const double* g, const Coordinates& v, Coordinates& out) const {
     spread<Dim>(Eigen::Map<const Eigen::Matrix<double, Dim, Dim>>(g) * extension<Dim>(v), out);
+  }
+  /// g += its random force of covariance kT(−K) = kT c cᵀ ⊗ G, the compensated noise's
+  /// (model/thermal_force.hpp): −c_m √kT G^½ η on the flanking points, η from `random` (Dim
+  /// draws), G the tangent at x as tangent() gives it (k I for L0 = 0).
+  template <int Dim>
+  void add_thermal_force(const Coordinates& x, double kT, RandomStream& random, Coordinates& g) const {
+    const Vec<Dim> eta = gaussian_vector<Dim>(random);
+    Vec<Dim> fa = Vec<Dim>::Zero();
+    if (rest_length == 0) {
+      fa = std::sqrt(kT * stiffness) * eta;
+    } else {
+      const Vec<Dim> d = extension<Dim>(x);
+      const double len = d.norm();
+      if (len > 0) fa = spring_root_times<Dim>(Vec<Dim>(d / len), 1 - rest_length / len, kT * stiffness, eta);
+    }
+    spread<Dim>(fa, g);
   }
   /// K(m, n) += −c_m c_n k I into the blocks, for the pairs within one body (the blocks hold no others).
   template <int Dim>

@@ -35,6 +35,11 @@ class StepContext {
   /// The effect's own random stream for this step; `index` separates independent users
   /// (e.g. one stream per couple), so draws do not depend on visiting order.
   RandomStream random(std::uint32_t index = 0) const { return RandomStream(seed, step, channel, index); }
+  /// The stream of the effect's random force of the compensated noise (add_thermal_force), on
+  /// its own channel: drawing it leaves random(index) as it was.
+  RandomStream thermal_random(std::uint32_t index = 0) const {
+    return RandomStream(seed, step, channel | channel::thermal_force, index);
+  }
 
   /// The segment grid over the scene's fibers at the current positions, for queries within the
   /// scene's largest binding reach. Built on first use in each step.
