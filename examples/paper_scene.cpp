@@ -55,6 +55,8 @@ void add_flags(CLI::App& app, Options& o) {
       ->check(CLI::ExistingFile);
   add_positive(app, "--time", o.time, "simulated time of this run (s); after --restart, the time added");
   add_positive(app, "--dt", o.integrator.dt, "time step (s)");
+  add_choice(app, "--noise", o.integrator.noise, "the step's noise: cytosim (Cytosim's) or compensated (exact linear-mode variance at any --dt)",
+             {{"cytosim", acto::NoiseScheme::cytosim}, {"compensated", acto::NoiseScheme::compensated}});
   add_text(app, "--out", o.out, "output directory")->type_name("DIR");
   app.add_flag("--overwrite", o.record.overwrite, "replace an earlier run's output in --out (refused otherwise)");
   add_positive(app, "--frame-interval", o.record.frame_interval, "frames/NNNNNN.csv and links.csv rows every T s");

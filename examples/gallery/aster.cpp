@@ -29,6 +29,7 @@ struct Options {
   std::uint64_t seed = 1;
   std::string out = "aster-run";
   acto::RecorderSettings record;
+  acto::NoiseScheme noise = acto::NoiseScheme::cytosim;
 };
 
 // The aster's shape: plus ends' centroid c, their RMS distance from c, the minus ends', and ⟨cos⟩
@@ -95,7 +96,7 @@ int simulate(const Options& o, const ComplexHand& hand, acto::app::Run& run) {
   const FiberParameters filament{.length = o.length, .segmentation = 0.25, .rigidity = 0.075, .radius = 0.0125};
   place_fibers(scene.objects(), o.filaments, filament, cell, o.seed);
 
-  ImplicitEuler integrate({.dt = o.dt});
+  ImplicitEuler integrate({.dt = o.dt, .noise = o.noise});
   Recorder<3> record(o.record);
   record.start(scene, integrate);
   const AsterShape start = aster_shape(scene.objects());
@@ -134,6 +135,8 @@ int main(int argc, char** argv) {
   add_count(cli, "--bins", o.bins, "shells of the radial profile, out to twice the radius", std::size_t(1), std::size_t(1000));
   add_positive(cli, "--time", o.time, "simulated time (s)", 1e6);
   add_positive(cli, "--dt", o.dt, "time step (s)", 1);
+  add_choice(cli, "--noise", o.noise, "the step's noise: cytosim (Cytosim's) or compensated (exact linear-mode variance at any --dt)",
+             {{"cytosim", acto::NoiseScheme::cytosim}, {"compensated", acto::NoiseScheme::compensated}});
   add_positive(cli, "--interval", o.interval, "frames, links and order parameters every T s", 1e6);
   add_count(cli, "--seed", o.seed, "random seed (placement and every draw)", std::uint64_t(0), std::uint64_t(10'000'000));
   add_text(cli, "--out", o.out, "output directory")->type_name("DIR");

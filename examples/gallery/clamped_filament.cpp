@@ -32,6 +32,7 @@ struct Options {
   std::uint64_t seed = 1;
   std::string out = "clamped-filament-run";
   acto::RecorderSettings record;
+  acto::NoiseScheme noise = acto::NoiseScheme::cytosim;
 };
 
 // e^{−x} I₀(x), Abramowitz & Stegun 9.8.1–9.8.2 (relative error below 2·10⁻⁷).
@@ -112,7 +113,7 @@ int simulate(const Options& o, acto::app::Run& run) {
     clamps.fix(scene.objects(), ScenePoint::minus_end(f));
     clamps.pull(scene.objects(), ScenePoint::plus_end(f), Vec3(o.forces[f / o.per_force], 0, 0));
   }
-  ImplicitEuler integrate({.dt = o.dt});
+  ImplicitEuler integrate({.dt = o.dt, .noise = o.noise});
   Recorder<3> record(o.record);
   record.start(scene, integrate);
   List extension(filaments, 0.0);
@@ -162,6 +163,8 @@ int main(int argc, char** argv) {
   add_positive(cli, "--time", o.time, "simulated time (s)", 1e6);
   add_positive(cli, "--equilibration", o.equilibration, "time before the extension is averaged (s)", 1e6);
   add_positive(cli, "--dt", o.dt, "time step (s)", 1);
+  add_choice(cli, "--noise", o.noise, "the step's noise: cytosim (Cytosim's) or compensated (exact linear-mode variance at any --dt)",
+             {{"cytosim", acto::NoiseScheme::cytosim}, {"compensated", acto::NoiseScheme::compensated}});
   add_positive(cli, "--interval", o.interval, "frames and order parameters every T s", 1e6);
   add_count(cli, "--seed", o.seed, "random seed", std::uint64_t(0), std::uint64_t(10'000'000));
   add_text(cli, "--out", o.out, "output directory")->type_name("DIR");

@@ -29,6 +29,7 @@ struct Options {
   std::uint64_t seed = 1;
   std::string out = "contractile-network-run";
   acto::RecorderSettings record;
+  acto::NoiseScheme noise = acto::NoiseScheme::cytosim;
 };
 
 // Rg of every filament vertex about their centroid (µm).
@@ -67,7 +68,7 @@ int simulate(const Options& o, const MyosinHand& myosin_hand, acto::app::Run& ru
   const FiberParameters actin{.length = o.length, .segmentation = 0.1, .rigidity = 0.075, .radius = 0.0125};
   place_fibers(scene.objects(), o.filaments, actin, box, o.seed);
 
-  ImplicitEuler integrate({.dt = o.dt});
+  ImplicitEuler integrate({.dt = o.dt, .noise = o.noise});
   Recorder<2> record(o.record);
   record.start(scene, integrate);
   const Schedule sample(o.interval, o.dt);
@@ -111,6 +112,8 @@ int main(int argc, char** argv) {
   add_switch(cli, "--end-dwelling", o.end_dwelling, "motors stay at the plus ends they reach (off: they detach there)");
   add_positive(cli, "--time", o.time, "simulated time (s)", 1e6);
   add_positive(cli, "--dt", o.dt, "time step (s)", 1);
+  add_choice(cli, "--noise", o.noise, "the step's noise: cytosim (Cytosim's) or compensated (exact linear-mode variance at any --dt)",
+             {{"cytosim", acto::NoiseScheme::cytosim}, {"compensated", acto::NoiseScheme::compensated}});
   add_positive(cli, "--interval", o.interval, "frames, links, order parameters and Rg samples every T s", 1e6);
   add_count(cli, "--seed", o.seed, "random seed (placement and every draw)", std::uint64_t(0), std::uint64_t(10'000'000));
   add_text(cli, "--out", o.out, "output directory")->type_name("DIR");

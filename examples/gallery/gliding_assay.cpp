@@ -35,6 +35,7 @@ struct Options {
   std::uint64_t seed = 1;
   std::string out = "gliding-assay-run";
   acto::RecorderSettings record;
+  acto::NoiseScheme noise = acto::NoiseScheme::cytosim;
 };
 
 // The law's speed for n motors against `load` and the drag ξ v. A motor's link loads up as it walks,
@@ -140,7 +141,7 @@ int simulate(const Options& o, acto::app::Run& run) {
     scene.objects().add_fiber(actin, minus, axis);
     scene.effect<Clamps<3>>().pull(scene.objects(), ScenePoint::plus_end(f), o.loads[f % o.loads.size()] * axis);
   }
-  ImplicitEuler integrate({.dt = o.dt});
+  ImplicitEuler integrate({.dt = o.dt, .noise = o.noise});
   Recorder<3> record(o.record);
   record.start(scene, integrate);
   Glide glide(o.filaments, scene.effect<Carpet>().size());
@@ -183,6 +184,8 @@ int main(int argc, char** argv) {
   add_positive(cli, "--time", o.time, "simulated time (s)", 1e6);
   add_positive(cli, "--landing", o.landing, "time before the speeds are measured (s)", 1e6);
   add_positive(cli, "--dt", o.dt, "time step (s)", 1);
+  add_choice(cli, "--noise", o.noise, "the step's noise: cytosim (Cytosim's) or compensated (exact linear-mode variance at any --dt)",
+             {{"cytosim", acto::NoiseScheme::cytosim}, {"compensated", acto::NoiseScheme::compensated}});
   add_positive(cli, "--interval", o.interval, "frames, links and order parameters every T s", 1e6);
   add_count(cli, "--seed", o.seed, "random seed (carpet, placement and every draw)", std::uint64_t(0), std::uint64_t(10'000'000));
   add_text(cli, "--out", o.out, "output directory")->type_name("DIR");

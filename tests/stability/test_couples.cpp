@@ -47,9 +47,11 @@ Network network(double k, std::size_t fibers, std::size_t couples, double box_si
 }  // namespace
 
 TEST_CASE("stiff links k = 1000 pN/um are stable at dt = 0.016 s", "[couples][stability]") {
+  const NoiseScheme noise = GENERATE(NoiseScheme::cytosim, NoiseScheme::compensated);  // the compensated noise too
+  CAPTURE(std::string(name_of(noise)));
   // τ μ k ≈ 0.016 × 8.4 × 1000 ≈ 130 on a vertex: explicit Euler would diverge at once.
   auto scene = network(1000, 200 / static_cast<std::size_t>(scale), 400 / static_cast<std::size_t>(scale), 1.0, 31);
-  ImplicitEuler integrator({.dt = 0.016});
+  ImplicitEuler integrator({.dt = 0.016, .noise = noise});
   double longest = 0;
   for (int step = 0; step < 250; ++step) {
     REQUIRE_NOTHROW(integrator.step(scene));
@@ -64,8 +66,10 @@ TEST_CASE("stiff links k = 1000 pN/um are stable at dt = 0.016 s", "[couples][st
 }
 
 TEST_CASE("the paper's link stiffness 250 pN/um at dt = 0.004 s", "[couples][stability]") {
+  const NoiseScheme noise = GENERATE(NoiseScheme::cytosim, NoiseScheme::compensated);  // the compensated noise too
+  CAPTURE(std::string(name_of(noise)));
   auto scene = network(250, 250 / static_cast<std::size_t>(scale), 250 / static_cast<std::size_t>(scale), 1.0, 32);
-  ImplicitEuler integrator({.dt = 0.004});
+  ImplicitEuler integrator({.dt = 0.004, .noise = noise});
   double longest = 0;
   int iterations = 0;
   for (int step = 0; step < 250; ++step) {
@@ -79,6 +83,8 @@ TEST_CASE("the paper's link stiffness 250 pN/um at dt = 0.004 s", "[couples][sta
 }
 
 TEST_CASE("zero-length and same-fiber links", "[couples][stability]") {
+  const NoiseScheme noise = GENERATE(NoiseScheme::cytosim, NoiseScheme::compensated);  // the compensated noise too
+  CAPTURE(std::string(name_of(noise)));
   Scene<3, Bending, Brownian, Crosslinkers> scene({.seed = 4}, Bending{}, Brownian{},
                                                   Crosslinkers(3, Box<3>(4.0), {.stiffness = 1000, .min_loop = 0},
                                                                Hand<Binder>{.binding_rate = 0, .unbinding = {.rate = 0}},
@@ -93,7 +99,7 @@ TEST_CASE("zero-length and same-fiber links", "[couples][stability]") {
   xl.attach(o, 1, 1, 0, 0.3, 1.0);
   xl.attach(o, 2, 0, 1, 0.02, 1.0);  // a stiff loop on one fiber: it pulls the ends together
   xl.attach(o, 2, 1, 1, 0.48, 1.0);
-  ImplicitEuler integrator({.dt = 0.016});
+  ImplicitEuler integrator({.dt = 0.016, .noise = noise});
   for (int step = 0; step < 300; ++step) {
     REQUIRE_NOTHROW(integrator.step(scene));
     REQUIRE(xl.force_on_hand_a(o, 0).norm() == 0.0);
@@ -108,6 +114,8 @@ TEST_CASE("zero-length and same-fiber links", "[couples][stability]") {
 }
 
 TEST_CASE("hands at fiber ends", "[couples][stability]") {
+  const NoiseScheme noise = GENERATE(NoiseScheme::cytosim, NoiseScheme::compensated);  // the compensated noise too
+  CAPTURE(std::string(name_of(noise)));
   using MotorBinder = Couples<Hand<Motor>, Hand<Binder>>;
   Hand<Motor> stay{.binding_rate = 0, .unbinding = {.rate = 0}, .activity = {.at_plus_end = PlusEnd::stay}};
   Hand<Binder> binder{.binding_rate = 0, .unbinding = {.rate = 0}};
@@ -127,7 +135,7 @@ TEST_CASE("hands at fiber ends", "[couples][stability]") {
   m.attach(o, 0, 0, 2, 0.5, 1.0);   // a motor already at the plus end, told to stay
   m.attach(o, 0, 1, 0, 0.5, 1.0);
   m.attach(o, 1, 0, 2, 0.45, 1.0);  // one that will get there
-  ImplicitEuler integrator({.dt = 0.016});
+  ImplicitEuler integrator({.dt = 0.016, .noise = noise});
   for (int step = 0; step < 300; ++step) REQUIRE_NOTHROW(integrator.step(scene));
   CHECK(o.max_segment_error() < 1e-9);
   CHECK(xl.counts().doubly_bound == 2);
@@ -138,10 +146,12 @@ TEST_CASE("hands at fiber ends", "[couples][stability]") {
 }
 
 TEST_CASE("motors reaching plus ends: detach, or pile up and stay", "[couples][stability][motor]") {
+  const NoiseScheme noise = GENERATE(NoiseScheme::cytosim, NoiseScheme::compensated);  // the compensated noise too
+  CAPTURE(std::string(name_of(noise)));
   for (PlusEnd end : {PlusEnd::detach, PlusEnd::stay}) {
     CAPTURE(static_cast<int>(end));
     auto scene = network(250, 100 / static_cast<std::size_t>(scale), 400 / static_cast<std::size_t>(scale), 0.8, 41, end);
-    ImplicitEuler integrator({.dt = 0.004});
+    ImplicitEuler integrator({.dt = 0.004, .noise = noise});
     std::size_t at_end = 0;
     for (int step = 0; step < 400; ++step) {
       REQUIRE_NOTHROW(integrator.step(scene));

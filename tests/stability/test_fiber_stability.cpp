@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 #include <string_view>
 
 #include <acto/mechanics.hpp>
@@ -25,6 +26,8 @@ void run_and_check(Scene& scene, ImplicitEuler& integrator, int steps) {
 }  // namespace
 
 TEST_CASE("dt = 0.016 s with confinement 1000 pN/µm and rigidity ×100 stays finite, lengths exact", "[stability]") {
+  const NoiseScheme noise = GENERATE(NoiseScheme::cytosim, NoiseScheme::compensated);  // the compensated noise too
+  CAPTURE(std::string(name_of(noise)));
   Scene<3, Bending, Confinement<Box<3>>, Brownian> scene({.medium = {}, .seed = 3}, Bending{},
                                                           Confinement<Box<3>>(Box<3>(1.0), 1000.0), Brownian{});
   FiberParameters stiff{.length = 0.5, .segmentation = 0.1, .rigidity = 7.5, .radius = 0.0125};
@@ -32,7 +35,7 @@ TEST_CASE("dt = 0.016 s with confinement 1000 pN/µm and rigidity ×100 stays fi
   // Half of one fiber outside a face, another across a corner.
   scene.objects().add_fiber(stiff, Vec3(0.3, 0, 0), Vec3::UnitX());
   scene.objects().add_fiber(stiff, Vec3(0.4, 0.4, 0.4), Vec3(1, 1, 1));
-  ImplicitEuler integrator({.dt = 0.016});
+  ImplicitEuler integrator({.dt = 0.016, .noise = noise});
   run_and_check(scene, integrator, 100);
   // A point inside at a step's start feels no wall during that step (the linearisation is taken
   // at x₀): it can overshoot by about one Brownian step √(2kTμτ) = 0.034 µm, then is pulled back.
@@ -42,22 +45,26 @@ TEST_CASE("dt = 0.016 s with confinement 1000 pN/µm and rigidity ×100 stays fi
 }
 
 TEST_CASE("very soft fibers (κ = 1e-6 pN·µm², Lp = 0.24 nm) stay finite with exact lengths", "[stability]") {
+  const NoiseScheme noise = GENERATE(NoiseScheme::cytosim, NoiseScheme::compensated);  // the compensated noise too
+  CAPTURE(std::string(name_of(noise)));
   Scene<3, Bending, Confinement<Box<3>>, Brownian> scene({.medium = {}, .seed = 4}, Bending{},
                                                           Confinement<Box<3>>(Box<3>(2.0), 100.0), Brownian{});
   place_fibers(scene.objects(), 30, FiberParameters{.length = 1.0, .segmentation = 0.05, .rigidity = 1e-6, .radius = 0.0125},
                Box<3>(2.0), 4);
-  ImplicitEuler integrator({.dt = 0.004});
+  ImplicitEuler integrator({.dt = 0.004, .noise = noise});
   run_and_check(scene, integrator, 200);
 }
 
 TEST_CASE("one-segment fibers, and a fiber lying exactly on a wall", "[stability]") {
+  const NoiseScheme noise = GENERATE(NoiseScheme::cytosim, NoiseScheme::compensated);  // the compensated noise too
+  CAPTURE(std::string(name_of(noise)));
   Scene<2, Bending, Confinement<Box<2>>, Brownian> scene({.medium = {}, .seed = 5}, Bending{},
                                                           Confinement<Box<2>>(Box<2>(1.0), 200.0), Brownian{});
   FiberParameters rod{.length = 0.1, .segmentation = 0.3, .rigidity = 0.075, .radius = 0.0125};
   REQUIRE(rod.segments() == 1);
   place_fibers(scene.objects(), 20, rod, Box<2>(1.0), 5);
   scene.objects().add_fiber(FiberParameters{}, Vec2(-0.25, 0.5), Vec2::UnitX());  // on the +y face
-  ImplicitEuler integrator({.dt = 0.004});
+  ImplicitEuler integrator({.dt = 0.004, .noise = noise});
   run_and_check(scene, integrator, 200);
 }
 

@@ -1,10 +1,13 @@
 // Hard cases of the paper's scene (issue 6): each asserts a finite state, constraints held, and
 // a report or a clear error where the physics cannot hold; with both solvers (conjugate
-// gradients must keep every step: the effects' Jacobians are symmetric, negative semi-definite).
+// gradients must keep every step: the effects' Jacobians are symmetric, negative semi-definite),
+// and with both noise schemes (the compensated noise adds each stiffness term's random force).
 #include <catch2/catch.hpp>
 
 #include <acto/abp.hpp>
 #include <acto/mechanics.hpp>
+
+#include <string>
 
 namespace stability_hard_cases {  // each file its own namespace: a folder's files compile as one unit
 
@@ -36,8 +39,9 @@ TEST_CASE("the paper scene at dt = 0.016 s with every stiffness ×4 stays finite
   place_fibers(scene.objects(), 150, FiberParameters{.length = 0.5, .segmentation = 0.1, .rigidity = 0.3, .radius = 0.0125}, box, 2);
   scene.effect<ML>().place(scene.objects(), 150, box, 2);
   const Solver solver = GENERATE(Solver::bicgstab, Solver::conjugate_gradient);
-  CAPTURE(static_cast<int>(solver));
-  ImplicitEuler integrate({.dt = 0.016, .solver = solver});
+  const NoiseScheme noise = GENERATE(NoiseScheme::cytosim, NoiseScheme::compensated);
+  CAPTURE(static_cast<int>(solver), std::string(name_of(noise)));
+  ImplicitEuler integrate({.dt = 0.016, .solver = solver, .noise = noise});
   int max_iterations = 0;
   for (int s = 0; s < 60; ++s) {
     const StepReport report = integrate.step(scene);
@@ -77,8 +81,9 @@ TEST_CASE("all hands of multilinkers on one filament, and 1000 motors on one fil
     motors.attach(objects, c, 1, 0, std::min(0.5, s + 0.01), 5.0);
   }
   const Solver solver = GENERATE(Solver::bicgstab, Solver::conjugate_gradient);
-  CAPTURE(static_cast<int>(solver));
-  ImplicitEuler integrate({.dt = 0.004, .solver = solver});
+  const NoiseScheme noise = GENERATE(NoiseScheme::cytosim, NoiseScheme::compensated);
+  CAPTURE(static_cast<int>(solver), std::string(name_of(noise)));
+  ImplicitEuler integrate({.dt = 0.004, .solver = solver, .noise = noise});
   for (int s = 0; s < 100; ++s) {
     REQUIRE_FALSE(integrate.step(scene).fell_back);
     check_state(scene, 0.05, 1.0);
@@ -96,8 +101,9 @@ TEST_CASE("filaments started outside the box and overlapping come in, finite", "
   for (int f = 0; f < 10; ++f)  // 10 crossing at one point, half outside a corner
     scene.objects().add_fiber(FiberParameters{}, Vec3(0.3, 0.3, 0.3) + 0.01 * f * Vec3::UnitZ(), Vec3(1, std::cos(f), std::sin(f)));
   const Solver solver = GENERATE(Solver::bicgstab, Solver::conjugate_gradient);
-  CAPTURE(static_cast<int>(solver));
-  ImplicitEuler integrate({.dt = 0.004, .solver = solver});
+  const NoiseScheme noise = GENERATE(NoiseScheme::cytosim, NoiseScheme::compensated);
+  CAPTURE(static_cast<int>(solver), std::string(name_of(noise)));
+  ImplicitEuler integrate({.dt = 0.004, .solver = solver, .noise = noise});
   for (int s = 0; s < 250; ++s) REQUIRE_FALSE(integrate.step(scene).fell_back);
   check_state(scene, 0.05, 0.5);
 }

@@ -8,7 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <cstdio>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -183,8 +183,8 @@ TEST_CASE("compensated noise: an effect with a stiffness but no random force is 
 TEST_CASE("noise scheme names", "[physics][integrate][noise]") {
   CHECK(parse_noise_scheme("cytosim") == NoiseScheme::cytosim);
   CHECK(parse_noise_scheme("compensated") == NoiseScheme::compensated);
-  CHECK(name_of(NoiseScheme::compensated) == std::string_view("compensated"));
-  CHECK(name_of(NoiseScheme::cytosim) == std::string_view("cytosim"));
+  CHECK(std::string(name_of(NoiseScheme::compensated)) == "compensated");
+  CHECK(std::string(name_of(NoiseScheme::cytosim)) == "cytosim");
   CHECK_THROWS_WITH(parse_noise_scheme("exact"), Catch::Matchers::Contains("exact") && Catch::Matchers::Contains("cytosim or compensated"));
 }
 
