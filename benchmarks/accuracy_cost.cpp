@@ -12,6 +12,9 @@
 // (same random numbers), with the tightest tolerance at the same τ, and preconditioner rows (CG's
 // too) with plain BiCGStab: `paired_difference` isolates the effect of that one setting.
 //
+// `noise` (the last column) names the step's noise scheme: cytosim (Cytosim's, every sweep) or
+// compensated (integrate/noise_scheme.hpp; τ rows at θ = 1), so that the two compare row by row.
+//
 // Scenes (paper's filaments: L = 0.5 µm, κ = 0.075 pN·µm², η = 0.5 pN·s/µm², kT = 0.0042 pN·µm):
 //  thermal_fiber  free fibers in 3D; ⟨cos θ⟩ of consecutive segments. The bending energy
 //                 (κ/2ℓ³)Σ|xᵢ₊₁ − 2xᵢ + xᵢ₋₁|² = (κ/ℓ)Σ(1 − cos θᵢ), so the angles are independent
@@ -71,6 +74,7 @@ struct Setting {
   double theta = 1.0;
   Preconditioner preconditioner = Preconditioner::none;
   Solver solver = Solver::bicgstab;
+  NoiseScheme noise = NoiseScheme::cytosim;  // compensated: the new scheme's own rows
 };
 
 const char* name_of(Preconditioner p) {
@@ -163,7 +167,8 @@ Estimate estimate(const std::vector<double>& x) {
 }
 
 IntegratorParameters integrator(const Setting& s) {
-  return {.dt = s.dt, .tolerance = s.tolerance, .preconditioner = s.preconditioner, .solver = s.solver, .theta = s.theta};
+  return {.dt = s.dt, .tolerance = s.tolerance, .preconditioner = s.preconditioner, .solver = s.solver, .theta = s.theta,
+          .noise = s.noise};
 }
 
 /// Steps to reach `time` (τ divides the times used here); sampling starts after `burn_in` (s),
@@ -283,6 +288,13 @@ struct TrackAndLoad {
   }
   void add_preconditioner(const Objects<3>&, BlockStiffness<3>& blocks) const {
     for (std::size_t i : held) blocks.add_isotropic(i, i, -hold_stiffness);
+  }
+  // The compensated noise's random force: √(kT k) η on each held point, of covariance kT(−K).
+  void add_thermal_force(const Objects<3>& o, const StepContext<3>& context, Coordinates& g) const {
+    for (std::size_t n = 0; n < held.size(); ++n) {
+      RandomStream random = context.thermal_random(static_cast<std::uint32_t>(n));
+      g.segment<3>(static_cast<Eigen::Index>(3 * held[n])) += std::sqrt(o.medium().kT * hold_stiffness) * gaussian_vector<3>(random);
+    }
   }
 };
 
@@ -450,7 +462,7 @@ class Table {
   explicit Table(std::string path) : path_(std::move(path)) {
     add("scene,observable,sweep,dt_s,tolerance,segmentation_um,theta,preconditioner,solver,samples,status,value,value_error,"
         "reference,reference_error,relative_error,relative_error_uncertainty,paired_with,paired_difference,"
-        "paired_difference_uncertainty,iterations_per_step,wall_s_per_simulated_s,cpu_s_per_simulated_s,message\n");
+        "paired_difference_uncertainty,iterations_per_step,wall_s_per_simulated_s,cpu_s_per_simulated_s,message,noise\n");
   }
   void rows(const std::string& scene, const std::vector<std::string>& observables, const Result& r) {
     const Setting& s = r.point.setting;
@@ -486,7 +498,8 @@ class Table {
                          (ok ? "ok" : "error") + "," + number(e.mean, 6) + "," + number(e.error, 3) + "," +
                          number(ref.mean, 6) + "," + number(ref.error, 3) + "," + number(rel, 4) + "," + number(unc, 3) +
                          "," + with + "," + number(paired.mean, 4) + "," + number(paired.error, 3) + "," +
-                         number(iterations, 4) + "," + number(per_s, 4) + "," + number(cpu_per_s, 4) + "," + quoted(o.failure) + "\n";
+                         number(iterations, 4) + "," + number(per_s, 4) + "," + number(cpu_per_s, 4) + "," + quoted(o.failure) + "," +
+                         std::string(name_of(s.noise)) + "\n";
       add(line);
     }
   }
@@ -514,15 +527,16 @@ struct Study {
 
 void progress(const std::string& scene, const Point& p, const Outcome& o) {
   const Setting& s = p.setting;
-  std::fprintf(stderr, "%-13s %-14s dt %-8g tol %-6g seg %-5g theta %-3g %-9s %-8s %7.2f s (cpu %.2f s), %5.1f iter/step%s%.160s\n",
-               scene.c_str(), name_of(p.sweep), s.dt, s.tolerance, s.segmentation, s.theta, name_of(s.preconditioner),
+  std::fprintf(stderr, "%-13s %-14s dt %-8g tol %-6g seg %-5g theta %-3g %-11s %-9s %-8s %7.2f s (cpu %.2f s), %5.1f iter/step%s%.160s\n",
+               scene.c_str(), name_of(p.sweep), s.dt, s.tolerance, s.segmentation, s.theta, std::string(name_of(s.noise)).c_str(),
+               name_of(s.preconditioner),
                name_of(s.solver), o.cost.wall, o.cost.cpu, o.cost.steps ? double(o.cost.iterations) / double(o.cost.steps) : 0.0,
                o.failure.empty() ? "" : "  ERROR: ", o.failure.c_str());
 }
 
 bool same_except_tolerance(const Setting& a, const Setting& b) {
   return a.dt == b.dt && a.segmentation == b.segmentation && a.theta == b.theta && a.preconditioner == b.preconditioner &&
-         a.solver == b.solver;
+         a.solver == b.solver && a.noise == b.noise;
 }
 
 /// Runs every point of `study` and prints its rows. Tolerance points are paired with the
@@ -554,7 +568,7 @@ bool sweep(const Study& study, const std::vector<Point>& points, const Sizes& z,
         r.companion = &c;
       if (r.point.sweep == Sweep::preconditioner && c.point.sweep == Sweep::dt && t.preconditioner == Preconditioner::none &&
           t.solver == Solver::bicgstab &&
-          t.dt == s.dt && t.tolerance == s.tolerance && t.segmentation == s.segmentation && t.theta == s.theta)
+          t.dt == s.dt && t.tolerance == s.tolerance && t.segmentation == s.segmentation && t.theta == s.theta && t.noise == s.noise)
         r.companion = &c;
     }
   }
@@ -563,10 +577,11 @@ bool sweep(const Study& study, const std::vector<Point>& points, const Sizes& z,
 }
 
 /// The points of one scene: τ for both θ; the tolerances at the paper's τ; the
-/// preconditioners; and segmentations for both θ.
+/// preconditioners; segmentations for both θ; and, last (the earlier rows as they were), τ for
+/// the compensated noise at θ = 1, and `finer` τ for Cytosim's noise where it needs them.
 std::vector<Point> points_for(const std::vector<double>& dts, const std::vector<double>& thetas,
                               const std::vector<double>& tolerances, bool preconditioners,
-                              const std::vector<double>& segmentations) {
+                              const std::vector<double>& segmentations, const std::vector<double>& finer = {}) {
   std::vector<Point> out;
   for (double theta : thetas)
     for (double dt : dts) out.push_back({Sweep::dt, {.dt = dt, .theta = theta}});
@@ -575,6 +590,8 @@ std::vector<Point> points_for(const std::vector<double>& dts, const std::vector<
     for (const Setting& s : solver_settings()) out.push_back({Sweep::preconditioner, s});
   for (double theta : thetas)
     for (double seg : segmentations) out.push_back({Sweep::segmentation, {.segmentation = seg, .theta = theta}});
+  for (double dt : dts) out.push_back({Sweep::dt, {.dt = dt, .noise = NoiseScheme::compensated}});
+  for (double dt : finer) out.push_back({Sweep::dt, {.dt = dt}});
   return out;
 }
 
@@ -603,7 +620,8 @@ int sweep_all(bool quick, const std::string& out, const std::string& only) {
   if (wanted("thermal_fiber"))
     ok &= sweep({"thermal_fiber", {"one_minus_cos"}, [&](const Setting& s, const Sizes& zz) { return thermal_fiber(s, zz, seed); },
                  [](const Setting& s) { return Reference{{Estimate{thermal_exact(s.segmentation), 0}}}; }},
-                points_for(dts, thetas, tolerances, true, quick ? std::vector<double>{0.05} : std::vector<double>{0.025, 0.05, 0.25}),
+                points_for(dts, thetas, tolerances, true, quick ? std::vector<double>{0.05} : std::vector<double>{0.025, 0.05, 0.25},
+                           quick ? std::vector<double>{} : std::vector<double>{3.125e-5, 6.25e-5}),
                 z, table);
   if (wanted("crosslinker"))
     ok &= sweep({"crosslinker", {"link_variance_per_axis"}, [&](const Setting& s, const Sizes& zz) { return crosslinker(s, zz, seed); },
@@ -627,6 +645,9 @@ int sweep_all(bool quick, const std::string& out, const std::string& only) {
       for (const Setting& s : solver_settings()) points.push_back({Sweep::preconditioner, s});
       for (double seg : {0.05, 0.25}) points.push_back({Sweep::segmentation, {.segmentation = seg}});
     }
+    // The compensated noise (θ = 1), last: the earlier rows stay as they were.
+    for (double dt : quick ? std::vector<double>{0.004} : std::vector<double>{0.001, 0.002, 0.004, 0.008, 0.016, 0.032})
+      points.push_back({Sweep::dt, {.dt = dt, .noise = NoiseScheme::compensated}});
     ok &= sweep({"paper", paper_observables, paper, {}}, points, z, table);
   }
   table.save();

@@ -5,12 +5,17 @@
 
 One panel per scene and observable: |relative error| against processor time per simulated
 second (the program is single-threaded; on a shared machine wall time also measures the other
-jobs), both logarithmic. Each sweep of the CSV is one series (time step for θ = 1 and θ = ½, solver
-tolerance, preconditioner, segmentation); points are labelled with the value varied. Error bars
+jobs), both logarithmic. Each sweep of the CSV is one series (time step for θ = 1 and θ = ½ with
+Cytosim's noise, time step for θ = 1 with the compensated noise, solver tolerance,
+preconditioner, segmentation); points are labelled with the value varied. Error bars
 are one standard error. Tolerance and preconditioner points show the paired difference (same random
 numbers) from the tightest tolerance and from no preconditioner: the effect of that setting
 alone, which the time step's error would hide. A hollow marker is an error smaller than two standard errors (not
 resolved from zero). Settings that failed (acto::error) are red crosses along the top edge.
+
+It also prints, per observable and scheme, the processor time per simulated second needed to
+stay within 5% of the reference: that of the largest τ below which every τ of the sweep is within
+5% (">" the smallest τ's when even that one is not).
 """
 import csv
 import math
@@ -32,17 +37,52 @@ PANELS = [
     ("paper", "graph_density", "paper scene: graph density"),
 ]
 
-# (sweep, theta or None) → style and how to label its points.
+# (sweep, theta or None, noise scheme) → style and how to label its points. A CSV without the
+# noise column (before the compensated noise) is all Cytosim's.
 SERIES = [
-    ("dt", 1.0, dict(color="tab:blue", marker="o", label="τ, θ = 1 (backward Euler)"), "dt"),
-    ("dt", 0.5, dict(color="tab:orange", marker="s", label="τ, θ = ½ (trapezoidal)"), "dt"),
-    ("tolerance", None, dict(color="tab:green", marker="^", label="tolerance (τ = 4 ms), paired with the tightest"),
+    ("dt", 1.0, "cytosim", dict(color="tab:blue", marker="o", label="τ, θ = 1 (backward Euler, Cytosim's noise)"), "dt"),
+    ("dt", 0.5, "cytosim", dict(color="tab:orange", marker="s", label="τ, θ = ½ (trapezoidal)"), "dt"),
+    ("dt", 1.0, "compensated", dict(color="tab:red", marker="P", label="τ, θ = 1, compensated noise (new)"), "dt"),
+    ("tolerance", None, "cytosim", dict(color="tab:green", marker="^", label="tolerance (τ = 4 ms), paired with the tightest"),
      "tolerance"),
-    ("preconditioner", None, dict(color="tab:purple", marker="D", label="preconditioner or CG (τ = 4 ms), paired with plain BiCGStab"),
-     "preconditioner"),
-    ("segmentation", 1.0, dict(color="tab:brown", marker="*", label="segmentation, θ = 1"), "segmentation"),
-    ("segmentation", 0.5, dict(color="tab:pink", marker="*", label="segmentation, θ = ½"), "segmentation"),
+    ("preconditioner", None, "cytosim",
+     dict(color="tab:purple", marker="D", label="preconditioner or CG (τ = 4 ms), paired with plain BiCGStab"), "preconditioner"),
+    ("segmentation", 1.0, "cytosim", dict(color="tab:brown", marker="*", label="segmentation, θ = 1"), "segmentation"),
+    ("segmentation", 0.5, "cytosim", dict(color="tab:pink", marker="*", label="segmentation, θ = ½"), "segmentation"),
 ]
+WITHIN = 0.05  # the accuracy the cost table asks for
+
+
+def noise_of(row):
+    return row.get("noise") or "cytosim"
+
+
+def cost_within(rows, time_key):
+    """Processor time per simulated second of the largest τ below which every τ is within WITHIN, and
+    whether it was reached (False: the smallest τ's cost, a lower bound)."""
+    ok = sorted((r for r in rows if r["status"] == "ok"), key=lambda r: number(r["dt_s"]))
+    best = None
+    for r in ok:
+        if abs(number(r["relative_error"])) > WITHIN:
+            break
+        best = r
+    if best is None:
+        return (number(ok[0][time_key]), False) if ok else (math.nan, False)
+    return number(best[time_key]), True
+
+
+def print_costs(rows, time_key):
+    schemes = [("θ = 1, cytosim", 1.0, "cytosim"), ("θ = ½, cytosim", 0.5, "cytosim"), ("θ = 1, compensated", 1.0, "compensated")]
+    print(f"processor s per simulated s to stay within {WITHIN:.0%} (τ sweep):")
+    print(f"{'observable':<42}" + "".join(f"{name:>22}" for name, _, _ in schemes) + f"{'cytosim/compensated':>22}")
+    for scene, observable, title in PANELS:
+        mine = [r for r in rows if r["scene"] == scene and r["observable"] == observable and r["sweep"] in ("dt", "reference")]
+        costs = []
+        for _, theta, noise in schemes:
+            costs.append(cost_within([r for r in mine if number(r["theta"]) == theta and noise_of(r) == noise], time_key))
+        cells = "".join(f"{('' if reached else '>') + f'{c:.3g}':>22}" for c, reached in costs)
+        ratio = costs[0][0] / costs[2][0] if costs[2][1] and math.isfinite(costs[0][0]) else math.nan
+        print(f"{title:<42}{cells}{('>' if not costs[0][1] else '') + f'{ratio:.3g}':>22}")
 
 
 def number(text):
@@ -81,8 +121,8 @@ def main():
         ax.axhline(0.01, color="0.6", lw=0.8, ls=":")
         ax.axhline(0.1, color="0.6", lw=0.8, ls=":")
         failed = []
-        for sweep, theta, style, what in SERIES:
-            pts = [r for r in mine if r["sweep"] == sweep and (theta is None or number(r["theta"]) == theta)]
+        for sweep, theta, noise, style, what in SERIES:
+            pts = [r for r in mine if r["sweep"] == sweep and (theta is None or number(r["theta"]) == theta) and noise_of(r) == noise]
             # Tolerance and preconditioner: the paired difference (same random numbers) isolates
             # that setting's effect, which the τ error would hide.
             paired = sweep in ("tolerance", "preconditioner")
@@ -109,7 +149,7 @@ def main():
             x = number(r[time_key])
             if math.isfinite(x) and x > 0:
                 ax.plot([x], [7], marker="x", color="red", ms=8, mew=2)
-                ax.annotate(f"fails τ={1e3 * number(r['dt_s']):g} ms θ={number(r['theta']):g}", (x, 7),
+                ax.annotate(f"fails τ={1e3 * number(r['dt_s']):g} ms θ={number(r['theta']):g} {noise_of(r)}", (x, 7),
                             textcoords="offset points", xytext=(4, -10), fontsize=6.5, color="red")
         ax.set_xlabel(("processor" if time_key.startswith("cpu") else "wall") + " time per simulated second (s)", fontsize=8)
         ax.set_ylabel("|relative error|", fontsize=8)
@@ -119,7 +159,7 @@ def main():
         ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
     legend_ax = axes[-1]
     legend_ax.axis("off")
-    for sweep, theta, style, what in SERIES:
+    for sweep, theta, noise, style, what in SERIES:
         legend_ax.plot([], [], linestyle="-" if sweep in ("dt", "tolerance") else "none", **style)
     legend_ax.plot([], [], linestyle="none", marker="o", color="0.3", markerfacecolor="white",
                    label="hollow: |error| < 2 standard errors")
@@ -130,6 +170,7 @@ def main():
                  fontsize=11)
     fig.tight_layout(rect=(0, 0, 1, 0.96))
     fig.savefig(out, dpi=72)
+    print_costs(rows, time_key)
     print(out)
 
 
