@@ -30,6 +30,7 @@ struct Options {
   std::uint64_t seed = 1;
   std::string out = "aster-run";
   acto::RecorderSettings record;
+  acto::NoiseScheme noise = acto::NoiseScheme::cytosim;
 };
 
 // The aster's shape: plus ends' centroid c, their RMS distance from c, the minus ends', and ⟨cos⟩
@@ -96,7 +97,7 @@ int simulate(const Options& o, const ComplexHand& hand, acto::app::Run& run) {
   const FiberParameters filament{.length = o.length, .segmentation = 0.25, .rigidity = 0.075, .radius = 0.0125};
   place_fibers(scene.objects(), o.filaments, filament, cell, o.seed);
 
-  ImplicitEuler integrate({.dt = o.dt, .threads = o.threads});
+  ImplicitEuler integrate({.dt = o.dt, .threads = o.threads, .noise = o.noise});
   Recorder<3> record(o.record);
   record.start(scene, integrate);
   const AsterShape start = aster_shape(scene.objects());
@@ -136,6 +137,7 @@ int main(int argc, char** argv) {
   add_positive(cli, "--time", o.time, "simulated time (s)", 1e6);
   add_positive(cli, "--dt", o.dt, "time step (s)", 1);
   add_threads(cli, o.threads);
+  add_noise(cli, o.noise);
   add_positive(cli, "--interval", o.interval, "frames, links and order parameters every T s", 1e6);
   add_count(cli, "--seed", o.seed, "random seed (placement and every draw)", std::uint64_t(0), std::uint64_t(10'000'000));
   add_text(cli, "--out", o.out, "output directory")->type_name("DIR");

@@ -33,6 +33,7 @@ struct Options {
   std::uint64_t seed = 1;
   std::string out = "clamped-filament-run";
   acto::RecorderSettings record;
+  acto::NoiseScheme noise = acto::NoiseScheme::cytosim;
 };
 
 // e^{−x} I₀(x), Abramowitz & Stegun 9.8.1–9.8.2 (relative error below 2·10⁻⁷).
@@ -113,7 +114,7 @@ int simulate(const Options& o, acto::app::Run& run) {
     clamps.fix(scene.objects(), ScenePoint::minus_end(f));
     clamps.pull(scene.objects(), ScenePoint::plus_end(f), Vec3(o.forces[f / o.per_force], 0, 0));
   }
-  ImplicitEuler integrate({.dt = o.dt, .threads = o.threads});
+  ImplicitEuler integrate({.dt = o.dt, .threads = o.threads, .noise = o.noise});
   Recorder<3> record(o.record);
   record.start(scene, integrate);
   List extension(filaments, 0.0);
@@ -164,6 +165,7 @@ int main(int argc, char** argv) {
   add_positive(cli, "--equilibration", o.equilibration, "time before the extension is averaged (s)", 1e6);
   add_positive(cli, "--dt", o.dt, "time step (s)", 1);
   add_threads(cli, o.threads);
+  add_noise(cli, o.noise);
   add_positive(cli, "--interval", o.interval, "frames and order parameters every T s", 1e6);
   add_count(cli, "--seed", o.seed, "random seed", std::uint64_t(0), std::uint64_t(10'000'000));
   add_text(cli, "--out", o.out, "output directory")->type_name("DIR");

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "acto/integrate/integrator_parameters.hpp"
+#include "acto/integrate/noise_scheme.hpp"
 
 namespace acto::app {
 
@@ -216,6 +217,12 @@ inline CLI::Option* add_text(CLI::App& app, const std::string& flag, std::string
 inline CLI::Option* add_threads(CLI::App& app, int& threads) {
   return add_count(app, "--threads", threads, "threads inside each step (the same trajectory for any number)", 1,
                    IntegratorParameters::max_threads);
+}
+
+/// --noise cytosim|compensated: the step's noise (IntegratorParameters::noise, docs/numerics.md).
+inline CLI::Option* add_noise(CLI::App& app, NoiseScheme& noise) {
+  return add_choice(app, "--noise", noise, "the step's noise: cytosim (Cytosim's) or compensated (exact linear-mode variance at any --dt)",
+                    {{"cytosim", NoiseScheme::cytosim}, {"compensated", NoiseScheme::compensated}});
 }
 
 }  // namespace acto::app
