@@ -3,11 +3,14 @@
 //   acto_order_parameters --edges edges.csv [--nodes N] [--graphml FILE]
 //   acto_order_parameters --cytosim DIR [--frame K] [--cutoff 0.2] [--graphml FILE]
 //   acto_order_parameters --cytosim DIR --all-frames [--out FILE]
+//   any of them with [--threads N] [--betweenness sampled [--epsilon 0.01] [--delta 0.1]]
 // vertices.csv: filament,vertex,x,y,z (µm, filaments from 0); edges.csv: u,v (0-based);
 // links.csv: filament_a,filament_b, extra columns allowed. With a `time` column (the simulation's
 // DIR/links.csv: time,filament_a,filament_b,kind) only the rows of the last time are used.
 // --cytosim DIR: the report files of a Cytosim run (docs/cytosim.md), frame K (default the last)
 // as JSON, or --all-frames as CSV with order_parameters.csv's columns (docs/recording.md).
+// --threads N: the same values on any number; --betweenness sampled: an estimate within ε with
+// probability 1 − δ, which adds the keys betweenness_epsilon and betweenness_delta (docs/graphs.md).
 // Bad input: a message naming the flag, or the file and line, on stderr, exit status 2, nothing
 // on stdout.
 #include <algorithm>
@@ -43,6 +46,7 @@ struct Options {
   std::string cytosim, out;
   std::optional<std::int64_t> frame;
   bool all_frames = false;
+  acto::OrderParameterSettings analysis;
 };
 
 void add_flags(CLI::App& cli, Options& o) {
@@ -68,6 +72,13 @@ void add_flags(CLI::App& cli, Options& o) {
       ->type_name("INT");
   cli.add_flag("--all-frames", o.all_frames, "with --cytosim: every frame's order parameters as CSV, order_parameters.csv's columns");
   acto::app::add_text(cli, "--out", o.out, "with --all-frames: the CSV file to write [default: stdout]")->type_name("FILE");
+  acto::app::add_count(cli, "--threads", o.analysis.threads, "threads of the all-pairs searches (the same values on any number)",
+                       std::size_t{1}, acto::OrderParameterSettings::max_threads);
+  acto::app::add_choice(cli, "--betweenness", o.analysis.betweenness,
+                        "betweenness: exact (Brandes) or sampled (every vertex within --epsilon with probability 1 - --delta)",
+                        {{"exact", acto::BetweennessMethod::exact}, {"sampled", acto::BetweennessMethod::sampled}});
+  acto::app::add_real(cli, "--epsilon", o.analysis.epsilon, "with --betweenness sampled: the error bound on normalised betweenness", 1e-4, 0.5);
+  acto::app::add_real(cli, "--delta", o.analysis.delta, "with --betweenness sampled: the probability of a larger error", 1e-6, 0.5);
   acto::app::add_text(cli, "vertices", o.vertices, "vertices.csv (filament,vertex,x,y,z in µm)")->type_name("FILE");
 }
 
@@ -101,10 +112,11 @@ std::int64_t nodes_from_edges(const std::string& path) {
 
 // One frame's row: the network set of the proximity graph, polymer shape, then gelation when the
 // run has link files; without them, gelation's columns are kept as undefined if `columns`.
-acto::OrderParameterRecord cytosim_record(const acto::io::CytosimRunFrame& f, double cutoff, bool links, bool columns,
-                                          acto::NetworkGraph* graph = nullptr, acto::OrderParameters* out = nullptr) {
+acto::OrderParameterRecord cytosim_record(const acto::io::CytosimRunFrame& f, double cutoff, const acto::OrderParameterSettings& analysis,
+                                          bool links, bool columns, acto::NetworkGraph* graph = nullptr,
+                                          acto::OrderParameters* out = nullptr) {
   acto::NetworkGraph g = acto::proximity_graph(f.snapshot, cutoff);
-  const acto::OrderParameters p = acto::order_parameters(g);
+  const acto::OrderParameters p = acto::order_parameters(g, analysis);
   const acto::PolymerShape polymer = acto::polymer_shape(f.snapshot);
   const acto::Gelation gel = acto::gelation(acto::binding_graph(f.snapshot.filaments(), acto::merge_pairs(f.links)));
   auto record = acto::order_parameter_record(p, &polymer, links || columns ? &gel : nullptr);
@@ -122,7 +134,7 @@ int cytosim_series(const Options& o, acto::io::CytosimRunReader& run) {
                       ": cannot open file: --all-frames takes each frame's time from it (`report simul:time > simul_time.txt`)");
   std::string csv;
   for (acto::io::CytosimRunFrame f; run.next(f);) {
-    acto::record::append_order_parameters(csv, f.time, cytosim_record(f, o.cutoff, run.has_links(), true));
+    acto::record::append_order_parameters(csv, f.time, cytosim_record(f, o.cutoff, o.analysis, run.has_links(), true));
   }
   if (o.out.empty()) std::cout << csv;
   else acto::io::write_atomically(o.out, [&](std::ostream& out) { out << csv; });
@@ -148,7 +160,7 @@ int cytosim_frame(const Options& o) {
   acto::NetworkGraph graph;
   acto::OrderParameters p;
   acto::io::JsonObject json;
-  for (const auto& [key, value] : cytosim_record(last, o.cutoff, run.has_links(), false, &graph, &p)) json.add(key, value);
+  for (const auto& [key, value] : cytosim_record(last, o.cutoff, o.analysis, run.has_links(), false, &graph, &p)) json.add(key, value);
   if (!o.graphml.empty()) acto::io::write_graphml(o.graphml, graph, acto::io::graphml_attributes(graph, p));
   std::cout << json.str() << '\n';
   return 0;
@@ -173,7 +185,7 @@ int analyse(const Options& o) {
     const std::int64_t n = o.nodes ? *o.nodes : nodes_from_edges(o.edges);
     graph = acto::NetworkGraph(std::size_t(n), acto::io::read_pairs_csv(o.edges, "u", "v", n, "nodes", false));
   }
-  const acto::OrderParameters p = acto::order_parameters(graph);
+  const acto::OrderParameters p = acto::order_parameters(graph, o.analysis);
   // The same names and order as the run recorder's order_parameters.csv columns.
   acto::io::JsonObject json;
   for (const auto& [key, value] : acto::order_parameter_record(p, polymer ? &*polymer : nullptr, gel ? &*gel : nullptr))

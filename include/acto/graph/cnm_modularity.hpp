@@ -6,7 +6,7 @@
 //   ΔQ'_jk = ΔQ_ik + ΔQ_jk (k adjacent to both), ΔQ_ik − 2 a_j a_k (i only), ΔQ_jk − 2 a_i a_k
 //   (j only), a_j' = a_i + a_j  (CNM Eqs. 10a–c).
 // Each community keeps its ΔQ row (sorted sparse rows, or a dense matrix for n <= 2048) with the
-// row maximum cached; a lazy global max-heap holds the row maxima (the paper's heap H). Ties go to the pair with the lowest community ids, the lower one
+// row maximum cached; an indexed max-heap holds the row maxima (the paper's heap H). Ties go to the pair with the lowest community ids, the lower one
 // merged into the higher, with NetworkX's floating-point expressions, so that NetworkX's
 // greedy_modularity_communities and this give the same partition.
 #include <algorithm>
@@ -59,25 +59,16 @@ inline std::size_t compact_labels(std::vector<std::uint32_t>& label) {
   return next;
 }
 
-/// What both row representations share: ΔQ row maxima, the lazy heap of row maxima (an entry is
-/// stale once it no longer equals its row's maximum), the a_i, and the merge loop.
+/// What both row representations share: ΔQ row maxima, the heap of row maxima, the a_i, and the
+/// merge loop.
 class CnmHeap {
  protected:
   struct Best {
     double dq = -std::numeric_limits<double>::infinity();
     std::uint32_t key = UINT32_MAX;
   };
-  struct HeapEntry {  // 16 bytes: the heap's sifting is a good part of the cost
-    double dq;
-    std::uint32_t row, key;
-    // priority_queue keeps the largest: larger dq, then smaller row, then smaller key
-    friend bool operator<(const HeapEntry& x, const HeapEntry& y) {
-      if (x.dq != y.dq) return x.dq < y.dq;
-      if (x.row != y.row) return x.row > y.row;
-      return x.key > y.key;
-    }
-  };
-  explicit CnmHeap(const NetworkGraph& g) : n_(g.vertex_count()), q0_(1.0 / double(g.edge_count())), a_(n_), best_(n_) {
+  explicit CnmHeap(const NetworkGraph& g)
+      : n_(g.vertex_count()), q0_(1.0 / double(g.edge_count())), a_(n_), best_(n_), slot_(n_, absent) {
     for (std::size_t v = 0; v < n_; ++v) a_[v] = double(g.degree_of(v)) * q0_ * 0.5;
   }
   static bool better(double dq, std::uint32_t key, const Best& b) { return dq > b.dq || (dq == b.dq && key < b.key); }
@@ -92,7 +83,9 @@ class CnmHeap {
   }
   void publish(std::uint32_t r, Best b) {
     best_[r] = b;
-    if (b.key != UINT32_MAX) heap_.push({b.dq, r, b.key});
+    if (b.key == UINT32_MAX) remove(r);
+    else if (slot_[r] == absent) insert(r);
+    else sift(slot_[r]);
   }
   // After row w's entry for v became dq and its entry for u went away: keep its maximum right.
   template <class Rescan>
@@ -105,21 +98,19 @@ class CnmHeap {
     else if (better(dq, v, old))
       publish(w, Best{dq, v});
   }
-  // Pops merges while ΔQ >= 0; merge(u, v) merges u into v. Returns each vertex's community.
+  // Takes merges while ΔQ >= 0; merge(u, v) merges u into v. Returns each vertex's community.
   template <class Merge>
   std::vector<std::uint32_t> run_merges(Merge&& merge) {
     std::vector<std::uint32_t> parent(n_);
     for (std::size_t v = 0; v < n_; ++v) parent[v] = std::uint32_t(v);
     while (!heap_.empty()) {
-      const HeapEntry top = heap_.top();
-      heap_.pop();
-      // stale unless it is the row's current maximum (an identical copy is that maximum too)
-      if (best_[top.row].key != top.key || best_[top.row].dq != top.dq) continue;
+      const std::uint32_t row = heap_[0];
+      const Best top = best_[row];
       if (top.dq < 0) break;
-      merge(top.row, top.key);
-      a_[top.key] += a_[top.row];
-      a_[top.row] = 0;
-      parent[top.row] = top.key;
+      merge(row, top.key);
+      a_[top.key] += a_[row];
+      a_[row] = 0;
+      parent[row] = top.key;
     }
     for (std::size_t v = 0; v < n_; ++v) {  // resolve chains (each vertex merged once)
       std::uint32_t r = std::uint32_t(v);
@@ -133,7 +124,47 @@ class CnmHeap {
   double q0_;
   std::vector<double> a_;
   std::vector<Best> best_;
-  std::priority_queue<HeapEntry> heap_;
+
+ private:
+  // The paper's heap H, indexed: one entry per row with a maximum, ordered as the merges are taken
+  // (the largest ΔQ, then the lowest row), and each row's slot in it, so a row's new maximum moves
+  // its entry instead of adding one (a lazy heap piles up stale entries, and sifting them is slow).
+  static constexpr std::uint32_t absent = UINT32_MAX;
+  bool above(std::uint32_t x, std::uint32_t y) const {
+    return best_[x].dq > best_[y].dq || (best_[x].dq == best_[y].dq && x < y);
+  }
+  void place(std::size_t i, std::uint32_t r) {
+    heap_[i] = r;
+    slot_[r] = std::uint32_t(i);
+  }
+  void sift(std::size_t i) {
+    const std::uint32_t r = heap_[i];
+    for (; i > 0 && above(r, heap_[(i - 1) / 2]); i = (i - 1) / 2) place(i, heap_[(i - 1) / 2]);
+    for (;;) {
+      std::size_t c = 2 * i + 1;
+      if (c >= heap_.size()) break;
+      if (c + 1 < heap_.size() && above(heap_[c + 1], heap_[c])) ++c;
+      if (!above(heap_[c], r)) break;
+      place(i, heap_[c]);
+      i = c;
+    }
+    place(i, r);
+  }
+  void insert(std::uint32_t r) {
+    heap_.push_back(r);
+    sift(heap_.size() - 1);
+  }
+  void remove(std::uint32_t r) {
+    const std::uint32_t i = slot_[r];
+    if (i == absent) return;
+    slot_[r] = absent;
+    const std::uint32_t last = heap_.back();
+    heap_.pop_back();
+    if (last == r) return;
+    place(i, last);
+    sift(i);
+  }
+  std::vector<std::uint32_t> heap_, slot_;
 };
 
 /// Rows as sorted (neighbour, ΔQ) vectors: memory O(|E|), for any size.
@@ -162,9 +193,18 @@ class SparseCnm : CnmHeap {
       if (better(e.dq, e.key, b)) b = {e.dq, e.key};
     publish(r, b);
   }
+  // Branch-free lower bound (Khuong & Morin, ACM JEA 22, 1.3 (2017)): the searches of the
+  // neighbours' rows are most of a large graph's time, and a branchy search mispredicts half its steps.
   static Entry* find(std::vector<Entry>& row, std::uint32_t key) {
-    auto it = std::lower_bound(row.begin(), row.end(), key, [](const Entry& e, std::uint32_t k) { return e.key < k; });
-    return (it != row.end() && it->key == key) ? &*it : nullptr;
+    if (row.empty()) return nullptr;
+    Entry* base = row.data();
+    for (std::size_t n = row.size(); n > 1;) {
+      const std::size_t half = n / 2;
+      base = base[half].key < key ? base + half : base;
+      n -= half;
+    }
+    base += base->key < key;
+    return (base != row.data() + row.size() && base->key == key) ? base : nullptr;
   }
   // Merge community u into v (u disappears); a_ is updated by the caller afterwards.
   void merge(std::uint32_t u, std::uint32_t v) {

@@ -2,7 +2,9 @@
 // One named row of order parameters, in the order and with the names acto_order_parameters
 // prints: the network set, then polymer shape (vertex input), then gelation (with links).
 // The run recorder writes the same names as CSV columns, so a time series and a snapshot
-// analysed by the tool line up.
+// analysed by the tool line up. Sampled betweenness adds betweenness_epsilon and
+// betweenness_delta after betweenness_max: their presence says the estimate is one.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -37,6 +39,10 @@ inline OrderParameterRecord order_parameter_record(const OrderParameters& p, con
                             {"mean_shortest_path", p.mean_shortest_path},
                             {"components", double(p.components)},
                             {"largest_component", double(p.largest_component)}};
+  if (p.betweenness_method == BetweennessMethod::sampled) {
+    const auto max = std::find_if(r.begin(), r.end(), [](const auto& e) { return e.first == "betweenness_max"; });
+    r.insert(max + 1, {{"betweenness_epsilon", p.betweenness_epsilon}, {"betweenness_delta", p.betweenness_delta}});
+  }
   if (polymer) r.insert(r.end(), {{"rg", polymer->rg}, {"asphericity", polymer->asphericity}, {"shape", polymer->shape}});
   if (gel)
     r.insert(r.end(), {{"clusters", double(gel->clusters)},
