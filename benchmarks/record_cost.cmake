@@ -5,7 +5,3 @@
 include_guard(GLOBAL)
 acto_program(record_cost ${CMAKE_CURRENT_LIST_DIR}/record_cost.cpp)
 target_link_libraries(record_cost PRIVATE acto_app_support)
-# The record's threads (acto/graph/detail/parallel.hpp), until the acto::acto target carries them.
-find_package(TBB REQUIRED)
-target_link_libraries(record_cost PRIVATE TBB::tbb)
-target_compile_definitions(record_cost PRIVATE ACTO_WITH_TBB)

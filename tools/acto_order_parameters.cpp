@@ -30,6 +30,7 @@
 #include "acto/io/json.hpp"
 #include "acto/observe/snapshot.hpp"
 #include "acto/record/csv_rows.hpp"
+#include "acto_app/analysis_flags.hpp"
 #include "acto_app/flags.hpp"
 #include "acto_app/output.hpp"
 #include "acto_app/program.hpp"
@@ -74,11 +75,7 @@ void add_flags(CLI::App& cli, Options& o) {
   acto::app::add_text(cli, "--out", o.out, "with --all-frames: the CSV file to write [default: stdout]")->type_name("FILE");
   acto::app::add_count(cli, "--threads", o.analysis.threads, "threads of the all-pairs searches (the same values on any number)",
                        std::size_t{1}, acto::OrderParameterSettings::max_threads);
-  acto::app::add_choice(cli, "--betweenness", o.analysis.betweenness,
-                        "betweenness: exact (Brandes) or sampled (every vertex within --epsilon with probability 1 - --delta)",
-                        {{"exact", acto::BetweennessMethod::exact}, {"sampled", acto::BetweennessMethod::sampled}});
-  acto::app::add_real(cli, "--epsilon", o.analysis.epsilon, "with --betweenness sampled: the error bound on normalised betweenness", 1e-4, 0.5);
-  acto::app::add_real(cli, "--delta", o.analysis.delta, "with --betweenness sampled: the probability of a larger error", 1e-6, 0.5);
+  acto::app::add_betweenness_flags(cli, o.analysis);
   acto::app::add_text(cli, "vertices", o.vertices, "vertices.csv (filament,vertex,x,y,z in µm)")->type_name("FILE");
 }
 

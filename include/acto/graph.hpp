@@ -3,6 +3,7 @@
 // gelation and polymer order parameters (docs/graphs.md), all on Boost.Graph concepts.
 #include "acto/graph/assortativity.hpp"
 #include "acto/graph/betweenness_centrality.hpp"
+#include "acto/graph/betweenness_sampling.hpp"
 #include "acto/graph/binding_graph.hpp"
 #include "acto/graph/clique.hpp"
 #include "acto/graph/clustering.hpp"

@@ -2,14 +2,8 @@
 acto_test(test_graph LABEL graph SOURCES
   test_small_graphs.cpp test_fixtures.cpp test_proximity_graph.cpp test_bgl_interop.cpp
   test_betweenness_centrality.cpp test_betweenness_sampling.cpp test_order_parameters.cpp)
-# The thread tests need the parallel loops built (acto/graph/detail/parallel.hpp): oneTBB. (Once
-# the acto::acto target carries TBB::tbb and ACTO_WITH_TBB, these two lines can go.)
-find_package(TBB REQUIRED)
-target_link_libraries(test_graph PRIVATE TBB::tbb)
-target_compile_definitions(test_graph PRIVATE ACTO_WITH_TBB)
 if(ACTO_BUILD_TOOLS)
-  acto_test(test_order_parameters_tool LABEL graph SOURCES test_order_parameters_tool.cpp test_cytosim_order_parameters.cpp
-    test_order_parameters_tool_threads.cpp)
+  acto_test(test_order_parameters_tool LABEL graph SOURCES test_order_parameters_tool.cpp test_cytosim_order_parameters.cpp)
   target_compile_definitions(test_order_parameters_tool PRIVATE
     ACTO_ORDER_PARAMETERS_EXE="$<TARGET_FILE:acto_order_parameters>")
   add_dependencies(test_order_parameters_tool acto_order_parameters)

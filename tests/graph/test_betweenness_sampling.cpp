@@ -1,8 +1,10 @@
-// Sampled betweenness (acto/graph/betweenness_sampling.hpp) against exact Brandes on a spatial
-// graph of a few thousand nodes, with a fixed seed, so the test is deterministic. Riondato &
-// Kornaropoulos's guarantee: every vertex within ε at once with probability >= 1 − δ. The
-// estimate here is several times closer than ε; a failure means the estimator is wrong (biased, a
-// wrong normalisation or path draw), not bad luck, which a correct one meets with probability < δ.
+// Sampled betweenness (acto/graph/betweenness_sampling.hpp) against exact Brandes: on a spatial
+// graph of 10^4 vertices (the size docs/graphs.md states the error at), and on a small graph
+// whose paths tell a uniform path draw from a biased one; fixed seeds, so the tests are
+// deterministic. Riondato & Kornaropoulos's guarantee: every vertex within ε at once with
+// probability >= 1 − δ. The estimates here are several times closer than ε; a failure means the
+// estimator is wrong (biased, a wrong normalisation or path draw), not bad luck, which a correct
+// one meets with probability < δ.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -13,39 +15,27 @@
 #include <vector>
 
 #include "acto/core/error.hpp"
-#include "acto/core/random.hpp"
+#include "acto/core/parallel.hpp"
 #include "acto/graph.hpp"
-#include "acto/graph/detail/parallel.hpp"
+#include "geometric_graph.hpp"
 
 namespace graph_betweenness_sampling {  // each file its own namespace: a folder's files compile as one unit
 
 namespace {
-acto::NetworkGraph geometric(std::size_t n, double radius, std::uint64_t seed) {
-  acto::RandomStream random(seed, 0, 0, 0);
-  std::vector<double> x(3 * n);
-  for (auto& c : x) c = random.uniform();
-  std::vector<std::pair<std::size_t, std::size_t>> edges;
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j) {
-      double d2 = 0;
-      for (int k = 0; k < 3; ++k) d2 += (x[3 * i + k] - x[3 * j + k]) * (x[3 * i + k] - x[3 * j + k]);
-      if (d2 < radius * radius) edges.emplace_back(i, j);
-    }
-  return acto::NetworkGraph(n, edges);
-}
+using graph_test::geometric;
 std::vector<double> exact(const acto::NetworkGraph& g) {
   std::vector<double> b(g.vertex_count());
   acto::betweenness_centrality(g, b.data(), acto::BetweennessScale::normalized, 2);
   return b;
 }
-// Mean and variance over ordered pairs s ≠ t of X = d(s, t) − 1 (0 when no path): Σ_v of the
-// estimate × (n−2)/n is the mean of r draws of X.
-std::pair<double, double> inner_vertices_per_pair(const acto::NetworkGraph& g) {
+// The variance over ordered pairs s ≠ t of X = d(s, t) − 1 (0 when no path), from the BFS of
+// every `stride`-th source: Σ_v of the estimate × (n−2)/n is the mean of r draws of X.
+double inner_vertices_variance(const acto::NetworkGraph& g, std::size_t stride) {
   const std::size_t n = g.vertex_count();
-  double sum = 0, sum2 = 0;
+  double sum = 0, sum2 = 0, pairs = 0;
   std::vector<int> dist(n);
   std::vector<std::uint32_t> queue;
-  for (std::size_t s = 0; s < n; ++s) {
+  for (std::size_t s = 0; s < n; s += stride) {
     std::fill(dist.begin(), dist.end(), -1);
     queue.assign(1, std::uint32_t(s));
     dist[s] = 0;
@@ -54,39 +44,66 @@ std::pair<double, double> inner_vertices_per_pair(const acto::NetworkGraph& g) {
         if (dist[w] < 0) dist[w] = dist[queue[head]] + 1, queue.push_back(w);
     for (auto t : queue)
       if (t != s) sum += dist[t] - 1, sum2 += double(dist[t] - 1) * (dist[t] - 1);
+    pairs += double(n - 1);
   }
-  const double pairs = double(n) * double(n - 1), mean = sum / pairs;
-  return {mean, sum2 / pairs - mean * mean};
+  const double mean = sum / pairs;
+  return sum2 / pairs - mean * mean;
 }
 }  // namespace
 
-TEST_CASE("sampled betweenness: every vertex within epsilon of Brandes, the same on any thread count", "[graph]") {
+TEST_CASE("sampled betweenness at 10^4 vertices: every vertex within epsilon of Brandes, unbiased", "[graph]") {
 #ifdef ACTO_SANITIZED
   const std::size_t n = 800;  // Brandes under the sanitizers; the guarantee holds at any size
+  const double epsilon = 0.02;
 #else
-  const std::size_t n = 2500;
+  const std::size_t n = 10000;
+  const double epsilon = 0.01;  // OrderParameterSettings's default
 #endif
+  const double delta = 0.1;
   const auto g = geometric(n, std::cbrt(3.0 * 16 / (4 * std::numbers::pi * double(n))), 11);  // mean degree ~16 less the walls'
-  const double epsilon = 0.02, delta = 0.1;
   const auto want = exact(g);
-  const auto got = acto::sampled_betweenness(g, epsilon, delta, 5, 1);
-  INFO(g.edge_count() << " edges, VD <= " << got.vertex_diameter << ", " << got.samples << " pairs");
+  const auto got = acto::sampled_betweenness(g, epsilon, delta, 5, 2);
   REQUIRE(got.samples == acto::detail::sample_size(epsilon * double(n - 2) / double(n), delta, got.vertex_diameter));
   double worst = 0;
   for (std::size_t v = 0; v < n; ++v) worst = std::max(worst, std::abs(got.centrality[v] - want[v]));
+  INFO(g.edge_count() << " edges, VD <= " << got.vertex_diameter << ", " << got.samples << " pairs, largest error " << worst);
   CHECK(worst <= epsilon);
   CHECK(std::abs(*std::max_element(got.centrality.begin(), got.centrality.end()) - *std::max_element(want.begin(), want.end())) <= epsilon);
+  // Unbiased: Σ_v estimate × (n−2)/n averages r draws of X, whose mean Σ_v exact × (n−2)/n is;
+  // within 4 standard errors.
+  double total = 0, exact_total = 0;
+  for (std::size_t v = 0; v < n; ++v) total += got.centrality[v], exact_total += want[v];
+  const double scale = double(n - 2) / double(n);
+  CHECK(std::abs(total - exact_total) * scale <= 4 * std::sqrt(inner_vertices_variance(g, 10) / double(got.samples)));
+}
 
-  // Unbiased: Σ_v estimate × (n−2)/n averages r draws of X, within 4 standard errors.
-  const auto [mean_x, var_x] = inner_vertices_per_pair(g);
-  double total = 0;
-  for (double b : got.centrality) total += b;
-  CHECK(std::abs(total * double(n - 2) / double(n) - mean_x) <= 4 * std::sqrt(var_x / double(got.samples)));
+TEST_CASE("sampled betweenness: the same values on any thread count, other values for another seed", "[graph]") {
+  const std::size_t n = 2000;
+  const auto g = geometric(n, std::cbrt(3.0 * 16 / (4 * std::numbers::pi * double(n))), 12);
+  const double epsilon = 0.02, delta = 0.1;
+  const auto one = acto::sampled_betweenness(g, epsilon, delta, 5, 1);
+  REQUIRE(acto::parallel_loops_available());
+  const acto::AllowThreads allow(3);  // 3 threads even on a 2-core machine
+  for (const std::size_t threads : {2, 3}) CHECK(acto::sampled_betweenness(g, epsilon, delta, 5, threads).centrality == one.centrality);
+  CHECK(acto::sampled_betweenness(g, epsilon, delta, 6, 1).centrality != one.centrality);  // the seed names the draws
+}
 
-  REQUIRE(acto::detail::parallel_loops_available());
-  const acto::detail::AllowThreads allow(3);  // 3 threads even on a 2-core machine
-  for (const std::size_t threads : {2, 3}) CHECK(acto::sampled_betweenness(g, epsilon, delta, 5, threads).centrality == got.centrality);
-  CHECK(acto::sampled_betweenness(g, epsilon, delta, 6, 1).centrality != got.centrality);  // the seed names the draws
+TEST_CASE("sampled betweenness: a path drawn in proportion to the shortest paths through each vertex", "[graph]") {
+  // 20 leaves on hub 0; from 0 to 9 one path runs through 1 and 3, five through 2 and one of 4..8.
+  // A draw uniform over the predecessors instead of over the paths would credit 1 with
+  // half the leaves' paths to 9, not a sixth: 0.017 more than its betweenness, 3.4 ε here.
+  std::vector<std::pair<int, int>> edges{{0, 1}, {0, 2}, {1, 3}, {3, 9}};
+  for (int v = 4; v <= 8; ++v) edges.insert(edges.end(), {{2, v}, {v, 9}});
+  for (int leaf = 10; leaf < 30; ++leaf) edges.push_back({0, leaf});
+  const acto::NetworkGraph g(30, edges);
+  const double epsilon = 0.005;
+  const auto want = exact(g);
+  const auto got = acto::sampled_betweenness(g, epsilon, 0.1, 3, 2);
+  INFO(got.samples << " pairs");
+  for (std::size_t v = 0; v < 30; ++v) {
+    INFO("vertex " << v << ": exact " << want[v]);
+    CHECK(std::abs(got.centrality[v] - want[v]) <= epsilon);
+  }
 }
 
 TEST_CASE("sampled betweenness: the sample size and the vertex-diameter bound", "[graph]") {

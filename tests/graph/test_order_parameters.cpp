@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "acto/core/error.hpp"
+#include "acto/core/parallel.hpp"
 #include "acto/core/random.hpp"
 #include "acto/graph.hpp"
-#include "acto/graph/detail/parallel.hpp"
 #include "acto/graph/order_parameter_record.hpp"
 
 namespace graph_order_parameters {  // each file its own namespace: a folder's files compile as one unit
@@ -53,8 +53,8 @@ void check_same(const acto::OrderParameters& a, const acto::OrderParameters& b) 
 }  // namespace
 
 TEST_CASE("order parameters: 2 and 3 threads give the one-thread values bit for bit, exact and sampled", "[graph]") {
-  REQUIRE(acto::detail::parallel_loops_available());
-  const acto::detail::AllowThreads allow(3);  // 3 threads even on a 2-core machine
+  REQUIRE(acto::parallel_loops_available());
+  const acto::AllowThreads allow(3);  // 3 threads even on a 2-core machine
   for (const double side : {1.2, 2.0, 4.0}) {  // dense (bit rows), the paper's t = 0, fragmented
     INFO("side " << side);
     const auto g = acto::proximity_graph(filaments(700, side, 3));
@@ -110,7 +110,7 @@ TEST_CASE("order parameters, sampled: the mean exact from the distance sums, the
 }
 
 TEST_CASE("order parameters: mean shortest path by multi-source BFS on several threads, every component", "[graph]") {
-  const acto::detail::AllowThreads allow(3);
+  const acto::AllowThreads allow(3);
   // P_4 (0-1-2-3), a triangle 4-5-6, a lone vertex 7: distances Σ 20 on the path, 6 in the triangle.
   const acto::NetworkGraph g(8, std::vector<std::pair<int, int>>{{0, 1}, {1, 2}, {2, 3}, {4, 5}, {5, 6}, {4, 6}});
   for (const std::size_t threads : {1, 2, 3}) {
@@ -133,17 +133,24 @@ TEST_CASE("order parameters: mean shortest path by multi-source BFS on several t
   }
 }
 
-TEST_CASE("order parameters: bad settings are named with their range", "[graph]") {
+TEST_CASE("order parameters: bad settings are named with their value and range", "[graph]") {
   const acto::NetworkGraph g(3, std::vector<std::pair<int, int>>{{0, 1}, {1, 2}});
   acto::OrderParameterSettings s;
   s.threads = 0;
-  CHECK_THROWS_WITH(acto::order_parameters(g, s), Catch::Contains("threads") && Catch::Contains("[1, 1024]"));
+  CHECK_THROWS_WITH(acto::order_parameters(g, s), "threads = 0 is out of range: expected [1, 1024]");
   s = {};
   s.epsilon = 1.5;
-  CHECK_THROWS_WITH(acto::order_parameters(g, s), Catch::Contains("epsilon") && Catch::Contains("(0, 1)"));
+  CHECK_THROWS_WITH(acto::order_parameters(g, s), "epsilon = 1.5 is out of range: expected [0.0001, 0.5]");
   s = {};
   s.delta = 0;
-  CHECK_THROWS_WITH(acto::order_parameters(g, s), Catch::Contains("delta"));
+  CHECK_THROWS_WITH(acto::order_parameters(g, s), "delta = 0 is out of range: expected [1e-06, 0.5]");
+  s = {};
+  s.epsilon = 0.5;  // the ends are accepted
+  s.delta = 1e-6;
+  s.betweenness = acto::BetweennessMethod::sampled;
+  CHECK_NOTHROW(acto::order_parameters(g, s));
+  s.delta = 0.6;
+  CHECK_THROWS_WITH(s.validate("analysis."), "analysis.delta = 0.6 is out of range: expected [1e-06, 0.5]");
 }
 
 }  // namespace graph_order_parameters

@@ -1,14 +1,17 @@
-// acto_order_parameters end to end: its JSON keys and values, its --help, and its error paths
+// acto_order_parameters end to end: its JSON keys and values, its --help, its error paths
 // (message naming the flag, or the file and line, exit status 2, nothing on stdout, no partial
-// GraphML file).
+// GraphML file), and --threads (the same bytes on any number) and --betweenness sampled (the
+// keys that say so).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -61,6 +64,8 @@ const std::vector<std::string> network_keys{
     "nodes", "edges", "density", "mean_degree", "average_clustering", "clique_number", "communities", "modularity",
     "assortativity", "mean_neighbor_degree", "betweenness_mean", "betweenness_max", "eigenvector_mean",
     "spectral_radius", "mean_shortest_path", "components", "largest_component"};
+// The fixture snapshot, for --threads and --betweenness (docs/graphs.md, "Cost and scaling").
+const std::string snapshot = "fixtures/snapshot_a_vertices.csv --links fixtures/snapshot_a_links.csv";
 void check_failure(const Result& r, const std::string& message) {
   CHECK(r.status == 2);
   CHECK(r.out.empty());
@@ -163,4 +168,36 @@ TEST_CASE("tool: numbers written with a leading '+' read as without it", "[graph
   CHECK(b.out == a.out);
   CHECK_THAT(a.out, Catch::Contains("\"edges\": 1"));
   check_failure(run("--cutoff ++0.2 " + plain.string()), "--cutoff = ++0.2 is not a number");
+}
+
+TEST_CASE("tool --threads: the same bytes as one thread, exact and sampled", "[graph]") {
+  const auto one = run("--threads 1 " + snapshot);
+  REQUIRE(one.status == 0);
+  CHECK(run(snapshot).out == one.out);  // one thread is the default
+  for (const char* threads : {"2", "3"}) CHECK(run(std::string("--threads ") + threads + " " + snapshot).out == one.out);
+  const auto sampled = run("--betweenness sampled --epsilon 0.05 " + snapshot);
+  REQUIRE(sampled.status == 0);
+  CHECK(run("--betweenness sampled --epsilon 0.05 --threads 3 " + snapshot).out == sampled.out);
+}
+
+TEST_CASE("tool --betweenness sampled: betweenness_epsilon and betweenness_delta follow betweenness_max", "[graph]") {
+  auto want = keys(run(snapshot).out);
+  const auto at = std::find(want.begin(), want.end(), "betweenness_max");
+  REQUIRE(at != want.end());
+  want.insert(at + 1, {"betweenness_epsilon", "betweenness_delta"});
+  const auto r = run("--betweenness sampled --epsilon 0.25 --delta 0.5 " + snapshot);  // exact in binary
+  CHECK(keys(r.out) == want);
+  CHECK_THAT(r.out, Catch::Contains("\"betweenness_epsilon\": 0.25") && Catch::Contains("\"betweenness_delta\": 0.5"));
+}
+
+TEST_CASE("tool --threads, --betweenness, --epsilon, --delta: bad values named, exit 2, nothing on stdout", "[graph]") {
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--threads 0", "--threads = 0 is out of range: expected an integer in [1, 1024]"},
+           {"--threads 2.5", "--threads = 2.5 is not an integer"},
+           {"--betweenness approximate", "--betweenness = approximate: expected exact or sampled"},
+           {"--epsilon 0.9", "--epsilon = 0.9 is out of range: expected a value in [1e-04, 0.5]"},
+           {"--delta 0", "--delta = 0 is out of range: expected a value in [1e-06, 0.5]"}}) {
+    INFO(args);
+    check_failure(run(args + " " + snapshot), message);
+  }
 }

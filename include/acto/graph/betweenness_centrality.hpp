@@ -11,9 +11,9 @@
 #include <memory>
 #include <vector>
 
+#include "acto/core/parallel.hpp"
 #include "acto/graph/components.hpp"
 #include "acto/graph/detail/bit_matrix.hpp"
-#include "acto/graph/detail/parallel.hpp"
 #include "acto/graph/detail/vertex_map.hpp"
 #include "acto/graph/network_graph.hpp"
 

@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "acto/core/error.hpp"
+#include "acto/core/parallel.hpp"
 #include "acto/core/random.hpp"
 #include "acto/graph/betweenness_centrality.hpp"
-#include "acto/graph/detail/parallel.hpp"
 #include "acto/graph/network_graph.hpp"
 
 namespace acto {

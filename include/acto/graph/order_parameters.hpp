@@ -9,6 +9,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -33,7 +35,8 @@ enum class BetweennessMethod {
   sampled  ///< Riondato & Kornaropoulos's estimate: every vertex within ε with probability 1 − δ
 };
 
-/// How order_parameters computes: threads, and exact or sampled betweenness.
+/// How order_parameters computes: threads, and exact or sampled betweenness. The programs'
+/// --threads, --betweenness, --epsilon and --delta take the same ranges.
 struct OrderParameterSettings {
   std::size_t threads = 1;  ///< threads of the all-pairs searches; 1 leaves a campaign one core a run
   BetweennessMethod betweenness = BetweennessMethod::exact;
@@ -42,12 +45,17 @@ struct OrderParameterSettings {
   std::uint64_t seed = 1;   ///< sampled: names the pairs' and paths' random streams
 
   static constexpr std::size_t max_threads = 1024;
-  void validate() const {
-    if (threads < 1 || threads > max_threads) throw_parameter("threads", threads, "an integer in [1, 1024]");
+  // Below these ε and δ the pairs drawn (~ ln(1/δ)/ε²) would cost more than the exact sum.
+  static constexpr double min_epsilon = 1e-4, max_epsilon = 0.5;
+  static constexpr double min_delta = 1e-6, max_delta = 0.5;
+  /// acto::error naming the setting (after `prefix`), its value and its range.
+  void validate(std::string_view prefix = "") const {
+    const auto name = [&](const char* field) { return std::string(prefix) + field; };
+    require_in_range(name("threads"), threads, std::size_t{1}, max_threads);
     if (betweenness != BetweennessMethod::exact && betweenness != BetweennessMethod::sampled)
-      throw_parameter("betweenness", static_cast<int>(betweenness), "exact (0) or sampled (1)");
-    if (!(epsilon > 0 && epsilon < 1)) throw_parameter("epsilon", epsilon, "(0, 1)");
-    if (!(delta > 0 && delta < 1)) throw_parameter("delta", delta, "(0, 1)");
+      throw_parameter(name("betweenness"), static_cast<int>(betweenness), "exact (0) or sampled (1)");
+    require_in_range(name("epsilon"), epsilon, min_epsilon, max_epsilon);
+    require_in_range(name("delta"), delta, min_delta, max_delta);
   }
 };
 
