@@ -67,9 +67,10 @@ class Recorder {
     checkpoints_ = s_.checkpoint_interval > 0 ? Schedule(s_.checkpoint_interval, dt) : Schedule();
     graphml_steps_.clear();
     for (double t : s_.graphml_at) graphml_steps_.push_back(steps_in(t, dt));
+    records_text_ = kept_rows("order_parameters.csv", scene.time(), "");
+    require_same_betweenness(records_text_);
     const std::string links = kept_rows("links.csv", scene.time(), std::string(record::links_header));
     io::write_atomically(s_.out / "links.csv", [&](std::ostream& out) { out << links; });
-    records_text_ = kept_rows("order_parameters.csv", scene.time(), "");
     last_frame_step_ = scene.step_count();
     if (!s_.restart) write_output(scene, true, true);
   }
@@ -101,6 +102,16 @@ class Recorder {
     if (!s_.restart || !std::filesystem::exists(s_.out / name)) return fresh;
     std::ifstream in(s_.out / name, std::ios::binary);
     return record::rows_until(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), time);
+  }
+  // A restart appends rows under its run's header: sampled betweenness's columns must be in it
+  // exactly when they are in the rows.
+  void require_same_betweenness(const std::string& kept) const {
+    if (kept.empty()) return;
+    const bool header_sampled = kept.substr(0, kept.find('\n')).find(",betweenness_epsilon,") != std::string::npos;
+    const bool sampled = s_.analysis.betweenness == BetweennessMethod::sampled;
+    if (header_sampled != sampled)
+      throw error("analysis.betweenness = " + std::string(sampled ? "sampled" : "exact") + ": the run in " + s_.out.string() +
+                  " recorded " + (header_sampled ? "sampled" : "exact") + " betweenness (order_parameters.csv); a restart keeps it");
   }
   bool graphml_due(std::uint64_t step) const {
     for (std::uint64_t s : graphml_steps_)
@@ -140,7 +151,7 @@ class Recorder {
   }
   void write_order_parameters(const record::Capture<Dim>& c) {
     const auto graph = proximity_graph(c.snapshot, s_.cutoff);
-    const auto p = order_parameters(graph);
+    const auto p = order_parameters(graph, s_.analysis);
     const auto gel = gelation(binding_graph(c.snapshot.filaments(), merge_pairs(c.links)));
     if constexpr (Dim == 3) {
       const auto polymer = polymer_shape(c.snapshot);

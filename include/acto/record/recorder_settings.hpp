@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "acto/core/error.hpp"
+#include "acto/graph/order_parameters.hpp"
 #include "acto/graph/proximity_graph.hpp"
 
 namespace acto {
@@ -21,6 +22,9 @@ struct RecorderSettings {
   bool restart = false;                ///< continue the run in `out` from the scene's clock
   std::filesystem::path checkpoint;    ///< the checkpoint written at the end (empty: none)
   double checkpoint_interval = 0;      ///< also every this many seconds (0: at the end only)
+  /// How the order_parameters.csv rows are computed, on the output thread: its threads, exact or
+  /// sampled betweenness (sampled adds the columns betweenness_epsilon and betweenness_delta).
+  OrderParameterSettings analysis{};
 
   void validate() const {
     if (out.empty()) throw error("out: expected a directory, got an empty path");
@@ -31,6 +35,7 @@ struct RecorderSettings {
     if (checkpoint_interval > 0 && checkpoint.empty())
       throw error("checkpoint_interval = " + detail::to_text(checkpoint_interval) + " s needs a checkpoint path");
     for (double t : graphml_at) require_non_negative("graphml_at time (s)", t);
+    analysis.validate("analysis.");
     if (overwrite && restart) throw error("overwrite and restart: expected at most one (a restart keeps its run's output)");
   }
 };

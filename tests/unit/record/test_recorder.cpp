@@ -1,15 +1,19 @@
 // The library's recorder on a user's scene: the files and rows it writes, the same bytes with and
 // without its output thread, a killed run resumed from its periodic checkpoint ending byte for
-// byte as an uninterrupted one, and the errors that must come before the first step.
+// byte as an uninterrupted one, the analysis's threads and sampled betweenness, and the errors
+// that must come before the first step.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstddef>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
+#include <acto/core/parallel.hpp>
 #include <acto/integrate/implicit_euler.hpp>
 #include <acto/io/checkpoint.hpp>
 #include <acto/record/recorder.hpp>
@@ -153,6 +157,69 @@ TEST_CASE("the recorder refuses to mix runs and finds unwritable paths before th
   bad = settings_for(fresh("unused"));
   bad.frame_interval = 0;
   CHECK_THROWS_WITH(Recorder<3>(bad), Contains("frame_interval") && Contains("0"));
+}
+
+TEST_CASE("the recorder's analysis: threads change no byte, sampled betweenness adds its columns", "[unit][record]") {
+  const acto::AllowThreads allow(3);  // 3 threads even on a 2-core machine
+  const auto one = fresh("analysis_1"), three = fresh("analysis_3"), sampled = fresh("analysis_sampled");
+  auto s = settings_for(one);
+  const auto run = [&](const RecorderSettings& settings) {
+    auto scene = make_paper_scene<2, Steric>(scene_parameters);
+    ImplicitEuler integrate({.dt = 0.004});
+    record_run(scene, integrate, settings, 0.4);
+  };
+  run(s);
+  s.out = three;
+  s.analysis.threads = 3;
+  run(s);
+  CHECK(read(one / "order_parameters.csv") == read(three / "order_parameters.csv"));
+  CHECK(read(one / "graphs" / "t_0.200.graphml") == read(three / "graphs" / "t_0.200.graphml"));
+  s.out = sampled;
+  s.analysis.betweenness = BetweennessMethod::sampled;
+  s.analysis.epsilon = 0.25;  // exact in binary, and in the text
+  s.analysis.delta = 0.5;
+  run(s);
+  // The same table with betweenness_epsilon and betweenness_delta after betweenness_max.
+  const auto table = [](const std::string& text) {
+    std::vector<std::vector<std::string>> rows;
+    std::istringstream lines_in(text);
+    for (std::string line; std::getline(lines_in, line);) {
+      rows.emplace_back();
+      std::istringstream fields(line);
+      for (std::string field; std::getline(fields, field, ',');) rows.back().push_back(field);
+    }
+    return rows;
+  };
+  const auto exact_rows = table(read(one / "order_parameters.csv")), sampled_rows = table(read(sampled / "order_parameters.csv"));
+  REQUIRE(sampled_rows.size() == exact_rows.size());
+  const auto& header = exact_rows[0];
+  const auto at = std::size_t(std::find(header.begin(), header.end(), "betweenness_max") - header.begin()) + 1;
+  REQUIRE(at < header.size());
+  for (std::size_t r = 0; r < exact_rows.size(); ++r) {
+    auto want = exact_rows[r];
+    want.insert(want.begin() + std::ptrdiff_t(at), {r ? "0.25" : "betweenness_epsilon", r ? "0.5" : "betweenness_delta"});
+    auto got = sampled_rows[r];
+    REQUIRE(got.size() == want.size());
+    got[at - 1] = want[at - 1];  // betweenness_max: the estimate; every other column exact
+    CHECK(got == want);
+  }
+  // A restart continues its run's table: it keeps the betweenness it was recorded with.
+  auto restart = settings_for(one);
+  restart.restart = true;
+  restart.analysis.betweenness = BetweennessMethod::sampled;
+  auto scene = make_paper_scene<2, Steric>(scene_parameters);
+  ImplicitEuler integrate({.dt = 0.004});
+  CHECK_THROWS_WITH(Recorder<3>(restart).start(scene, integrate),
+                    Contains("analysis.betweenness = sampled: the run in " + one.string() + " recorded exact betweenness"));
+  restart.out = sampled;
+  restart.analysis.betweenness = BetweennessMethod::exact;
+  CHECK_THROWS_WITH(Recorder<3>(restart).start(scene, integrate), Contains("recorded sampled betweenness"));
+  auto bad = settings_for(fresh("unused"));
+  bad.analysis.epsilon = 0;
+  CHECK_THROWS_WITH(Recorder<3>(bad), "analysis.epsilon = 0 is out of range: expected [0.0001, 0.5]");
+  bad.analysis.epsilon = 0.01;
+  bad.analysis.threads = 0;
+  CHECK_THROWS_WITH(Recorder<3>(bad), "analysis.threads = 0 is out of range: expected [1, 1024]");
 }
 
 }  // namespace unit_recorder
