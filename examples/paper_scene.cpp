@@ -20,6 +20,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "acto_app/analysis_flags.hpp"
 #include "acto_app/flags.hpp"
 #include "acto_app/program.hpp"
 #include "acto_app/progress.hpp"
@@ -60,6 +61,7 @@ void add_flags(CLI::App& app, Options& o) {
   add_positive(app, "--frame-interval", o.record.frame_interval, "frames/NNNNNN.csv and links.csv rows every T s");
   add_positive(app, "--record-interval", o.record.record_interval, "an order_parameters.csv row every T s");
   add_positive(app, "--cutoff", o.record.cutoff, "the proximity graph's cutoff between segment centres (µm)");
+  add_betweenness_flags(app, o.record.analysis);
   app.add_flag("--vtk", o.record.vtk, "also vtk/NNNNNN.vtk beside every frame, for ParaView");
   add_reals(app, "--graphml-at", o.record.graphml_at, "graphs/t_<t>.graphml at these times (s)", 0.0);
   add_text(app, "--checkpoint", o.checkpoint, "write the run's complete state to FILE at the end")->type_name("FILE");

@@ -66,6 +66,15 @@ if(TARGET acto_paper_scene)
     STDERR "cym_refused.cym:4: key 'dim' = 2 of simul 'system': acto's paper scene is three-dimensional (accepted: 3)")
   acto_cli_test(paper_scene_cym_missing ${_p} 2 "--cym|no/such.cym" STDERR "--cym|no/such.cym")
   acto_cli_test(paper_scene_anchors_bad ${_p} 2 "--anchors|hexagonal" STDERR "--anchors")
+  # The analysis's betweenness, as acto_order_parameters takes it (docs/recording.md; the columns
+  # it adds: test_paper_scene.cpp).
+  acto_cli_test(paper_scene_betweenness_help ${_p} 0 "--help" STDOUT
+    "--betweenness exact|sampled|[default: exact]|--epsilon REAL|[default: 0.01]|--delta REAL|[default: 0.1]")
+  acto_cli_test(paper_scene_betweenness_bad ${_p} 2 "--betweenness|approximate" STDERR
+    "--betweenness = approximate: expected exact or sampled")
+  acto_cli_test(paper_scene_epsilon_bad ${_p} 2 "--epsilon|0.9" STDERR "--epsilon = 0.9 is out of range: expected a value in [1e-04, 0.5]")
+  acto_cli_test(paper_scene_delta_bad ${_p} 2 "--delta|0" STDERR "--delta = 0 is out of range: expected a value in [1e-06, 0.5]")
+  acto_cli_test(paper_scene_epsilon_text ${_p} 2 "--epsilon|small" STDERR "--epsilon = small is not a number")
 endif()
 
 # The support headers themselves (acto_app/*: flags, run's exit statuses, output checks, progress).

@@ -2,6 +2,7 @@
 // on disk, vertices inside the box, binding progressing; bad flags exit with status 2.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +10,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <vector>
 
 namespace {
 std::string read(const std::filesystem::path& p) {
@@ -126,6 +128,33 @@ TEST_CASE("paper scene: a bad flag or value exits with status 2 naming it", "[ex
   CHECK(read(err).find("--output-thread") != std::string::npos);
   CHECK(run("--dt -1") == 2);
   CHECK(run("--time") == 2);
+}
+
+TEST_CASE("paper scene: --betweenness sampled, --epsilon, --delta reach order_parameters.csv", "[example]") {
+  const Program run{"sampled"};
+  const auto dir = std::filesystem::path(ACTO_WORK_DIR) / "sampled_columns_run";
+  std::filesystem::remove_all(dir);
+  REQUIRE(run("--filaments 50 --motors 50 --crosslinkers 50 --multilinkers 50 --time 0.008 --betweenness sampled --epsilon 0.25 "
+              "--delta 0.5 --out " + dir.string()) == 0);
+  const auto fields = [](const std::string& line) {
+    std::vector<std::string> v;
+    std::stringstream s(line);
+    for (std::string f; std::getline(s, f, ',');) v.push_back(f);
+    return v;
+  };
+  std::ifstream in(dir / "order_parameters.csv");
+  std::string line;
+  std::getline(in, line);
+  const auto header = fields(line);
+  std::getline(in, line);  // t = 0
+  const auto row = fields(line);
+  const auto at = std::size_t(std::find(header.begin(), header.end(), "betweenness_max") - header.begin());
+  REQUIRE(at + 2 < header.size());
+  CHECK(header[at + 1] == "betweenness_epsilon");
+  CHECK(header[at + 2] == "betweenness_delta");
+  REQUIRE(row.size() > at + 2);
+  CHECK(row[at + 1] == "0.25");
+  CHECK(row[at + 2] == "0.5");
 }
 
 TEST_CASE("paper scene: --help on stdout, an earlier run or an unwritable path refused before the first step", "[example]") {
