@@ -20,6 +20,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "acto_app/analysis_flags.hpp"
 #include "acto_app/flags.hpp"
 #include "acto_app/program.hpp"
 #include "acto_app/progress.hpp"
@@ -62,6 +63,7 @@ void add_flags(CLI::App& app, Options& o) {
   add_positive(app, "--frame-interval", o.record.frame_interval, "frames/NNNNNN.csv and links.csv rows every T s");
   add_positive(app, "--record-interval", o.record.record_interval, "an order_parameters.csv row every T s");
   add_positive(app, "--cutoff", o.record.cutoff, "the proximity graph's cutoff between segment centres (µm)");
+  add_betweenness_flags(app, o.record.analysis);
   app.add_flag("--vtk", o.record.vtk, "also vtk/NNNNNN.vtk beside every frame, for ParaView");
   add_reals(app, "--graphml-at", o.record.graphml_at, "graphs/t_<t>.graphml at these times (s)", 0.0);
   add_text(app, "--checkpoint", o.checkpoint, "write the run's complete state to FILE at the end")->type_name("FILE");
@@ -117,6 +119,7 @@ void apply_cym(const CLI::App& app, Options& o) {
 void check_combinations(const CLI::App& app, Options& o) {
   // --preconditioner names BiCGStab's preconditioners: alone it chooses BiCGStab.
   if (o.integrator.preconditioner != acto::Preconditioner::none && app.count("--solver") == 0) o.integrator.solver = acto::Solver::bicgstab;
+  o.record.analysis.threads = static_cast<std::size_t>(o.integrator.threads);  // --threads: the step's and the analysis's
   if (o.integrator.solver == acto::Solver::conjugate_gradient && o.integrator.preconditioner != acto::Preconditioner::none &&
       o.integrator.preconditioner != acto::Preconditioner::block)
     throw acto::app::usage_error("--preconditioner: with --solver cg expected none or block (isotropic, solids, schur are BiCGStab's)");
