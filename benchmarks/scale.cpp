@@ -107,10 +107,12 @@ struct Options {
   std::uint64_t seed = 1;
   bool steric = true;
   bool spatial_order = false;
+  std::vector<int> threads{1};  // each size is run once per count: the same states (the same trajectory)
 };
 
 struct Result {
   std::size_t n = 0;
+  int threads = 1;
   double box = 0, build_s = 0, warmup_ms = 0, cpu_ms = 0, wall_ms = 0, iterations = 0;
   int eliminated = 0, coarse = 0, body_blocks = 0, fell_back = 0;
   std::uint64_t fingerprint = 0;  // of the positions after the last step
@@ -120,7 +122,9 @@ struct Result {
 
 template <class Scene>
 void time_steps(Scene& scene, const Options& o, Result& r) {
-  ImplicitEuler integrate;  // acto_paper_scene's defaults: τ = 4 ms, CG `auto`
+  IntegratorParameters parameters;  // acto_paper_scene's defaults: τ = 4 ms, CG `auto`
+  parameters.threads = r.threads;
+  ImplicitEuler integrate(parameters);
   reset_peak();  // where it cannot be reset, each peak below is the process's so far
   const double w0 = cpu_seconds();
   for (int i = 0; i < o.warmup; ++i) integrate.step(scene);
@@ -152,9 +156,10 @@ void time_steps(Scene& scene, const Options& o, Result& r) {
   r.fingerprint = fingerprint(scene.objects().positions());
 }
 
-Result run_size(std::size_t n, const Options& o) {
+Result run_size(std::size_t n, int threads, const Options& o) {
   Result r;
   r.n = n;
+  r.threads = threads;
   r.box = 2.0 * std::cbrt(static_cast<double>(n) / 1000.0);
   r.rss_base_kb = status_kb("VmRSS");
   const double heap0 = heap_bytes();
@@ -184,17 +189,17 @@ Result run_size(std::size_t n, const Options& o) {
 void print(const Result& r) {
   const double n = static_cast<double>(r.n);
   const double per_filament = 1024.0 * (r.rss_kb - r.rss_base_kb) / n;
-  std::printf("%8zu %6.3f %9.3f %9.3f %7.1f %4d/%-4d %9.1f %9.1f %9.0f %9.0f %8.2f %9.3f\n", r.n, r.box, r.cpu_ms, r.wall_ms,
+  std::printf("%8zu %6.3f %9.3f %9.3f %7.1f %4d/%-4d %9.1f %9.1f %9.0f %9.0f %8.2f %9.3f %7d\n", r.n, r.box, r.cpu_ms, r.wall_ms,
               r.iterations, r.eliminated, r.coarse, r.hwm_kb / 1024.0, r.rss_kb / 1024.0, per_filament, r.heap / n, r.build_s,
-              r.warmup_ms);
+              r.warmup_ms, r.threads);
   std::printf(
       "{\"filaments\":%zu,\"box_um\":%.4f,\"cpu_ms_per_step\":%.4f,\"wall_ms_per_step\":%.4f,\"iterations_per_step\":%.3f,"
       "\"eliminated_steps\":%d,\"coarse_steps\":%d,\"body_block_steps\":%d,\"fell_back_steps\":%d,\"peak_rss_mb\":%.2f,"
       "\"rss_mb\":%.2f,\"rss_bytes_per_filament\":%.1f,\"heap_bytes_per_filament\":%.1f,\"build_s\":%.3f,"
-      "\"warmup_ms_per_step\":%.4f,\"peak_build_mb\":%.2f,\"peak_warmup_mb\":%.2f,\"peak_steps_mb\":%.2f,\"heap_scene_bytes_per_filament\":%.1f,\"positions_fnv\":\"%016llx\"}\n",
+      "\"warmup_ms_per_step\":%.4f,\"peak_build_mb\":%.2f,\"peak_warmup_mb\":%.2f,\"peak_steps_mb\":%.2f,\"heap_scene_bytes_per_filament\":%.1f,\"positions_fnv\":\"%016llx\",\"threads\":%d}\n",
       r.n, r.box, r.cpu_ms, r.wall_ms, r.iterations, r.eliminated, r.coarse, r.body_blocks, r.fell_back, r.hwm_kb / 1024.0,
       r.rss_kb / 1024.0, per_filament, r.heap / n, r.build_s, r.warmup_ms, r.hwm_build_kb / 1024.0, r.hwm_warmup_kb / 1024.0,
-      r.hwm_steps_kb / 1024.0, r.heap_scene / n, static_cast<unsigned long long>(r.fingerprint));
+      r.hwm_steps_kb / 1024.0, r.heap_scene / n, static_cast<unsigned long long>(r.fingerprint), r.threads);
   std::fflush(stdout);
 }
 }  // namespace
@@ -209,11 +214,14 @@ int main(int argc, char** argv) {
   app.add_option("--steric", o.steric, "steric repulsion between multilinkers (true/false)");
   app.add_flag("--spatial-order", o.spatial_order,
                "experiment: number the fibers along a Morton curve of their centres (V = 6, steric; another trajectory)");
+  app.add_option("--threads", o.threads, "threads inside each step, each count in turn (e.g. 1 2); wall_ms is what they buy")
+      ->check(CLI::Range(1, IntegratorParameters::max_threads));
   CLI11_PARSE(app, argc, argv);
   std::printf("# paper scene, 1:1:1:1, V = 6, box 2·(N/1000)^(1/3) µm; warm-up %d steps, %d timed; paths elim/coarse\n",
               o.warmup, o.steps);
-  std::printf("# %6s %6s %9s %9s %7s %9s %9s %9s %9s %9s %8s %9s\n", "N", "box", "cpu_ms", "wall_ms", "iters", "elim/crs",
-              "peakMB", "rssMB", "rssB/fil", "heapB/fil", "build_s", "warm_ms");
-  for (const std::size_t n : o.sizes) print(run_size(n, o));
+  std::printf("# %6s %6s %9s %9s %7s %9s %9s %9s %9s %9s %8s %9s %7s\n", "N", "box", "cpu_ms", "wall_ms", "iters", "elim/crs",
+              "peakMB", "rssMB", "rssB/fil", "heapB/fil", "build_s", "warm_ms", "threads");
+  for (const std::size_t n : o.sizes)
+    for (const int t : o.threads) print(run_size(n, t, o));
   return 0;
 }

@@ -113,8 +113,10 @@ void parallel_for([[maybe_unused]] std::size_t threads, std::size_t count, Body&
   for (std::size_t task = 0; task < count; ++task) body(task, std::size_t(0));
 }
 
-/// body(begin, end) over [0, n) in chunks of `grain` (the last shorter), on the threads of the
-/// enclosing with_threads; in order on the calling thread outside one or when n <= grain.
+/// body(begin, end) over consecutive ranges that cover [0, n): chunks of `grain` (the last
+/// shorter) spread over the threads of the enclosing with_threads, or [0, n) at once on the
+/// calling thread outside one. What body computes must not depend on the split (each index its
+/// own entries); a sum whose bits must not depend on it goes through ordered_sum.
 template <class Body>
 void parallel_chunks(std::size_t n, std::size_t grain, Body&& body) {
   grain = std::max<std::size_t>(grain, 1);
@@ -126,11 +128,11 @@ void parallel_chunks(std::size_t n, std::size_t grain, Body&& body) {
         [&](const tbb::blocked_range<std::size_t>& r) {
           for (std::size_t c = r.begin(); c != r.end(); ++c) body(c * grain, std::min(n, (c + 1) * grain));
         },
-        tbb::static_partitioner());
+        tbb::auto_partitioner());  // a worker still waking leaves its chunks to be taken, not waited for
     return;
   }
 #endif
-  for (std::size_t c = 0; c < chunks; ++c) body(c * grain, std::min(n, (c + 1) * grain));
+  if (n) body(std::size_t(0), n);
 }
 
 /// The fixed chunk of a sum over a vector's entries: its bits depend on it, never on the threads.

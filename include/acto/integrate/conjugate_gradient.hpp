@@ -40,13 +40,14 @@ inline constexpr std::size_t entries_per_task = 4096;
 // pᵀ(u − ck) in one pass over p, u and k (two dot products read p twice); four partial sums
 // per chunk (the chunk is a multiple of four long).
 inline double curvature(const Eigen::VectorXd& p, const Eigen::VectorXd& u, const Eigen::VectorXd& k, double c) {
-  const double *pd = p.data(), *ud = u.data(), *kd = k.data();
   return ordered_sum(std::size_t(p.size()), [&](std::size_t begin, std::size_t end) {
+    const double *pd = p.data(), *ud = u.data(), *kd = k.data();
+    const double cc = c;
     double sums[4] = {};
     std::size_t i = begin;
     for (; i + 4 <= end; i += 4)
-      for (std::size_t l = 0; l < 4; ++l) sums[l] += pd[i + l] * (ud[i + l] - c * kd[i + l]);
-    for (; i < end; ++i) sums[0] += pd[i] * (ud[i] - c * kd[i]);
+      for (std::size_t l = 0; l < 4; ++l) sums[l] += pd[i + l] * (ud[i + l] - cc * kd[i + l]);
+    for (; i < end; ++i) sums[0] += pd[i] * (ud[i] - cc * kd[i]);
     return (sums[0] + sums[1]) + (sums[2] + sums[3]);
   });
 }
@@ -54,24 +55,28 @@ static_assert(reduction_chunk % 4 == 0);
 // x += αp and r −= α(u − ck) in one pass (p read once): the same operations as two.
 inline void advance(Eigen::VectorXd& x, Eigen::VectorXd& r, const Eigen::VectorXd& p, const Eigen::VectorXd& u,
                     const Eigen::VectorXd& k, double alpha, double c) {
-  double *xd = x.data(), *rd = r.data();
-  const double *pd = p.data(), *ud = u.data(), *kd = k.data();
   parallel_chunks(std::size_t(p.size()), entries_per_task, [&](std::size_t begin, std::size_t end) {
+    // Locals: a store through xd could alias what the closure refers to, and the loop would
+    // reload α and c after each store instead of running in vector lanes.
+    double *xd = x.data(), *rd = r.data();
+    const double *pd = p.data(), *ud = u.data(), *kd = k.data();
+    const double a = alpha, cc = c;
     for (std::size_t i = begin; i < end; ++i) {
-      xd[i] += alpha * pd[i];
-      rd[i] -= alpha * (ud[i] - c * kd[i]);
+      xd[i] += a * pd[i];
+      rd[i] -= a * (ud[i] - cc * kd[i]);
     }
   });
 }
 // u = a + βu and p = z + βp in one pass.
 inline void next_direction(Eigen::VectorXd& u, Eigen::VectorXd& p, const Eigen::VectorXd& a, const Eigen::VectorXd& z,
                            double beta) {
-  const double *ad = a.data(), *zd = z.data();
-  double *ud = u.data(), *pd = p.data();
   parallel_chunks(std::size_t(p.size()), entries_per_task, [&](std::size_t begin, std::size_t end) {
+    double *ud = u.data(), *pd = p.data();  // locals, as in advance
+    const double *ad = a.data(), *zd = z.data();
+    const double b = beta;
     for (std::size_t i = begin; i < end; ++i) {
-      ud[i] = ad[i] + beta * ud[i];
-      pd[i] = zd[i] + beta * pd[i];
+      ud[i] = ad[i] + b * ud[i];
+      pd[i] = zd[i] + b * pd[i];
     }
   });
 }
