@@ -4,6 +4,7 @@
 // links), on the paper scene large enough for several reduction chunks, and on the hard cases.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <string>
 
 #include <acto/abp.hpp>
@@ -90,6 +91,20 @@ TEST_CASE("1000 motors on one filament: 1, 2 and 3 threads give the same checkpo
     return scene;
   };
   check_thread_counts(make, IntegratorParameters{}, 100);
+}
+
+TEST_CASE("filaments started outside the box and overlapping: 1, 2 and 3 threads give the same checkpoint",
+          "[stability][threads]") {
+  const Box<3> box(1.0);
+  auto make = [&] {
+    Scene<3, Bending, Confinement<Box<3>>, Brownian, Steric> scene({.medium = {}, .seed = 4}, Bending{}, Confinement<Box<3>>(box, 100.0),
+                                                                   Brownian{}, Steric({.push_stiffness = 500, .spheres = false, .fibers = true}));
+    for (int f = 0; f < 20; ++f) scene.objects().add_fiber(FiberParameters{}, Vec3(0.9, -0.25, 0), Vec3::UnitY());
+    for (int f = 0; f < 10; ++f)
+      scene.objects().add_fiber(FiberParameters{}, Vec3(0.3, 0.3, 0.3) + 0.01 * f * Vec3::UnitZ(), Vec3(1, std::cos(f), std::sin(f)));
+    return scene;
+  };
+  check_thread_counts(make, IntegratorParameters{}, 250);
 }
 
 TEST_CASE("threads outside [1, 1024] are refused, naming the parameter", "[stability][threads]") {

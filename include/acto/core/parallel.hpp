@@ -118,10 +118,10 @@ void parallel_for([[maybe_unused]] std::size_t threads, std::size_t count, Body&
 /// calling thread outside one. What body computes must not depend on the split (each index its
 /// own entries); a sum whose bits must not depend on it goes through ordered_sum.
 template <class Body>
-void parallel_chunks(std::size_t n, std::size_t grain, Body&& body) {
+void parallel_chunks(std::size_t n, [[maybe_unused]] std::size_t grain, Body&& body) {
+#ifdef ACTO_WITH_TBB
   grain = std::max<std::size_t>(grain, 1);
   const std::size_t chunks = (n + grain - 1) / grain;
-#ifdef ACTO_WITH_TBB
   if (detail::scope_threads > 1 && chunks > 1) {
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, chunks, 1),
