@@ -21,6 +21,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 #endif
 
 namespace acto {
@@ -133,6 +134,31 @@ void parallel_chunks(std::size_t n, [[maybe_unused]] std::size_t grain, Body&& b
   }
 #endif
   if (n) body(std::size_t(0), n);
+}
+
+/// first() and second() at once on the threads of the enclosing with_threads (second() handed to
+/// another thread if one is free, first() on the calling one), else one after the other. They
+/// must not write what the other reads or writes: then the values are those of the serial order.
+/// A loop inside second() on another thread runs serially there (workers are outside any scope).
+/// An exception of either reaches the caller, once both have ended.
+template <class First, class Second>
+void parallel_invoke(First&& first, Second&& second) {
+#ifdef ACTO_WITH_TBB
+  if (detail::scope_threads > 1) {
+    tbb::task_group group;
+    group.run([&] { second(); });
+    try {
+      first();
+    } catch (...) {
+      group.wait();  // second() reads the caller's frame: let it end before the unwinding
+      throw;
+    }
+    group.wait();  // rethrows an exception of second()
+    return;
+  }
+#endif
+  first();
+  second();
 }
 
 /// The fixed chunk of a sum over a vector's entries: its bits depend on it, never on the threads.
