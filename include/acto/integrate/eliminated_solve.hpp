@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "acto/core/parallel.hpp"
 #include "acto/integrate/anchored_links.hpp"
 #include "acto/integrate/bicgstab.hpp"
 #include "acto/integrate/body_block_preconditioner.hpp"
@@ -61,13 +62,20 @@ class EliminatedSolve {
     if (objects.num_solids() == 0 || !solid_couplings_known(scene)) return false;
     blocks.reset(objects, [&](const BodyRef& body) { return body.kind == BodyRef::Kind::solid ? BlockForm::rigid : BlockForm::per_axis; });
     accumulate_preconditioner_blocks(scene, blocks);
-    if (!elimination_.prepare(objects, blocks, couplings_, c)) return false;
+    elimination_.lay_out(objects);
     const auto first = [&](std::size_t body) { return elimination_.reduced_first(body); };
-    if (coarse) coarse_ = factor_translations(scene, blocks, fiber_couplings_, translations_, c, first);
-    // The fibers' blocks precondition the reduced system (without them if one is not definite).
-    fiber_blocks_ = fiber_preconditioner_.factor_fibers(objects, blocks, c, first);
-    coarse_ = coarse_ && fiber_blocks_;
-    return true;
+    // The solids' factor (serial) on this thread, the fibers' preparations on another: each
+    // reads its own bodies' blocks and writes its own factor.
+    bool solids = false;
+    parallel_invoke([&] { solids = elimination_.factor(objects, blocks, couplings_, c); },
+                    [&] {
+                      if (coarse) coarse_ = factor_translations(scene, blocks, fiber_couplings_, translations_, c, first);
+                      // The fibers' blocks precondition the reduced system (without them if one is not definite).
+                      fiber_blocks_ = fiber_preconditioner_.factor_fibers(objects, blocks, c, first);
+                    });
+    coarse_ = solids && coarse_ && fiber_blocks_;
+    fiber_blocks_ = solids && fiber_blocks_;
+    return solids;
   }
   /// Whether the last solve had the fibers' blocks, and their translations as coarse space.
   bool fiber_blocks() const { return fiber_blocks_; }
@@ -187,16 +195,21 @@ class EliminatedSolve {
     const auto& objects = scene.objects();
     elimination_.scatter(p, fibers_only_);
     if (rigid) {
-      elimination_.clear_fibers(work_);
-      scene.for_each_effect([&](const auto& e, std::uint32_t) {
-        using E = std::decay_t<decltype(e)>;
-        if constexpr (has_stiffness<E, Dim> && !has_anchored_links<E>)
-          if (!stiffness_on_solids_only(e)) e.add_stiffness(objects, fibers_only_, work_);
-      });
       loads_.setZero(static_cast<Eigen::Index>(R * objects.num_solids()));
       anchored_.take_loads(fibers_only_, loads_);
       loads_ *= c;
-      elimination_.solve_rigid(loads_, motions_);
+      // The solids' response (the factor's solve, serial, on this thread: the factor's blocks
+      // are in its cache) and the fibers' own terms on another: they write apart, into motions_
+      // and into work_.
+      parallel_invoke([&] { elimination_.solve_rigid(loads_, motions_); },
+                      [&] {
+                        elimination_.clear_fibers(work_);
+                        scene.for_each_effect([&](const auto& e, std::uint32_t) {
+                          using E = std::decay_t<decltype(e)>;
+                          if constexpr (has_stiffness<E, Dim> && !has_anchored_links<E>)
+                            if (!stiffness_on_solids_only(e)) e.add_stiffness(objects, fibers_only_, work_);
+                        });
+                      });
       anchored_.add_product(motions_, work_);
     } else {
       StepAssembly::stiffness(scene, fibers_only_, work_);

@@ -41,6 +41,27 @@ class SolidElimination {
   /// K inside it), `couplings` the terms between solids; c = θτ. False when A_ss is not positive
   /// definite (a stiffness that is not negative semi-definite): then nothing is eliminated.
   bool prepare(const Objects<Dim>& objects, BlockStiffness<Dim>& blocks, const SolidCouplings<Dim>& couplings, double c) {
+    lay_out(objects);
+    return factor(objects, blocks, couplings, c);
+  }
+  /// prepare's first half: the fibers' coordinates packed (reduced_first, reduced_size), which
+  /// the fibers' own preparations need while the solids are being factored.
+  void lay_out(const Objects<Dim>& objects) {
+    runs_.clear();
+    compact_.assign(objects.bodies().size(), 0);
+    reduced_size_ = 0;
+    for (std::size_t b = 0; b < objects.bodies().size(); ++b) {
+      const BodyRef& body = objects.bodies()[b];
+      if (body.kind == BodyRef::Kind::solid) continue;
+      const std::size_t first = Dim * body.first_point, length = Dim * body.num_points;
+      compact_[b] = reduced_size_;
+      if (!runs_.empty() && runs_.back().full + runs_.back().length == first) runs_.back().length += length;
+      else runs_.push_back({first, reduced_size_, length});
+      reduced_size_ += length;
+    }
+  }
+  /// prepare's second half: A_ss factored. It reads only the solids' blocks of `blocks`.
+  bool factor(const Objects<Dim>& objects, BlockStiffness<Dim>& blocks, const SolidCouplings<Dim>& couplings, double c) {
     const std::size_t solids = objects.num_solids();
     std::vector<std::size_t> body_of(solids);
     for (std::size_t b = 0; b < objects.bodies().size(); ++b)
@@ -78,19 +99,6 @@ class SolidElimination {
       if (!factor_.factor()) return false;
     }
     solid_body_ = std::move(body_of);
-    // The fibers' coordinates, packed: the reduced system's vectors.
-    runs_.clear();
-    compact_.assign(objects.bodies().size(), 0);
-    reduced_size_ = 0;
-    for (std::size_t b = 0; b < objects.bodies().size(); ++b) {
-      const BodyRef& body = objects.bodies()[b];
-      if (body.kind == BodyRef::Kind::solid) continue;
-      const std::size_t first = Dim * body.first_point, length = Dim * body.num_points;
-      compact_[b] = reduced_size_;
-      if (!runs_.empty() && runs_.back().full + runs_.back().length == first) runs_.back().length += length;
-      else runs_.push_back({first, reduced_size_, length});
-      reduced_size_ += length;
-    }
     return true;
   }
   /// The factor's off-diagonal blocks per solid (BlockSparseLDLT::lower_blocks), counted in
