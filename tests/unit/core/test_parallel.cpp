@@ -15,7 +15,7 @@ namespace unit_parallel {  // each file its own namespace: a folder's files comp
 
 using namespace acto;
 
-TEST_CASE("parallel_chunks covers [0, n) once in chunks of the grain, on any threads", "[core][threads]") {
+TEST_CASE("parallel_chunks covers indices 0 to n - 1 once, in chunks of the grain, on any threads", "[core][threads]") {
   const AllowThreads allow(3);  // three threads even on a machine of two cores
   for (std::size_t threads : {1, 2, 3})
     for (std::size_t n : {0, 1, 63, 64, 65, 1000}) {
