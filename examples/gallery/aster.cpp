@@ -9,28 +9,23 @@
 #include <acto/effect/couples.hpp>
 #include <acto/io/json.hpp>
 #include <acto/mechanics.hpp>
-#include <acto/record/recorder.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <string>
 #include <vector>
 
 #include "acto_app/flags.hpp"
+#include "acto_app/gallery.hpp"
 #include "acto_app/program.hpp"
 
 namespace {
 
-struct Options {
-  int threads = 1;  // inside each step (--threads)
+struct Options : acto::app::GalleryRun {
+  Options() : GalleryRun(/*time*/ 40, /*dt*/ 0.01, "aster-run") {}
   std::size_t filaments = 200, complexes = 400, bins = 8;
-  double radius = 2.5, length = 2, motor_speed = 0.5, time = 40, dt = 0.01, interval = 1;
-  std::uint64_t seed = 1;
-  std::string out = "aster-run";
-  acto::RecorderSettings record;
-  acto::NoiseScheme noise = acto::NoiseScheme::cytosim;
+  double radius = 2.5, length = 2, motor_speed = 0.5;
 };
 
 // The aster's shape: plus ends' centroid c, their RMS distance from c, the minus ends', and ⟨cos⟩
@@ -58,8 +53,12 @@ AsterShape aster_shape(const acto::Objects<3>& objects) {
 }
 
 // Plus and minus ends per µm³ in `bins` shells of equal width out to 2R around the aster's centre.
-std::string radial_profile(const acto::Objects<3>& objects, const AsterShape& a, double radius, std::size_t bins) {
-  std::vector<double> plus(bins, 0.0), minus(bins, 0.0);
+struct Profile {
+  std::vector<double> r, plus, minus;  // the shells' middles (µm), the ends' densities
+};
+
+Profile radial_profile(const acto::Objects<3>& objects, const AsterShape& a, double radius, std::size_t bins) {
+  std::vector<double> r(bins), plus(bins, 0.0), minus(bins, 0.0);
   const double width = 2 * radius / static_cast<double>(bins);
   auto count = [&](std::vector<double>& h, const acto::Vec3& p) {
     const auto b = static_cast<std::size_t>((p - a.centre).norm() / width);
@@ -69,19 +68,13 @@ std::string radial_profile(const acto::Objects<3>& objects, const AsterShape& a,
     count(plus, objects.fiber(f).plus_end());
     count(minus, objects.fiber(f).minus_end());
   }
-  std::string r = "\"r\": [", p = "\"plus_density\": [", m = "\"minus_density\": [";
-  char item[40];
   for (std::size_t b = 0; b < bins; ++b) {
     const double r0 = width * static_cast<double>(b), r1 = r0 + width, shell = 4.0 / 3.0 * acto::units::pi * (r1 * r1 * r1 - r0 * r0 * r0);
-    const char* comma = b + 1 < bins ? ", " : "]";
-    std::snprintf(item, sizeof item, "%.4g%s", 0.5 * (r0 + r1), comma);
-    r += item;
-    std::snprintf(item, sizeof item, "%.4g%s", plus[b] / shell, comma);
-    p += item;
-    std::snprintf(item, sizeof item, "%.4g%s", minus[b] / shell, comma);
-    m += item;
+    r[b] = 0.5 * (r0 + r1);
+    plus[b] /= shell;
+    minus[b] /= shell;
   }
-  return r + ", " + p + ", " + m;
+  return {r, plus, minus};
 }
 
 // The complexes' hands are Motor hands that stay at the plus end, or passive binders with the same
@@ -97,17 +90,8 @@ int simulate(const Options& o, const ComplexHand& hand, acto::app::Run& run) {
   const FiberParameters filament{.length = o.length, .segmentation = 0.25, .rigidity = 0.075, .radius = 0.0125};
   place_fibers(scene.objects(), o.filaments, filament, cell, o.seed);
 
-  ImplicitEuler integrate({.dt = o.dt, .threads = o.threads, .noise = o.noise});
-  Recorder<3> record(o.record);
-  record.start(scene, integrate);
   const AsterShape start = aster_shape(scene.objects());
-  run.begin_stepping();
-  const std::uint64_t steps = steps_in(o.time, o.dt);
-  for (std::uint64_t s = 1; s <= steps; ++s) {
-    integrate.step(scene);
-    record.after_step(scene, integrate);
-  }
-  record.finish(scene, integrate);
+  const std::uint64_t steps = app::step_recorded(o, scene, run, [](std::uint64_t) {});
   const AsterShape end = aster_shape(scene.objects());
   io::JsonObject result;
   result.add("motor_speed", o.motor_speed).add("time", static_cast<double>(steps) * o.dt);
@@ -115,8 +99,9 @@ int simulate(const Options& o, const ComplexHand& hand, acto::app::Run& run) {
   result.add("minus_rms_end", end.minus_rms).add("alignment_start", start.alignment).add("alignment_end", end.alignment);
   result.add("complexes_bridging", static_cast<double>(scene.template effect<Complexes>().counts().bridging) /
                                        static_cast<double>(std::max<std::size_t>(1, o.complexes)));
-  const std::string scalars = result.str();
-  std::printf("%s, %s}\n", scalars.substr(0, scalars.size() - 1).c_str(), radial_profile(scene.objects(), end, o.radius, o.bins).c_str());
+  const Profile profile = radial_profile(scene.objects(), end, o.radius, o.bins);
+  app::print_result(result, {{"r", app::json_list(profile.r, 4)}, {"plus_density", app::json_list(profile.plus, 4)},
+                             {"minus_density", app::json_list(profile.minus, 4)}});
   return 0;
 }
 
@@ -135,21 +120,11 @@ int main(int argc, char** argv) {
   add_real(cli, "--motor-speed", o.motor_speed, "motors' unloaded speed v0 (µm/s); 0: passive hands, the control", 0, 1e3);
   add_count(cli, "--bins", o.bins, "shells of the radial profile, out to twice the radius", std::size_t(1), std::size_t(1000));
   add_positive(cli, "--time", o.time, "simulated time (s)", 1e6);
-  add_positive(cli, "--dt", o.dt, "time step (s)", 1);
-  add_threads(cli, o.threads);
-  add_noise(cli, o.noise);
-  add_positive(cli, "--interval", o.interval, "frames, links and order parameters every T s", 1e6);
-  add_count(cli, "--seed", o.seed, "random seed (placement and every draw)", std::uint64_t(0), std::uint64_t(10'000'000));
-  add_text(cli, "--out", o.out, "output directory")->type_name("DIR");
-  cli.add_flag("--overwrite", o.record.overwrite, "replace an earlier run's output in --out");
+  add_run_flags(cli, o, "frames, links and order parameters every T s", "random seed (placement and every draw)");
   return run(argc, argv, cli, [&](Run& stage) {
     if (o.dt > o.time) throw usage_error("--dt: expected at most --time");
-    o.record.out = o.out;
-    o.record.frame_interval = o.record.record_interval = o.interval;
     const acto::Motor walk{.unloaded_speed = o.motor_speed > 0 ? o.motor_speed : 1, .stall_force = 6, .at_plus_end = acto::PlusEnd::stay};
     const acto::Hand<acto::Motor> motor{.binding_rate = 10, .binding_range = 0.05, .unbinding = {.rate = 0.1}, .activity = walk};
-    if (o.motor_speed > 0) return simulate(o, motor, stage);
-    return simulate(o, acto::Hand<acto::Binder>{.binding_rate = 10, .binding_range = 0.05, .unbinding = {.rate = 0.1}, .activity = {}},
-                    stage);
+    return with_motor_or_passive(o.motor_speed, motor, [&](const auto& hand) { return simulate(o, hand, stage); });
   });
 }

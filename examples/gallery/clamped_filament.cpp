@@ -10,30 +10,24 @@
 #include <acto/effect/clamps.hpp>
 #include <acto/io/json.hpp>
 #include <acto/mechanics.hpp>
-#include <acto/record/recorder.hpp>
 
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <string>
 #include <vector>
 
 #include "acto_app/flags.hpp"
+#include "acto_app/gallery.hpp"
 #include "acto_app/program.hpp"
 
 namespace {
 
 using List = std::vector<double>;
 
-struct Options {
-  int threads = 1;  // inside each step (--threads)
+struct Options : acto::app::GalleryRun {
+  Options() : GalleryRun(/*time*/ 60, /*dt*/ 0.001, "clamped-filament-run") {}
   List forces{0.084, 0.21, 0.42, 0.84};
   std::size_t per_force = 8;
-  double length = 1, rigidity = 0.0042, segmentation = 0.1, time = 60, equilibration = 5, dt = 0.001, interval = 1;
-  std::uint64_t seed = 1;
-  std::string out = "clamped-filament-run";
-  acto::RecorderSettings record;
-  acto::NoiseScheme noise = acto::NoiseScheme::cytosim;
+  double length = 1, rigidity = 0.0042, segmentation = 0.1, equilibration = 5;
 };
 
 // e^{−x} I₀(x), Abramowitz & Stegun 9.8.1–9.8.2 (relative error below 2·10⁻⁷).
@@ -93,16 +87,6 @@ double chain_extension(int bonds, double a, double b, int grid = 1000) {
   return extension;
 }
 
-std::string json_list(const List& values) {
-  std::string s;
-  char item[32];
-  for (double v : values) {
-    std::snprintf(item, sizeof item, "%s%.6g", s.empty() ? "" : ", ", v);
-    s += item;
-  }
-  return "[" + s + "]";
-}
-
 int simulate(const Options& o, acto::app::Run& run) {
   using namespace acto;
   Scene<3, Bending, Brownian, Clamps<3>> scene({.seed = o.seed}, Bending{}, Brownian{}, Clamps<3>{});
@@ -114,20 +98,13 @@ int simulate(const Options& o, acto::app::Run& run) {
     clamps.fix(scene.objects(), ScenePoint::minus_end(f));
     clamps.pull(scene.objects(), ScenePoint::plus_end(f), Vec3(o.forces[f / o.per_force], 0, 0));
   }
-  ImplicitEuler integrate({.dt = o.dt, .threads = o.threads, .noise = o.noise});
-  Recorder<3> record(o.record);
-  record.start(scene, integrate);
   List extension(filaments, 0.0);
   const std::uint64_t steps = steps_in(o.time, o.dt), first = steps_in(o.equilibration, o.dt);
-  run.begin_stepping();
-  for (std::uint64_t s = 1; s <= steps; ++s) {
-    integrate.step(scene);
-    record.after_step(scene, integrate);
-    if (s <= first) continue;
+  app::step_recorded(o, scene, run, [&](std::uint64_t s) {
+    if (s <= first) return;
     for (std::size_t f = 0; f < filaments; ++f)
       extension[f] += scene.objects().fiber(f).end_to_end()[0] / o.length / static_cast<double>(steps - first);
-  }
-  record.finish(scene, integrate);
+  });
 
   // Per force: the mean over its filaments' time averages and its standard error; the chain's value.
   const double kT = scene.objects().medium().kT, bond = o.length / filament.segments();
@@ -142,9 +119,8 @@ int simulate(const Options& o, acto::app::Run& run) {
   io::JsonObject result;
   result.add("length", o.length).add("persistence_length", o.rigidity / kT).add("bonds", static_cast<std::size_t>(filament.segments()));
   result.add("dt", o.dt).add("time", static_cast<double>(steps - first) * o.dt);
-  const std::string scalars = result.str();
-  std::printf("%s, \"forces\": %s, \"extension\": %s, \"error\": %s, \"chain\": %s}\n", scalars.substr(0, scalars.size() - 1).c_str(),
-              json_list(o.forces).c_str(), json_list(mean).c_str(), json_list(error).c_str(), json_list(chain).c_str());
+  app::print_result(result, {{"forces", app::json_list(o.forces)}, {"extension", app::json_list(mean)},
+                             {"error", app::json_list(error)}, {"chain", app::json_list(chain)}});
   return 0;
 }
 
@@ -163,17 +139,9 @@ int main(int argc, char** argv) {
   add_positive(cli, "--segmentation", o.segmentation, "segment length asked for (µm)", 1e3);
   add_positive(cli, "--time", o.time, "simulated time (s)", 1e6);
   add_positive(cli, "--equilibration", o.equilibration, "time before the extension is averaged (s)", 1e6);
-  add_positive(cli, "--dt", o.dt, "time step (s)", 1);
-  add_threads(cli, o.threads);
-  add_noise(cli, o.noise);
-  add_positive(cli, "--interval", o.interval, "frames and order parameters every T s", 1e6);
-  add_count(cli, "--seed", o.seed, "random seed", std::uint64_t(0), std::uint64_t(10'000'000));
-  add_text(cli, "--out", o.out, "output directory")->type_name("DIR");
-  cli.add_flag("--overwrite", o.record.overwrite, "replace an earlier run's output in --out");
+  add_run_flags(cli, o, "frames and order parameters every T s", "random seed");
   return run(argc, argv, cli, [&](Run& stage) {
     if (o.equilibration + o.dt > o.time) throw usage_error("--equilibration: expected at least a step less than --time");
-    o.record.out = o.out;
-    o.record.frame_interval = o.record.record_interval = o.interval;
     return simulate(o, stage);
   });
 }

@@ -8,29 +8,23 @@
 #include <acto/effect/couples.hpp>
 #include <acto/io/json.hpp>
 #include <acto/mechanics.hpp>
-#include <acto/record/recorder.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <string>
 #include <vector>
 
 #include "acto_app/flags.hpp"
+#include "acto_app/gallery.hpp"
 #include "acto_app/program.hpp"
 
 namespace {
 
-struct Options {
-  int threads = 1;  // inside each step (--threads)
+struct Options : acto::app::GalleryRun {
+  Options() : GalleryRun(/*time*/ 30, /*dt*/ 0.01, "contractile-network-run") {}
   std::size_t filaments = 250, motors = 250, crosslinkers = 250;
-  double length = 2, box = 7, motor_speed = 1, stall_force = 4, time = 30, dt = 0.01, interval = 1;
+  double length = 2, box = 7, motor_speed = 1, stall_force = 4;
   bool end_dwelling = true;
-  std::uint64_t seed = 1;
-  std::string out = "contractile-network-run";
-  acto::RecorderSettings record;
-  acto::NoiseScheme noise = acto::NoiseScheme::cytosim;
 };
 
 // Rg of every filament vertex about their centroid (µm).
@@ -69,19 +63,11 @@ int simulate(const Options& o, const MyosinHand& myosin_hand, acto::app::Run& ru
   const FiberParameters actin{.length = o.length, .segmentation = 0.1, .rigidity = 0.075, .radius = 0.0125};
   place_fibers(scene.objects(), o.filaments, actin, box, o.seed);
 
-  ImplicitEuler integrate({.dt = o.dt, .threads = o.threads, .noise = o.noise});
-  Recorder<2> record(o.record);
-  record.start(scene, integrate);
   const Schedule sample(o.interval, o.dt);
   std::vector<double> rg{gyration_radius(scene.objects())};
-  run.begin_stepping();
-  const std::uint64_t steps = steps_in(o.time, o.dt);
-  for (std::uint64_t s = 1; s <= steps; ++s) {
-    integrate.step(scene);
-    record.after_step(scene, integrate);
+  const std::uint64_t steps = app::step_recorded(o, scene, run, [&](std::uint64_t s) {
     if (sample.due(s)) rg.push_back(gyration_radius(scene.objects()));
-  }
-  record.finish(scene, integrate);
+  });
   const CoupleCounts myosins = scene.template effect<4>().counts();  // by index: passive, both types are one
   io::JsonObject result;
   result.add("motor_speed", o.motor_speed).add("time", static_cast<double>(steps) * o.dt);
@@ -91,7 +77,7 @@ int simulate(const Options& o, const MyosinHand& myosin_hand, acto::app::Run& ru
   result.add("rg_ratio", rg.back() / rg.front()).add("half_time", t_half);
   result.add("contraction_rate", std::isnan(t_half) ? 0.0 : std::log(2 * rg.front() / (rg.front() + rg.back())) / t_half);
   result.add("myosins_bridging", static_cast<double>(myosins.bridging) / static_cast<double>(std::max<std::size_t>(1, o.motors)));
-  std::printf("%s\n", result.str().c_str());
+  app::print_result(result);
   return 0;
 }
 
@@ -112,22 +98,12 @@ int main(int argc, char** argv) {
   add_positive(cli, "--stall-force", o.stall_force, "motors' stall force (pN)", 1e3);
   add_switch(cli, "--end-dwelling", o.end_dwelling, "motors stay at the plus ends they reach (off: they detach there)");
   add_positive(cli, "--time", o.time, "simulated time (s)", 1e6);
-  add_positive(cli, "--dt", o.dt, "time step (s)", 1);
-  add_threads(cli, o.threads);
-  add_noise(cli, o.noise);
-  add_positive(cli, "--interval", o.interval, "frames, links, order parameters and Rg samples every T s", 1e6);
-  add_count(cli, "--seed", o.seed, "random seed (placement and every draw)", std::uint64_t(0), std::uint64_t(10'000'000));
-  add_text(cli, "--out", o.out, "output directory")->type_name("DIR");
-  cli.add_flag("--overwrite", o.record.overwrite, "replace an earlier run's output in --out");
+  add_run_flags(cli, o, "frames, links, order parameters and Rg samples every T s", "random seed (placement and every draw)");
   return run(argc, argv, cli, [&](Run& stage) {
     if (o.dt > o.time) throw usage_error("--dt: expected at most --time");
-    o.record.out = o.out;
-    o.record.frame_interval = o.record.record_interval = o.interval;
     const acto::Motor walk{.unloaded_speed = o.motor_speed > 0 ? o.motor_speed : 1, .stall_force = o.stall_force,
                            .at_plus_end = o.end_dwelling ? acto::PlusEnd::stay : acto::PlusEnd::detach};
     const acto::Hand<acto::Motor> motor{.binding_rate = 10, .binding_range = 0.1, .unbinding = {.rate = 0.1}, .activity = walk};
-    if (o.motor_speed > 0) return simulate(o, motor, stage);
-    return simulate(o, acto::Hand<acto::Binder>{.binding_rate = 10, .binding_range = 0.1, .unbinding = {.rate = 0.1}, .activity = {}},
-                    stage);
+    return with_motor_or_passive(o.motor_speed, motor, [&](const auto& hand) { return simulate(o, hand, stage); });
   });
 }

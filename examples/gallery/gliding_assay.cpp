@@ -9,17 +9,15 @@
 #include <acto/effect/grafted_singles.hpp>
 #include <acto/io/json.hpp>
 #include <acto/mechanics.hpp>
-#include <acto/record/recorder.hpp>
 #include <acto/space/grafting.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <string>
 #include <vector>
 
 #include "acto_app/flags.hpp"
+#include "acto_app/gallery.hpp"
 #include "acto_app/program.hpp"
 
 namespace {
@@ -27,16 +25,12 @@ namespace {
 using Carpet = acto::GraftedSingles<3, acto::Hand<acto::Motor>>;
 using List = std::vector<double>;
 
-struct Options {
-  int threads = 1;  // inside each step (--threads)
+struct Options : acto::app::GalleryRun {
+  Options() : GalleryRun(/*time*/ 10, /*dt*/ 0.01, "gliding-assay-run") {}
   std::size_t filaments = 20;
   List loads{0, 5, 10, 20, 40};
   double density = 400, range = 0.005, stiffness = 100, length = 2, side = 10, speed = 0.2, stall = 6;
-  double time = 10, landing = 1, dt = 0.01, interval = 1;
-  std::uint64_t seed = 1;
-  std::string out = "gliding-assay-run";
-  acto::RecorderSettings record;
-  acto::NoiseScheme noise = acto::NoiseScheme::cytosim;
+  double landing = 1;
 };
 
 // The law's speed for n motors against `load` and the drag ξ v. A motor's link loads up as it walks,
@@ -84,16 +78,6 @@ struct Glide {
   }
 };
 
-std::string json_list(const List& values) {
-  std::string s;
-  char item[32];
-  for (double v : values) {
-    std::snprintf(item, sizeof item, "%.6g", v);
-    s += (s.empty() ? "" : ", ") + std::string(std::isfinite(v) ? item : "null");
-  }
-  return "[" + s + "]";
-}
-
 // Per load: the mean speed and its standard error over the filaments, motors bound, T_d and the
 // law's speed (averaged over the samples' n).
 void report(const Options& o, const Glide& g, double duration, double drag) {
@@ -116,10 +100,9 @@ void report(const Options& o, const Glide& g, double duration, double drag) {
     error[l] = count[l] > 1 ? std::sqrt(std::max(0.0, error[l] / count[l] - speed[l] * speed[l]) / (count[l] - 1)) : std::nan("");
   acto::io::JsonObject result;
   result.add("density", o.density).add("v0", o.speed).add("stall_force", o.stall).add("drag", drag).add("time", duration);
-  const std::string scalars = result.str();
-  std::printf("%s, \"loads\": %s, \"speed\": %s, \"speed_error\": %s, \"motors\": %s, \"dwell\": %s, \"predicted\": %s}\n",
-              scalars.substr(0, scalars.size() - 1).c_str(), json_list(o.loads).c_str(), json_list(speed).c_str(),
-              json_list(error).c_str(), json_list(motors).c_str(), json_list(dwell).c_str(), json_list(predicted).c_str());
+  using acto::app::json_list;
+  acto::app::print_result(result, {{"loads", json_list(o.loads)}, {"speed", json_list(speed)}, {"speed_error", json_list(error)},
+                                   {"motors", json_list(motors)}, {"dwell", json_list(dwell)}, {"predicted", json_list(predicted)}});
 }
 
 int simulate(const Options& o, acto::app::Run& run) {
@@ -142,25 +125,18 @@ int simulate(const Options& o, acto::app::Run& run) {
     scene.objects().add_fiber(actin, minus, axis);
     scene.effect<Clamps<3>>().pull(scene.objects(), ScenePoint::plus_end(f), o.loads[f % o.loads.size()] * axis);
   }
-  ImplicitEuler integrate({.dt = o.dt, .threads = o.threads, .noise = o.noise});
-  Recorder<3> record(o.record);
-  record.start(scene, integrate);
   Glide glide(o.filaments, scene.effect<Carpet>().size());
-  const std::uint64_t steps = steps_in(o.time, o.dt), landed = steps_in(o.landing, o.dt);
+  const std::uint64_t landed = steps_in(o.landing, o.dt);
   const Schedule sample(0.1, o.dt);
   std::uint64_t first = 0, last = 0;
-  run.begin_stepping();
-  for (std::uint64_t s = 1; s <= steps; ++s) {
-    integrate.step(scene);
-    record.after_step(scene, integrate);
-    if (s < landed) continue;
+  app::step_recorded(o, scene, run, [&](std::uint64_t s) {
+    if (s < landed) return;
     glide.each_step(scene.effect<Carpet>());
-    if (!sample.due(s)) continue;
+    if (!sample.due(s)) return;
     glide.sample(scene.objects());
     first = first ? first : s;
     last = s;
-  }
-  record.finish(scene, integrate);
+  });
   report(o, glide, static_cast<double>(last - first) * o.dt, scene.objects().fiber(0).drag());
   return 0;
 }
@@ -184,18 +160,10 @@ int main(int argc, char** argv) {
   add_positive(cli, "--link-stiffness", o.stiffness, "stiffness of the motors' links to the carpet (pN/µm)", 1e6);
   add_positive(cli, "--time", o.time, "simulated time (s)", 1e6);
   add_positive(cli, "--landing", o.landing, "time before the speeds are measured (s)", 1e6);
-  add_positive(cli, "--dt", o.dt, "time step (s)", 1);
-  add_threads(cli, o.threads);
-  add_noise(cli, o.noise);
-  add_positive(cli, "--interval", o.interval, "frames, links and order parameters every T s", 1e6);
-  add_count(cli, "--seed", o.seed, "random seed (carpet, placement and every draw)", std::uint64_t(0), std::uint64_t(10'000'000));
-  add_text(cli, "--out", o.out, "output directory")->type_name("DIR");
-  cli.add_flag("--overwrite", o.record.overwrite, "replace an earlier run's output in --out");
+  add_run_flags(cli, o, "frames, links and order parameters every T s", "random seed (carpet, placement and every draw)");
   return run(argc, argv, cli, [&](Run& stage) {
     if (o.filaments < o.loads.size()) throw usage_error("--filaments: expected at least one filament per load of --loads");
     if (o.landing + 0.2 > o.time) throw usage_error("--landing: expected at least 0.2 s less than --time");
-    o.record.out = o.out;
-    o.record.frame_interval = o.record.record_interval = o.interval;
     return simulate(o, stage);
   });
 }
