@@ -16,8 +16,8 @@ The graphs, as acto defines them (docs/graphs.md, docs/cytosim.md):
 - binding: a doubly bound couple joins its two fibers (kind motor when a hand is named `motor` in
   couple_anatomy.txt, else crosslinker); a solid joins every pair of the distinct fibers its
   bound singles hold, single s being on solid (s - 1) // nb_hand + 1 (nb_hand from solid_hand.txt).
-Eigenvector centrality is taken from numpy.linalg.eigh (exact to rounding), as
-tests/graph/fixtures/make_fixtures.py does.
+The order parameters themselves: networkx_order_parameters.py (beside this script), as
+tests/graph/fixtures/make_fixtures.py computes them.
 
 Options: --reports DIR, --frames K [K ...], --out DIR (defaults: the fixtures above).
 """
@@ -30,6 +30,8 @@ import time
 
 import networkx as nx
 import numpy as np
+
+from networkx_order_parameters import gelation, network_values, polymer
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 FIXTURES = os.path.join(ROOT, "tests", "fixtures", "cytosim")
@@ -87,57 +89,6 @@ def proximity(snap, cutoff):
             if (s2 < cut2).any():
                 G.add_edge(a, b)
     return G
-
-
-def network_values(G):
-    n = G.number_of_nodes()
-    m = G.number_of_edges()
-    out = {"nodes": n, "edges": m, "density": nx.density(G), "mean_degree": 2 * m / n}
-    out["average_clustering"] = nx.average_clustering(G)
-    out["clique_number"] = max(len(c) for c in nx.find_cliques(G))
-    comms = nx.algorithms.community.greedy_modularity_communities(G)
-    out["communities"] = len(comms)
-    out["modularity"] = nx.algorithms.community.modularity(G, comms, weight=None) if m else float("nan")
-    with np.errstate(all="ignore"):
-        out["assortativity"] = nx.degree_assortativity_coefficient(G) if m else float("nan")
-    knn = nx.average_neighbor_degree(G)
-    out["mean_neighbor_degree"] = sum(knn.values()) / n
-    b = nx.betweenness_centrality(G)
-    out["betweenness_mean"] = sum(b.values()) / n
-    out["betweenness_max"] = max(b.values())
-    A = nx.to_numpy_array(G, nodelist=range(n))
-    w, V = np.linalg.eigh(A)
-    v = V[:, -1] * (1 if V[:, -1].sum() >= 0 else -1)
-    if n > 1 and w[-1] - w[-2] < 1e-6:
-        raise RuntimeError("degenerate leading eigenvalue")
-    out["eigenvector_mean"] = v.mean()
-    out["spectral_radius"] = w[-1]
-    comps = sorted(nx.connected_components(G), key=lambda c: (-len(c), min(c)))
-    out["mean_shortest_path"] = nx.average_shortest_path_length(G.subgraph(comps[0]))
-    out["components"] = len(comps)
-    out["largest_component"] = len(comps[0])
-    return out
-
-
-def polymer(snap):
-    X = np.array([p for f in snap for p in f])
-    T = np.cov(X.T, bias=True)
-    lam = np.linalg.eigvalsh(T)
-    tr = lam.sum()
-    dev = lam - tr / 3
-    return {"rg": math.sqrt(tr), "asphericity": 1.5 * (dev ** 2).sum() / tr ** 2, "shape": dev.prod() / (tr / 3) ** 3}
-
-
-def gelation(n, pairs):
-    G = nx.Graph()
-    G.add_nodes_from(range(n))
-    G.add_edges_from(pairs)
-    sizes = [len(c) for c in nx.connected_components(G) if len(c) >= 2]
-    out = {"clusters": len(sizes), "gel_fraction": sum(sizes) / n}
-    out["mean_cluster"] = np.mean(sizes) / n if sizes else float("nan")
-    out["largest_cluster"] = max(sizes) / n if sizes else 0.0
-    out["cluster_std"] = np.std(sizes) / n if sizes else float("nan")
-    return out
 
 
 def links(reports, frame):
