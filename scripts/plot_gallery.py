@@ -60,6 +60,28 @@ def draw_filaments(ax, fibers, title, ends=True):
     ax.set_yticks([])
 
 
+def over_time(args, name, measure):
+    """(times, measure(filaments) in each frame) of a run."""
+    series = frames(args, name)
+    return [t for t, _ in series], [measure(f) for _, f in series]
+
+
+def label(ax, x, y=None, title=None, legend=7):
+    """Names an axes' axes (and its title) and draws its legend in `legend`-point type."""
+    ax.set_xlabel(x)
+    if y is not None:
+        ax.set_ylabel(y)
+    if title is not None:
+        ax.set_title(title, fontsize=9)
+    ax.legend(fontsize=legend)
+
+
+def save(fig, name):
+    """Lays out `fig` and writes it as docs/gallery/<name>.png."""
+    fig.tight_layout()
+    fig.savefig(os.path.join(DOCS, name + ".png"), dpi=110)
+
+
 def gyration(fibers):
     x = np.concatenate(list(fibers.values()))
     return np.sqrt(((x - x.mean(0)) ** 2).sum(1).mean())
@@ -77,15 +99,10 @@ def contractile_network_2d(args):
         draw_filaments(fig.add_subplot(1, 4, i + 1), dict(snaps[t][1]), f"v0 = 1 µm/s, t = {t} s")
     ax = fig.add_subplot(1, 4, 4)
     for v in speeds:
-        series = frames(args, f"network_v{v}")
-        ax.plot([t for t, _ in series], [gyration(f) for _, f in series], label=f"v0 = {v}" + (" (passive)" if v == 0 else ""))
-    series = frames(args, "network_no_dwelling")
-    ax.plot([t for t, _ in series], [gyration(f) for _, f in series], "k--", lw=1, label="v0 = 1, no end-dwelling")
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("Rg (µm)")
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(DOCS, "contractile_network_2d.png"), dpi=110)
+        ax.plot(*over_time(args, f"network_v{v}", gyration), label=f"v0 = {v}" + (" (passive)" if v == 0 else ""))
+    ax.plot(*over_time(args, "network_no_dwelling", gyration), "k--", lw=1, label="v0 = 1, no end-dwelling")
+    label(ax, "time (s)", "Rg (µm)")
+    save(fig, "contractile_network_2d")
     print("contractile_network_2d: v0, Rg end/start, t_half, rate (stall 4 pN) | t_half, rate (stall 40 pN)")
     for v in speeds:
         r = results[v]
@@ -117,24 +134,19 @@ def aster(args):
     draw_filaments(fig.add_subplot(1, 4, 1), snaps[0][1], "t = 0 (x–y projection)")
     draw_filaments(fig.add_subplot(1, 4, 2), snaps[-1][1], f"motors, t = {snaps[-1][0]} s")
     ax = fig.add_subplot(1, 4, 3)
-    for name, label in [("aster", "motors"), ("aster_control", "passive")]:
-        series = frames(args, name)
-        shape = np.array([aster_shape(f) for _, f in series])
-        t = [t for t, _ in series]
-        ax.plot(t, shape[:, 0], label=f"{label}: plus ends' RMS (µm)")
-        ax.plot(t, shape[:, 1], "--", label=f"{label}: ⟨cos⟩ with radial")
-    ax.set_xlabel("time (s)")
-    ax.legend(fontsize=6)
+    for name, hands in [("aster", "motors"), ("aster_control", "passive")]:
+        t, shape = over_time(args, name, aster_shape)
+        shape = np.array(shape)
+        ax.plot(t, shape[:, 0], label=f"{hands}: plus ends' RMS (µm)")
+        ax.plot(t, shape[:, 1], "--", label=f"{hands}: ⟨cos⟩ with radial")
+    label(ax, "time (s)", legend=6)
     ax = fig.add_subplot(1, 4, 4)
-    for r, style, label in [(motors, "-", "motors"), (control, ":", "passive")]:
+    for r, style, hands in [(motors, "-", "motors"), (control, ":", "passive")]:
         for key, colour, mark, ends in [("plus_density", "r", "o", "plus"), ("minus_density", "b", "s", "minus")]:
             d = np.array(r[key], dtype=float)
-            ax.semilogy(np.array(r["r"])[d > 0], d[d > 0], colour + style, marker=mark, ms=3, label=f"{label}: {ends} ends")
-    ax.set_xlabel("r from the plus ends' centroid (µm)")
-    ax.set_ylabel("ends per µm³")
-    ax.legend(fontsize=6)
-    fig.tight_layout()
-    fig.savefig(os.path.join(DOCS, "aster.png"), dpi=110)
+            ax.semilogy(np.array(r["r"])[d > 0], d[d > 0], colour + style, marker=mark, ms=3, label=f"{hands}: {ends} ends")
+    label(ax, "r from the plus ends' centroid (µm)", "ends per µm³", legend=6)
+    save(fig, "aster")
     print("aster: plus RMS start, end, ratio, alignment end | control ratio, alignment")
     print(f"  {motors['plus_rms_start']:.3f} {motors['plus_rms_end']:.3f} {motors['plus_rms_ratio']:.3f} "
           f"{motors['alignment_end']:.3f} | {control['plus_rms_ratio']:.3f} {control['alignment_end']:.3f}")
@@ -153,20 +165,14 @@ def gliding_assay(args):
         r = results[d]
         line = axes[0].plot(r["loads"], np.array(r["speed"]) / v0, "o", ms=4, label=f"{d} /µm²")[0]
         axes[0].plot(r["loads"], np.array(r["predicted"]) / v0, "--", lw=0.8, color=line.get_color())
-    axes[0].set_xlabel("load on the plus end (pN)")
-    axes[0].set_ylabel("gliding speed / v0")
-    axes[0].set_title("points: measured; dashed: the law", fontsize=9)
-    axes[0].legend(fontsize=7)
+    label(axes[0], "load on the plus end (pN)", "gliding speed / v0", "points: measured; dashed: the law")
     for d in densities:
         r = results[d]
         axes[1].errorbar(np.array(r["predicted"]) / v0, np.array(r["speed"]) / v0, yerr=np.array(r["speed_error"]) / v0,
                          fmt="o", ms=4, label=f"{d} /µm²")
     axes[1].plot([0, 1], [0, 1], "k-", lw=0.6)
     axes[1].fill_between([0, 1], [0, 0.975], [0, 1.025], color="0.9")
-    axes[1].set_xlabel("the law's speed / v0")
-    axes[1].set_ylabel("measured / v0")
-    axes[1].set_title("every density and load (band: ±2.5 %)", fontsize=9)
-    axes[1].legend(fontsize=7)
+    label(axes[1], "the law's speed / v0", "measured / v0", "every density and load (band: ±2.5 %)")
     free = [results[d]["speed"][0] / v0 for d in densities]
     axes[2].semilogx(densities, free, "o-", label="unloaded speed / v0")
     axes[2].axhspan(0.98, 1.02, color="0.9")
@@ -184,8 +190,7 @@ def gliding_assay(args):
         axes[3].plot(v[:, 0], v[:, 1], "-", lw=0.8, color="tab:blue")
     axes[3].set_aspect("equal")
     axes[3].set_title("400 /µm²: at 10 s, centres' paths (red)", fontsize=9)
-    fig.tight_layout()
-    fig.savefig(os.path.join(DOCS, "gliding_assay.png"), dpi=110)
+    save(fig, "gliding_assay")
     print("gliding_assay: density | per load: speed/v0 ± error, law/v0, motors, dwell")
     for d in densities + [10, 20]:
         r = results[d] if d in results else reach[d]
@@ -271,9 +276,7 @@ def clamped_filament(args):
     axes[0].loglog(marko_siggia(x), 1 - x, "--", color="0.6", label="Marko–Siggia (L ≫ Lp; here L = Lp)")
     axes[0].set_xlim(scaled[0] / 1.5, scaled[-1] * 1.5)
     axes[0].set_ylim(0.015, 0.5)
-    axes[0].set_xlabel("F Lp / kT")
-    axes[0].set_ylabel("1 − ⟨x⟩/L")
-    axes[0].legend(fontsize=7)
+    label(axes[0], "F Lp / kT", "1 − ⟨x⟩/L")
     axes[1].errorbar(np.array(steps) * 1e3, [series[dt]["extension"][0] for dt in steps],
                      yerr=[series[dt]["error"][0] for dt in steps], fmt="o-", ms=4, label="acto")
     axes[1].axhline(series[steps[0]]["chain"][0], color="k", label="discrete chain")
@@ -281,11 +284,8 @@ def clamped_filament(args):
     axes[1].axhline(m, color="k", ls=":", label="with the metric")
     axes[1].set_xscale("log")
     axes[1].set_xticks(np.array(steps) * 1e3, [f"{dt * 1e3:g}" for dt in steps])
-    axes[1].set_xlabel("time step τ (ms)")
-    axes[1].set_ylabel(f"⟨x⟩/L at F = 0.42 pN (F Lp/kT = {0.42 * lp / KT:.0f})")
-    axes[1].legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(DOCS, "clamped_filament.png"), dpi=110)
+    label(axes[1], "time step τ (ms)", f"⟨x⟩/L at F = 0.42 pN (F Lp/kT = {0.42 * lp / KT:.0f})")
+    save(fig, "clamped_filament")
     print("clamped_filament: F (pN), F Lp/kT, acto ± error, chain, chain with metric ± error")
     for f, s, x_, e_, c, (mm, me) in zip(forces, scaled, main["extension"], main["error"], main["chain"], metric):
         print(f"  {f:6}  {s:6.1f}  {x_:.4f} ± {e_:.4f}  {c:.4f}  {mm:.4f} ± {me:.4f}")
