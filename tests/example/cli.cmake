@@ -15,24 +15,35 @@ function(acto_cli_test name program status args)
   set_tests_properties(example/${name} PROPERTIES LABELS example TIMEOUT 300)
 endfunction()
 
+# acto_cli_help(program texts): the test <stem>_help of program acto_<stem>: --help exits 0 with
+# "Usage: <program>" and each of `texts` on stdout.
+function(acto_cli_help program texts)
+  string(REGEX REPLACE "^acto_" "" stem ${program})
+  acto_cli_test(${stem}_help ${program} 0 "--help" STDOUT "Usage: ${program}|${texts}")
+endfunction()
+
+# acto_cli_refused(name program args texts): bad input: exit 2, each of `texts` on stderr.
+function(acto_cli_refused name program args texts)
+  acto_cli_test(${name} ${program} 2 "${args}" STDERR "${texts}")
+endfunction()
+
 if(TARGET acto_crosslinked_network)
   set(_p acto_crosslinked_network)
-  acto_cli_test(crosslinked_network_help ${_p} 0 "--help" STDOUT
-    "Usage: acto_crosslinked_network|--time REAL|simulated time (s) [default: 4]|--box REAL|[default: 2]|--seed INT|random seed [default: 1]")
+  acto_cli_help(${_p} "--time REAL|simulated time (s) [default: 4]|--box REAL|[default: 2]|--seed INT|random seed [default: 1]")
   acto_cli_test(crosslinked_network_h ${_p} 0 "-h" STDOUT "Usage: acto_crosslinked_network")
-  acto_cli_test(crosslinked_network_positional ${_p} 2 "abc" STDERR
+  acto_cli_refused(crosslinked_network_positional ${_p} "abc"
     "acto_crosslinked_network: The following argument was not expected: abc|Run with --help")
-  acto_cli_test(crosslinked_network_negative ${_p} 2 "-1" STDERR "The following argument was not expected: -1")
-  acto_cli_test(crosslinked_network_bad_flag ${_p} 2 "--boxx|2" STDERR "were not expected:|--boxx")
-  acto_cli_test(crosslinked_network_box_zero ${_p} 2 "--box|0" STDERR "--box = 0 is out of range: expected a value in (0, 1000]")
-  acto_cli_test(crosslinked_network_box_negative ${_p} 2 "--box|-1" STDERR "--box = -1 is out of range")
-  acto_cli_test(crosslinked_network_box_text ${_p} 2 "--box|abc" STDERR "--box = abc is not a number")
-  acto_cli_test(crosslinked_network_box_small ${_p} 2 "--box|0.2" STDERR
+  acto_cli_refused(crosslinked_network_negative ${_p} "-1" "The following argument was not expected: -1")
+  acto_cli_refused(crosslinked_network_bad_flag ${_p} "--boxx|2" "were not expected:|--boxx")
+  acto_cli_refused(crosslinked_network_box_zero ${_p} "--box|0" "--box = 0 is out of range: expected a value in (0, 1000]")
+  acto_cli_refused(crosslinked_network_box_negative ${_p} "--box|-1" "--box = -1 is out of range")
+  acto_cli_refused(crosslinked_network_box_text ${_p} "--box|abc" "--box = abc is not a number")
+  acto_cli_refused(crosslinked_network_box_small ${_p} "--box|0.2"
     "--box = 0.2: fiber length (µm) = 0.5 is out of range")
-  acto_cli_test(crosslinked_network_time_missing ${_p} 2 "--time" STDERR "--time")
-  acto_cli_test(crosslinked_network_time_inf ${_p} 2 "--time|inf" STDERR "--time = inf is not finite")
-  acto_cli_test(crosslinked_network_seed_negative ${_p} 2 "--seed|-1" STDERR "--seed = -1 is out of range")
-  acto_cli_test(crosslinked_network_threads_zero ${_p} 2 "--threads|0" STDERR "--threads = 0 is out of range: expected an integer in [1, 1024]")
+  acto_cli_refused(crosslinked_network_time_missing ${_p} "--time" "--time")
+  acto_cli_refused(crosslinked_network_time_inf ${_p} "--time|inf" "--time = inf is not finite")
+  acto_cli_refused(crosslinked_network_seed_negative ${_p} "--seed|-1" "--seed = -1 is out of range")
+  acto_cli_refused(crosslinked_network_threads_zero ${_p} "--threads|0" "--threads = 0 is out of range: expected an integer in [1, 1024]")
   # Two steps, the last one printed; "+0.008" as Cytosim and printf("%+g") write numbers.
   acto_cli_test(crosslinked_network_short_run ${_p} 0 "--time|+0.008|--seed|3" STDOUT
     "# time(s)  crosslinkers: free single double|    0.01    "
@@ -41,12 +52,11 @@ endif()
 
 if(TARGET acto_thermal_filaments)
   set(_p acto_thermal_filaments)
-  acto_cli_test(thermal_filaments_help ${_p} 0 "--help" STDOUT
-    "Usage: acto_thermal_filaments|--filaments INT|[default: 1000]|--time REAL|[default: 2]")
-  acto_cli_test(thermal_filaments_bad_flag ${_p} 2 "--filament|10" STDERR "were not expected:|--filament")
-  acto_cli_test(thermal_filaments_count ${_p} 2 "--filaments|0" STDERR
+  acto_cli_help(${_p} "--filaments INT|[default: 1000]|--time REAL|[default: 2]")
+  acto_cli_refused(thermal_filaments_bad_flag ${_p} "--filament|10" "were not expected:|--filament")
+  acto_cli_refused(thermal_filaments_count ${_p} "--filaments|0"
     "--filaments = 0 is out of range: expected an integer in [1, 1000000]")
-  acto_cli_test(thermal_filaments_time ${_p} 2 "--time|0.001" STDERR "--time = 0.001 is out of range")
+  acto_cli_refused(thermal_filaments_time ${_p} "--time|0.001" "--time = 0.001 is out of range")
 endif()
 
 # --cym: a Cytosim configuration file run through the paper scene's factory, the flags beside it
@@ -63,20 +73,20 @@ if(TARGET acto_paper_scene)
     STDOUT "simulated 0.01 s"
     STDERR "paper_2017.cym:24: key 'display' ignored (display only)|paper_2017.cym:6: key 'random_seed' ignored (--seed given)|paper_2017.cym: 2017 syntax|no 'new' statement|paper scene: 50 filaments, 50 crosslinkers, 50 motors, 50 multilinkers (V = 6), 2 um box, steric on, 2 steps")
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/cym_refused.cym "set simul system\n{\n    time_step = 0.004\n    dim = 2\n}\n")
-  acto_cli_test(paper_scene_cym_refused ${_p} 2 "--cym|${CMAKE_CURRENT_BINARY_DIR}/cym_refused.cym|--out|${CMAKE_CURRENT_BINARY_DIR}/cym_refused_run"
-    STDERR "cym_refused.cym:4: key 'dim' = 2 of simul 'system': acto's paper scene is three-dimensional (accepted: 3)")
-  acto_cli_test(paper_scene_cym_missing ${_p} 2 "--cym|no/such.cym" STDERR "--cym|no/such.cym")
-  acto_cli_test(paper_scene_anchors_bad ${_p} 2 "--anchors|hexagonal" STDERR "--anchors")
-  acto_cli_test(paper_scene_threads_text ${_p} 2 "--threads|two" STDERR "--threads = two is not an integer")
+  acto_cli_refused(paper_scene_cym_refused ${_p} "--cym|${CMAKE_CURRENT_BINARY_DIR}/cym_refused.cym|--out|${CMAKE_CURRENT_BINARY_DIR}/cym_refused_run"
+    "cym_refused.cym:4: key 'dim' = 2 of simul 'system': acto's paper scene is three-dimensional (accepted: 3)")
+  acto_cli_refused(paper_scene_cym_missing ${_p} "--cym|no/such.cym" "--cym|no/such.cym")
+  acto_cli_refused(paper_scene_anchors_bad ${_p} "--anchors|hexagonal" "--anchors")
+  acto_cli_refused(paper_scene_threads_text ${_p} "--threads|two" "--threads = two is not an integer")
   # The analysis's betweenness, as acto_order_parameters takes it (docs/recording.md; the columns
   # it adds: test_paper_scene.cpp).
   acto_cli_test(paper_scene_betweenness_help ${_p} 0 "--help" STDOUT
     "--betweenness exact|sampled|[default: exact]|--epsilon REAL|[default: 0.01]|--delta REAL|[default: 0.1]")
-  acto_cli_test(paper_scene_betweenness_bad ${_p} 2 "--betweenness|approximate" STDERR
+  acto_cli_refused(paper_scene_betweenness_bad ${_p} "--betweenness|approximate"
     "--betweenness = approximate: expected exact or sampled")
-  acto_cli_test(paper_scene_epsilon_bad ${_p} 2 "--epsilon|0.9" STDERR "--epsilon = 0.9 is out of range: expected a value in [1e-04, 0.5]")
-  acto_cli_test(paper_scene_delta_bad ${_p} 2 "--delta|0" STDERR "--delta = 0 is out of range: expected a value in [1e-06, 0.5]")
-  acto_cli_test(paper_scene_epsilon_text ${_p} 2 "--epsilon|small" STDERR "--epsilon = small is not a number")
+  acto_cli_refused(paper_scene_epsilon_bad ${_p} "--epsilon|0.9" "--epsilon = 0.9 is out of range: expected a value in [1e-04, 0.5]")
+  acto_cli_refused(paper_scene_delta_bad ${_p} "--delta|0" "--delta = 0 is out of range: expected a value in [1e-06, 0.5]")
+  acto_cli_refused(paper_scene_epsilon_text ${_p} "--epsilon|small" "--epsilon = small is not a number")
 endif()
 
 # The support headers themselves (acto_app/*: flags, run's exit statuses, output checks, progress).
@@ -89,9 +99,9 @@ endif()
 if(TARGET acto_compare_cytosim)
   set(_p acto_compare_cytosim)
   set(_cy ${CMAKE_CURRENT_SOURCE_DIR}/../fixtures/cytosim)
-  acto_cli_test(compare_cytosim_help ${_p} 0 "--help" STDOUT "Usage: acto_compare_cytosim|--cym|--cytosim|--seeds INT|--anchors")
-  acto_cli_test(compare_cytosim_no_dir ${_p} 2 "--cym|${_cy}/config.cym|--cytosim|${_cy}/none" STDERR "--cytosim")
-  acto_cli_test(compare_cytosim_frame ${_p} 2 "--cym|${_cy}/config.cym|--cytosim|${_cy}/reports|--frame|9" STDERR "--frame 9: not in")
+  acto_cli_help(${_p} "--cym|--cytosim|--seeds INT|--anchors")
+  acto_cli_refused(compare_cytosim_no_dir ${_p} "--cym|${_cy}/config.cym|--cytosim|${_cy}/none" "--cytosim")
+  acto_cli_refused(compare_cytosim_frame ${_p} "--cym|${_cy}/config.cym|--cytosim|${_cy}/reports|--frame|9" "--frame 9: not in")
   # One seed up to Cytosim's frame 1 (t = 1 s, 250 steps).
   acto_cli_test(compare_cytosim_frame1 ${_p} 0 "--cym|${_cy}/config.cym|--cytosim|${_cy}/reports|--seeds|1|--frame|1" STDOUT
     "| quantity at t = 1 s | acto, mean ± sd (1 seed, random anchors) | Cytosim || crosslinker hands bound |" STDERR "seed 1 done")
