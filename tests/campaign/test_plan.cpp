@@ -84,6 +84,15 @@ TEST_CASE("campaign plan: a bad campaign file exits 2 naming the key, and writes
       {R"({"base": {"seed": 4, "time": 1}, "grid": {"valency": [2]}, "seeds": 1})", "base.seed: the seeds come from"},
       {"{" + good_base + R"(, "grid": {"valency": [2]}, "seeds": 1, "record": {"vtk": "yes"}})", "record.vtk = \"yes\": expected true or false"},
       {"{" + good_base + R"(, "grid": {"valency": [2]}, "seeds": 1, "record": {"graphml-at": [-1]}})", "record.graphml-at[0] = -1"},
+      // The analysis's betweenness, with acto_paper_scene's ranges (acto_app/analysis_flags.hpp).
+      {"{" + good_base + R"(, "grid": {"valency": [2]}, "seeds": 1, "record": {"betweenness": "approximate"}})",
+       "record.betweenness = \"approximate\": expected exact or sampled"},
+      {"{" + good_base + R"(, "grid": {"valency": [2]}, "seeds": 1, "record": {"epsilon": 0.9}})",
+       "record.epsilon = 0.9 is out of range: expected a value in [1e-04, 0.5]"},
+      {"{" + good_base + R"(, "grid": {"valency": [2]}, "seeds": 1, "record": {"delta": 0}})",
+       "record.delta = 0 is out of range: expected a value in [1e-06, 0.5]"},
+      {"{" + good_base + R"(, "grid": {"valency": [2]}, "seeds": 1, "record": {"epsilon": "small"}})",
+       "record.epsilon = \"small\": expected a number (a value in [1e-04, 0.5])"},
       {"{" + good_base + R"(, "points": [{"valency": 1}], "seeds": 1})", "points[0].valency = 1 is out of range"},
       {R"({"base": {"time": 1}, "grid": {"valency": [2]}, "seeds": 1,})", "not a JSON file"},
   };

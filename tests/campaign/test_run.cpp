@@ -93,6 +93,30 @@ TEST_CASE("campaign run: --jobs 2, --task I for each I and SLURM_ARRAY_TASK_ID g
   CHECK(campaign.out().find("expected for the rest: nothing") != std::string::npos);
 }
 
+TEST_CASE("campaign run: record's betweenness, epsilon and delta reach the program and its columns", "[campaign]") {
+  const auto dir = work_dir("betweenness");
+  const Campaign campaign{dir};
+  const std::string scene = R"("filaments": 20, "motors": 20, "crosslinkers": 20, "multilinkers": 20, "box": 1, "time": 0.04)";
+  const auto c = planned(dir, "B", R"({"base": {)" + scene + R"(}, "grid": {"valency": [2]}, "seeds": 1,
+    "record": {"betweenness": "sampled", "epsilon": 0.25, "delta": 0.5, "record-interval": 0.02}})");
+  REQUIRE(campaign("run " + c.string() + " --jobs 1") == 0);
+  // In the child's command line (the record's keys in name order), then in order_parameters.csv.
+  CHECK(read(c / "runs/000000/log.txt").find(" --betweenness sampled --delta 0.5 --epsilon 0.25 --record-interval 0.02 ") !=
+        std::string::npos);
+  const std::string table = read(c / "runs/000000/order_parameters.csv");
+  const std::string header = table.substr(0, table.find('\n'));
+  CHECK(header.find(",betweenness_max,betweenness_epsilon,betweenness_delta,") != std::string::npos);
+  // The same bytes as acto_paper_scene given those flags by hand.
+  const auto hand = dir / "hand";
+  const std::string command = std::string(ACTO_PAPER_SCENE_EXE) +
+                              " --filaments 20 --motors 20 --crosslinkers 20 --multilinkers 20 --box 1 --time 0.04 --valency 2 --seed 1"
+                              " --betweenness sampled --epsilon 0.25 --delta 0.5 --record-interval 0.02 --out " +
+                              hand.string() + " > /dev/null 2>&1";
+  REQUIRE(std::system(command.c_str()) == 0);
+  CHECK(read(hand / "order_parameters.csv") == table);
+  REQUIRE(campaign("collect " + c.string()) == 0);  // every run's columns alike
+}
+
 // One run long enough (about 0.8 s of wall time; sanitized, 3 s of 10x slower steps) to be looked
 // at and killed after its first checkpoint.
 #ifdef ACTO_SANITIZED

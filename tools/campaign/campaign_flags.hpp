@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "acto/graph/order_parameters.hpp"
 #include "acto_app/flags.hpp"
 #include "acto_app/usage_error.hpp"
 #include "text_files.hpp"
@@ -23,6 +24,7 @@ enum class ValueKind {
   count,         ///< an integer in [lo, hi]
   positive,      ///< a finite real > 0
   non_negative,  ///< a finite real >= 0
+  bounded,       ///< a real in [min, max]
   choice,        ///< one of `choices`
   on_off,        ///< "on", "off", true or false; written on|off
   reals,         ///< a list of reals >= 0, written comma-separated
@@ -34,14 +36,16 @@ struct FlagSpec {
   ValueKind kind;
   std::int64_t lo = 0, hi = 0;            ///< count
   std::vector<std::string_view> choices;  ///< choice
+  double min = 0, max = 0;                ///< bounded
 };
 
 namespace detail {
-inline FlagSpec plain(std::string_view name, ValueKind kind) { return {name, kind, 0, 0, {}}; }
-inline FlagSpec count(std::string_view name, std::int64_t lo, std::int64_t hi) { return {name, ValueKind::count, lo, hi, {}}; }
+inline FlagSpec plain(std::string_view name, ValueKind kind) { return {name, kind, 0, 0, {}, 0, 0}; }
+inline FlagSpec count(std::string_view name, std::int64_t lo, std::int64_t hi) { return {name, ValueKind::count, lo, hi, {}, 0, 0}; }
 inline FlagSpec choice(std::string_view name, std::vector<std::string_view> choices) {
-  return {name, ValueKind::choice, 0, 0, std::move(choices)};
+  return {name, ValueKind::choice, 0, 0, std::move(choices), 0, 0};
 }
+inline FlagSpec bounded(std::string_view name, double min, double max) { return {name, ValueKind::bounded, 0, 0, {}, min, max}; }
 }  // namespace detail
 
 /// The scene and run flags of base, grid and points (the seed comes from "seeds").
@@ -65,11 +69,16 @@ inline const std::vector<FlagSpec>& scene_flags() {
   return flags;
 }
 
-/// The recording settings of "record", the same for every run.
+/// The recording settings of "record", the same for every run: the analysis's betweenness with
+/// them, since sampled betweenness adds columns and `collect` needs every run's columns alike.
 inline const std::vector<FlagSpec>& record_flags() {
   using namespace detail;
+  using S = OrderParameterSettings;  // acto_paper_scene's ranges (acto_app/analysis_flags.hpp)
   static const std::vector<FlagSpec> flags = {
+      choice("betweenness", {"exact", "sampled"}),
       plain("checkpoint-interval", ValueKind::non_negative),
+      bounded("delta", S::min_delta, S::max_delta),
+      bounded("epsilon", S::min_epsilon, S::max_epsilon),
       plain("frame-interval", ValueKind::positive),
       plain("graphml-at", ValueKind::reals),
       plain("record-interval", ValueKind::positive),
@@ -108,12 +117,23 @@ inline std::string number_literal(const std::string& key, const nlohmann::json& 
   refuse(key, value, expected);
 }
 
-inline std::string real_text(const std::string& key, const nlohmann::json& value, bool zero_allowed) {
-  const std::string expected = zero_allowed ? "a finite value >= 0" : "a finite value > 0";
+// A finite real that `inside` accepts; `expected` says which, as acto_paper_scene's flag does.
+template <class Inside>
+std::string real_text(const std::string& key, const nlohmann::json& value, const std::string& expected, Inside inside) {
   const std::string text = number_literal(key, value, "a number (" + expected + ")");
   const double x = app::parse_real(key, text, expected);
-  if (!(zero_allowed ? x >= 0 : x > 0)) throw app::usage_error(key + " = " + text + " is out of range: expected " + expected);
+  if (!inside(x)) throw app::usage_error(key + " = " + text + " is out of range: expected " + expected);
   return number_text(x);
+}
+inline std::string positive_text(const std::string& key, const nlohmann::json& value) {
+  return real_text(key, value, "a finite value > 0", [](double x) { return x > 0; });
+}
+inline std::string non_negative_text(const std::string& key, const nlohmann::json& value) {
+  return real_text(key, value, "a finite value >= 0", [](double x) { return x >= 0; });
+}
+inline std::string bounded_text(const std::string& key, const nlohmann::json& value, double min, double max) {
+  const std::string expected = "a value in [" + app::detail::shortest(min) + ", " + app::detail::shortest(max) + "]";
+  return real_text(key, value, expected, [=](double x) { return x >= min && x <= max; });
 }
 
 }  // namespace detail
@@ -126,8 +146,9 @@ inline std::string flag_value_text(const std::string& key, const FlagSpec& spec,
         const std::string expected = "an integer in [" + std::to_string(spec.lo) + ", " + std::to_string(spec.hi) + "]";
         return std::to_string(app::parse_count(key, detail::number_literal(key, value, expected), spec.lo, spec.hi));
       }
-      case ValueKind::positive: return detail::real_text(key, value, false);
-      case ValueKind::non_negative: return detail::real_text(key, value, true);
+      case ValueKind::positive: return detail::positive_text(key, value);
+      case ValueKind::non_negative: return detail::non_negative_text(key, value);
+      case ValueKind::bounded: return detail::bounded_text(key, value, spec.min, spec.max);
       case ValueKind::choice: {
         std::string expected;
         for (std::size_t c = 0; c < spec.choices.size(); ++c)
@@ -145,7 +166,7 @@ inline std::string flag_value_text(const std::string& key, const FlagSpec& spec,
         if (!value.is_array()) detail::refuse(key, value, "a list of times >= 0");
         std::string text;
         for (std::size_t i = 0; i < value.size(); ++i)
-          text += (i ? "," : "") + detail::real_text(key + "[" + std::to_string(i) + "]", value[i], true);
+          text += (i ? "," : "") + detail::non_negative_text(key + "[" + std::to_string(i) + "]", value[i]);
         return text;
       }
       case ValueKind::presence:
