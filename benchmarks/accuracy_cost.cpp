@@ -181,6 +181,27 @@ Schedule schedule(double dt, double time, double burn_in, int min_samples) {
   return {burn, burn + std::max<long>(min_samples, std::lround(time / dt))};
 }
 
+/// Steps `scene` through `when`; after the burn-in each step calls add(sums), which adds its
+/// measurement to the sums of `units` independent units (fibers, pairs), and their time averages
+/// are the outcome's samples. An acto::error stops the run: the outcome's failure.
+template <class Scene, class Add>
+Outcome time_averages(ImplicitEuler& integrate, Scene& scene, Schedule when, int units, Add&& add) {
+  std::vector<double> sums(static_cast<std::size_t>(units), 0.0);
+  Outcome out;
+  try {
+    for (long step = 0; step < when.steps; ++step) {
+      out.cost.step(integrate, scene);
+      if (step >= when.burn_in_steps) add(sums);
+    }
+  } catch (const acto::error& e) {
+    out.failure = e.what();
+    return out;
+  }
+  for (double& v : sums) v /= static_cast<double>(when.steps - when.burn_in_steps);
+  out.samples.push_back(std::move(sums));
+  return out;
+}
+
 // ---------------------------------------------------------------------------------------------
 // thermal_fiber: ⟨cos θ⟩ between consecutive segments of free fibers.
 
@@ -195,31 +216,19 @@ Outcome thermal_fiber(const Setting& s, const Sizes& z, std::uint64_t seed) {
   const FiberParameters p{.segmentation = s.segmentation};
   for (int f = 0; f < z.fibers; ++f) scene.objects().add_fiber(p, Vec3(2.0 * f, 0, 0), Vec3(0, 1, 0));
   ImplicitEuler integrate(integrator(s));
-  // The slowest bending mode relaxes at κ(4.73/L)⁴/(ξ/L) ≈ 420 /s: 20 ms is ~8 relaxation times.
-  const auto [burn_in, steps] = schedule(s.dt, z.thermal_time, 0.02, z.min_samples);
   const int n = p.segments();
-  std::vector<double> sum(static_cast<std::size_t>(z.fibers), 0.0);
-  Outcome out;
-  try {
-    for (long step = 0; step < steps; ++step) {
-      out.cost.step(integrate, scene);
-      if (step < burn_in) continue;
-      for (int f = 0; f < z.fibers; ++f) {
-        const auto fiber = scene.objects().fiber(static_cast<std::size_t>(f));
-        double c = 0;
-        for (int i = 0; i + 1 < n; ++i)
-          c += (fiber.point(i + 1) - fiber.point(i)).normalized().dot((fiber.point(i + 2) - fiber.point(i + 1)).normalized());
-        sum[static_cast<std::size_t>(f)] += 1 - c / (n - 1);
-      }
-    }
-  } catch (const acto::error& e) {
-    out.failure = e.what();
-    return out;
-  }
+  // The slowest bending mode relaxes at κ(4.73/L)⁴/(ξ/L) ≈ 420 /s: 20 ms is ~8 relaxation times.
+  const Schedule when = schedule(s.dt, z.thermal_time, 0.02, z.min_samples);
   // Per-fiber time averages are independent samples.
-  for (double& v : sum) v /= static_cast<double>(steps - burn_in);
-  out.samples.push_back(std::move(sum));
-  return out;
+  return time_averages(integrate, scene, when, z.fibers, [&](std::vector<double>& sum) {
+    for (int f = 0; f < z.fibers; ++f) {
+      const auto fiber = scene.objects().fiber(static_cast<std::size_t>(f));
+      double c = 0;
+      for (int i = 0; i + 1 < n; ++i)
+        c += (fiber.point(i + 1) - fiber.point(i)).normalized().dot((fiber.point(i + 2) - fiber.point(i + 1)).normalized());
+      sum[static_cast<std::size_t>(f)] += 1 - c / (n - 1);
+    }
+  });
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -245,23 +254,11 @@ Outcome crosslinker(const Setting& s, const Sizes& z, std::uint64_t seed) {
   }
   ImplicitEuler integrate(integrator(s));
   // Relative translation relaxes at 2k/ξ ≈ 700 /s: 20 ms is 14 relaxation times.
-  const auto [burn_in, steps] = schedule(s.dt, z.thermal_time, 0.02, z.min_samples);
-  std::vector<double> sum(static_cast<std::size_t>(z.pairs), 0.0);
-  Outcome out;
-  try {
-    for (long step = 0; step < steps; ++step) {
-      out.cost.step(integrate, scene);
-      if (step < burn_in) continue;
-      for (int i = 0; i < z.pairs; ++i)
-        sum[static_cast<std::size_t>(i)] += xl.force_on_hand_a(o, static_cast<std::size_t>(i)).squaredNorm() / (3 * k * k);
-    }
-  } catch (const acto::error& e) {
-    out.failure = e.what();
-    return out;
-  }
-  for (double& v : sum) v /= static_cast<double>(steps - burn_in);
-  out.samples.push_back(std::move(sum));
-  return out;
+  const Schedule when = schedule(s.dt, z.thermal_time, 0.02, z.min_samples);
+  return time_averages(integrate, scene, when, z.pairs, [&](std::vector<double>& sum) {
+    for (int i = 0; i < z.pairs; ++i)
+      sum[static_cast<std::size_t>(i)] += xl.force_on_hand_a(o, static_cast<std::size_t>(i)).squaredNorm() / (3 * k * k);
+  });
 }
 
 // ---------------------------------------------------------------------------------------------
