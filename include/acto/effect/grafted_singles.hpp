@@ -242,11 +242,7 @@ class GraftedSingles {
   }
   static void bind(const Objects<Dim>& objects, GraftedSingleState& s, std::uint32_t fiber, double abscissa, double counter,
                    double now) {
-    const auto at = objects.fiber(fiber).interpolate(abscissa);  // throws if outside [0, L]
-    s.hand.fiber = fiber;
-    s.hand.abscissa = abscissa;
-    s.hand.counter = counter;
-    s.hand.at = at;
+    bind_hand(objects, s.hand, fiber, abscissa, counter);
     s.bound_at = now;
   }
 

@@ -245,7 +245,7 @@ class Multilinkers {
     if (anchor < 0 || anchor >= V) throw_parameter("multilinker anchor", anchor, "[0, " + std::to_string(V - 1) + "]");
     if (fiber >= objects.num_fibers()) throw_parameter("fiber index", fiber, "< " + std::to_string(objects.num_fibers()));
     require_non_negative("unbinding counter", counter);
-    bind(objects, singles_[index(m, anchor)].hand, static_cast<std::uint32_t>(fiber), abscissa, counter);
+    bind_hand(objects, singles_[index(m, anchor)].hand, static_cast<std::uint32_t>(fiber), abscissa, counter);
   }
   /// Frees the hand on `anchor` of multilinker `m`.
   void detach(std::size_t m, int anchor) { singles_.at(index(m, anchor)).hand = HandState{}; }
@@ -331,7 +331,7 @@ class Multilinkers {
       } else if (grid) {
         if (const auto site = attempt_binding(objects, *grid, Vec<Dim>(objects.point(s.anchor)), hand_.binding_range, probability,
                                               random, scratch))
-          bind(objects, s.hand, site->fiber, site->abscissa, draw_unbinding_counter(random));
+          bind_hand(objects, s.hand, site->fiber, site->abscissa, draw_unbinding_counter(random));
       }
     }
   }
@@ -360,14 +360,6 @@ class Multilinkers {
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
     return out;
-  }
-  template <int Dim>
-  static void bind(const Objects<Dim>& objects, HandState& h, std::uint32_t fiber, double abscissa, double counter) {
-    const auto at = objects.fiber(fiber).interpolate(abscissa);  // throws if outside [0, L]
-    h.fiber = fiber;
-    h.abscissa = abscissa;
-    h.counter = counter;
-    h.at = at;
   }
   // Uniform random rotation: a normalised 4D Gaussian is a uniform unit quaternion
   // (K. Shoemake, "Uniform random rotations", Graphics Gems III, 1992).

@@ -24,6 +24,7 @@
 #include "acto/core/random.hpp"
 #include "acto/core/vector.hpp"
 #include "acto/hand/hand.hpp"
+#include "acto/object/interpolation.hpp"
 #include "acto/object/objects.hpp"
 #include "acto/space/segment_grid.hpp"
 
@@ -55,6 +56,17 @@ inline double draw_unbinding_counter(RandomStream& random) { return random.expon
 inline bool spend_unbinding_counter(double& counter, double rate, double dt) {
   counter -= rate * dt;
   return counter < 0;
+}
+
+/// Binds `h` to `fiber` at `abscissa` with this unbinding counter; acto::error, and `h` as it was,
+/// if the abscissa is outside the fiber.
+template <int Dim>
+void bind_hand(const Objects<Dim>& objects, HandState& h, std::uint32_t fiber, double abscissa, double counter) {
+  const Interpolation at = objects.fiber(fiber).interpolate(abscissa);  // throws if outside [0, L]
+  h.fiber = fiber;
+  h.abscissa = abscissa;
+  h.counter = counter;
+  h.at = at;
 }
 
 /// A bound hand after a step under `force` (pN, Dim values): it lets go when its unbinding counter
