@@ -25,22 +25,29 @@ inline constexpr double default_proximity_cutoff = 0.2;
 namespace detail {
 /// Segment centres of every filament (a one-vertex filament contributes its vertex) and owner.
 template <int Dim>
-void segment_centres(const FilamentSnapshot<Dim>& s, std::vector<Vec<Dim>>& centre, std::vector<std::uint32_t>& owner) {
-  centre.clear();
-  owner.clear();
+struct SegmentCentres {
+  std::vector<Vec<Dim>> centre;
+  std::vector<std::uint32_t> owner;
+};
+/// The segment centres of `s`, once `cutoff` and `s` are checked (acto::error otherwise).
+template <int Dim>
+SegmentCentres<Dim> segment_centres(const FilamentSnapshot<Dim>& s, double cutoff) {
+  require_positive("cutoff", cutoff);
+  s.validate();
+  SegmentCentres<Dim> c;
   for (std::size_t f = 0; f < s.filaments(); ++f) {
     auto p = s.filament(f);
     if (p.size() == 1) {
-      centre.push_back(p[0]);
-      owner.push_back(std::uint32_t(f));
+      c.centre.push_back(p[0]);
+      c.owner.push_back(std::uint32_t(f));
     }
     for (std::size_t i = 0; i + 1 < p.size(); ++i) {
-      centre.push_back(0.5 * (p[i] + p[i + 1]));
-      owner.push_back(std::uint32_t(f));
+      c.centre.push_back(0.5 * (p[i] + p[i + 1]));
+      c.owner.push_back(std::uint32_t(f));
     }
   }
+  return c;
 }
-inline void check_cutoff(double cutoff) { require_positive("cutoff", cutoff); }
 /// Squared distance summed axis by axis: the all-pairs reference computes it the same way, so
 /// both decide a pair at exactly d_cut alike.
 template <int Dim>
@@ -76,11 +83,9 @@ inline std::vector<std::pair<std::uint32_t, std::uint32_t>> distinct_pairs(const
 /// Proximity graph of `snapshot` with cutoff d_cut (µm) by a cell list.
 template <int Dim>
 NetworkGraph proximity_graph(const FilamentSnapshot<Dim>& snapshot, double cutoff = default_proximity_cutoff) {
-  detail::check_cutoff(cutoff);
-  snapshot.validate();
-  std::vector<Vec<Dim>> centre;
-  std::vector<std::uint32_t> owner;
-  detail::segment_centres(snapshot, centre, owner);
+  const detail::SegmentCentres<Dim> segments = detail::segment_centres(snapshot, cutoff);
+  const auto& centre = segments.centre;
+  const auto& owner = segments.owner;
   // Cells a hair wider than d_cut: the list's own test (distance <= width) then passes every pair
   // the strict test below accepts, whatever the rounding of either.
   CellList<Dim> cells;
@@ -103,11 +108,9 @@ NetworkGraph proximity_graph(const FilamentSnapshot<Dim>& snapshot, double cutof
 /// cell list is tested against.
 template <int Dim>
 NetworkGraph proximity_graph_all_pairs(const FilamentSnapshot<Dim>& snapshot, double cutoff = default_proximity_cutoff) {
-  detail::check_cutoff(cutoff);
-  snapshot.validate();
-  std::vector<Vec<Dim>> centre;
-  std::vector<std::uint32_t> owner;
-  detail::segment_centres(snapshot, centre, owner);
+  const detail::SegmentCentres<Dim> segments = detail::segment_centres(snapshot, cutoff);
+  const auto& centre = segments.centre;
+  const auto& owner = segments.owner;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edge_list;
   for (std::size_t i = 0; i < centre.size(); ++i)
     for (std::size_t j = i + 1; j < centre.size(); ++j)
