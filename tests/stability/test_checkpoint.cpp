@@ -3,6 +3,7 @@
 // give a clear acto::error.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -141,10 +142,12 @@ static std::string with_checksum(std::string bytes) {
   return bytes;
 }
 
+// The bytes up to the clock's end: "ACTOCKPT", version, dimension, seed, step, time.
+constexpr std::size_t clock_end = 8 + 4 + 4 + 8 + 8 + 8;
+
 // Before version 5 there was no dt after the clock: the bytes of a version-5 checkpoint without
 // it (and without its checksum).
 static std::string without_dt(const std::string& bytes) {
-  const std::size_t clock_end = 8 + 4 + 4 + 8 + 8 + 8;
   return bytes.substr(0, clock_end) + bytes.substr(clock_end + 8, bytes.size() - clock_end - 8 - 8);
 }
 
@@ -166,9 +169,9 @@ TEST_CASE("a version-1 checkpoint (no solver state) loads, with a new integrator
   run.integrate.state().paths.choice = PathTrials::body_blocks;
   const std::string bytes = without_dt(run.bytes());
   // Version 1 had no solver state: 1 + 4 × (4 + 8) bytes after the header and the clock.
-  const std::size_t header = 8 + 4 + 4 + 8 + 8 + 8, state = 1 + 4 * (4 + 8);
+  const std::size_t state = 1 + 4 * (4 + 8);
   auto as_version = [&](char version) {
-    std::string old = bytes.substr(0, header) + bytes.substr(header + state);
+    std::string old = bytes.substr(0, clock_end) + bytes.substr(clock_end + state);
     old[8] = version;
     return with_checksum(old);
   };
@@ -184,50 +187,52 @@ TEST_CASE("a version-1 checkpoint (no solver state) loads, with a new integrator
 // version-5 checkpoint less its dt and the fourth path's, as version `version`.
 static std::string three_paths(const std::string& bytes, char version) {
   const std::string body = without_dt(bytes);
-  const std::size_t header = 8 + 4 + 4 + 8 + 8 + 8, fourth = header + 1 + 3 * (4 + 8);
+  const std::size_t fourth = clock_end + 1 + 3 * (4 + 8);
   std::string old = body.substr(0, fourth) + body.substr(fourth + 12);
   old[8] = version;
   return old;
 }
 
-TEST_CASE("a version-3 checkpoint (three paths) loads, the coarse path's trials empty", "[stability][checkpoint]") {
-  Run run;
+// The version-5 bytes of `run` five steps in, with these trials of the paths (the body blocks chosen).
+static std::string with_trials(Run& run, const std::array<std::uint32_t, 4>& steps, const std::array<double, 4>& cost) {
   advance(run, 5);
   PathTrials& trials = run.integrate.state().paths;
   trials.choice = PathTrials::body_blocks;
-  trials.steps = {2, 1, 3, 0};
-  trials.cost = {61.5, 40, 70.25, 0};
+  trials.steps = steps;
+  trials.cost = cost;
   const std::string bytes = run.bytes();
   REQUIRE(bytes[8] == 5);
+  return bytes;
+}
+
+// `old` (a body without its checksum) restores the state and the positions of `run`.
+static void check_restores(const std::string& old, const Run& run) {
   Run target;
-  target.restore(with_checksum(three_paths(bytes, 3)));
+  target.restore(with_checksum(old));
   CHECK(target.integrate.state() == run.integrate.state());
   CHECK(target.scene.objects().positions() == run.scene.objects().positions());
+}
+
+TEST_CASE("a version-3 checkpoint (three paths) loads, the coarse path's trials empty", "[stability][checkpoint]") {
+  Run run;
+  const std::string bytes = with_trials(run, {2, 1, 3, 0}, {61.5, 40, 70.25, 0});
+  check_restores(three_paths(bytes, 3), run);
   // A version-3 file cannot name the coarse path.
-  trials.choice = PathTrials::coarse;
+  Run target;
+  run.integrate.state().paths.choice = PathTrials::coarse;
   CHECK_THROWS_WITH(target.restore(with_checksum(three_paths(run.bytes(), 3))), Contains("path 3") && Contains("0 to 2"));
 }
 
 TEST_CASE("a version-2 checkpoint (unweighed trial iterations) loads them as costs", "[stability][checkpoint]") {
   Run run;
-  advance(run, 5);
-  PathTrials& trials = run.integrate.state().paths;
-  trials.choice = PathTrials::body_blocks;
-  trials.steps = {2, 1, 0, 0};
-  trials.cost = {61, 40, 0, 0};
-  const std::string bytes = run.bytes();
+  const std::array<double, 4> cost{61, 40, 0, 0};
+  std::string old = three_paths(with_trials(run, {2, 1, 0, 0}, cost), 2);
   // Version 2 stored each of three paths' iterations as a 64-bit integer where version 3 stores a double.
-  const std::size_t header = 8 + 4 + 4 + 8 + 8 + 8;
-  REQUIRE(bytes[8] == 5);
-  std::string old = three_paths(bytes, 2);
   for (int path = 0; path < 3; ++path) {
-    const auto iterations = static_cast<std::uint64_t>(trials.cost[static_cast<std::size_t>(path)]);
-    std::memcpy(old.data() + header + 1 + 12 * path + 4, &iterations, 8);
+    const auto iterations = static_cast<std::uint64_t>(cost[static_cast<std::size_t>(path)]);
+    std::memcpy(old.data() + clock_end + 1 + 12 * path + 4, &iterations, 8);
   }
-  Run target;
-  target.restore(with_checksum(old));
-  CHECK(target.integrate.state() == run.integrate.state());
-  CHECK(target.scene.objects().positions() == run.scene.objects().positions());
+  check_restores(old, run);
 }
 
 // Found by fuzzing (tests/fuzz/regressions/checkpoint/): the checksum guards against damage, not
