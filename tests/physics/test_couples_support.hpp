@@ -5,14 +5,12 @@
 
 #include <acto/mechanics.hpp>
 
+#include "../support/statistics.hpp"
+
 namespace acto::testing {
 
 /// Statistical runs are this many times shorter under the sanitizers (tolerances follow).
-#ifdef ACTO_SANITIZED
-inline constexpr int scale = 5;
-#else
-inline constexpr int scale = 1;
-#endif
+inline constexpr int scale = sanitizer_scale(5);
 
 /// Runs only the effects' kinetics (after_step) of one step: fibers stay where they are, so
 /// rates and speeds are measured on a fixed geometry.

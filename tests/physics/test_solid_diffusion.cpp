@@ -11,16 +11,14 @@
 #include "acto/object/multilinker_solid.hpp"
 #include "acto/scene.hpp"
 
+#include "../support/statistics.hpp"
+
 namespace physics_solid_diffusion {  // each file its own namespace: a folder's files compile as one unit
 
 using acto::Vec3;
 
 namespace {
-#ifdef ACTO_SANITIZED
-constexpr int scale = 4;  // sanitizer builds run ~4× fewer samples (tolerances widen as √4)
-#else
-constexpr int scale = 1;
-#endif
+constexpr int scale = acto::testing::sanitizer_scale(4);  // sanitizer builds: ~4× fewer samples, tolerances √4 wider
 
 struct Run {
   acto::Scene<3, acto::Brownian> scene{{.medium = {}, .seed = 11}, acto::Brownian{}};

@@ -26,28 +26,16 @@
 #include <acto/effect/clamps.hpp>
 #include <acto/mechanics.hpp>
 
+#include "../../support/statistics.hpp"
+
 namespace physics_clamps {  // each file its own namespace: a folder's files compile as one unit
 
 using namespace acto;
 
 namespace {
-#ifdef ACTO_SANITIZED
-constexpr int scale = 8;
-#else
-constexpr int scale = 1;
-#endif
-
-struct MeanError {
-  double mean = 0, error = 0;
-};
-// Mean and standard error of independent samples.
-MeanError mean_error(const std::vector<double>& v) {
-  MeanError out;
-  for (double x : v) out.mean += x / static_cast<double>(v.size());
-  for (double x : v) out.error += (x - out.mean) * (x - out.mean);
-  out.error = std::sqrt(out.error / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()));
-  return out;
-}
+using acto::testing::MeanError;
+using acto::testing::mean_error;
+constexpr int scale = acto::testing::sanitizer_scale(8);
 
 // log √det(J W Jᵀ) for bonds t with the first point fixed: Dₖ = aₖ Dₖ₋₁ − cₖ₋₁² Dₖ₋₂, a = 1, 2, 2, …
 double log_metric(const std::vector<Vec3>& t) {

@@ -28,16 +28,14 @@
 #include <acto/mechanics.hpp>
 #include <acto/space/grafting.hpp>
 
+#include "../../support/statistics.hpp"
+
 namespace physics_gliding {  // each file its own namespace: a folder's files compile as one unit
 
 using namespace acto;
 
 namespace {
-#ifdef ACTO_SANITIZED
-constexpr int scale = 3;
-#else
-constexpr int scale = 1;
-#endif
+constexpr int scale = acto::testing::sanitizer_scale(3);
 
 using Assay = Scene<3, Bending, Brownian, Clamps<3>, GraftedSingles<3>>;
 const Hand<Motor> myosin{.binding_rate = 10, .binding_range = 0.005, .unbinding = {.rate = 0.1},

@@ -14,32 +14,20 @@
 
 #include <acto/mechanics.hpp>
 
+#include "../../support/statistics.hpp"
+
 namespace physics_integrate_compensated_noise {  // each file its own namespace: a folder's files compile as one unit
 
 using namespace acto;
 
 namespace {
-#ifdef ACTO_SANITIZED
-constexpr int scale = 8;  // sanitizer builds take 8× fewer samples (their tolerances widen with √8)
-#else
-constexpr int scale = 1;
-#endif
-
-// Mean and standard error of the mean of independent samples.
-struct Estimate {
-  double mean = 0, error = 0;
-};
-Estimate estimate(const std::vector<double>& x) {
-  double s = 0, ss = 0;
-  for (double v : x) s += v;
-  const double n = static_cast<double>(x.size()), m = s / n;
-  for (double v : x) ss += (v - m) * (v - m);
-  return {m, std::sqrt(ss / (n - 1) / n)};
-}
+using acto::testing::MeanError;
+using acto::testing::mean_error;
+constexpr int scale = acto::testing::sanitizer_scale(8);  // sanitizer builds: 8× fewer samples, tolerances √8 wider
 
 // Per-axis variance of a crosslinker's extension over kT/k: `pairs` independent links, each
 // averaged over `steps` steps after a burn-in of 20 relaxation times.
-Estimate link_variance(NoiseScheme noise, double dt, int pairs, int steps) {
+MeanError link_variance(NoiseScheme noise, double dt, int pairs, int steps) {
   const Hand<Binder> hand{.binding_rate = 0, .binding_range = 0.02, .unbinding = {.rate = 0}};  // stays bound
   const double k = 250;
   Scene<3, Bending, Brownian, Crosslinkers> scene({.medium = {}, .seed = 38}, Bending{}, Brownian{},
@@ -65,13 +53,13 @@ Estimate link_variance(NoiseScheme noise, double dt, int pairs, int steps) {
       sum[static_cast<std::size_t>(i)] += xl.force_on_hand_a(o, static_cast<std::size_t>(i)).squaredNorm() / (3 * k * units::kT_default);
   }
   for (double& v : sum) v /= steps;
-  return estimate(sum);
+  return mean_error(sum);
 }
 
 // Per-axis variance of beads in a harmonic confinement k over kT/k: each bead pulled out through
 // a corner of the box by a constant force F per axis, so that it sits F/k = 0.1 µm (15 spreads
 // √(kT/k)) outside every face, where the wall's spring is exactly linear (inside it would be free).
-Estimate well_variance(NoiseScheme noise, double dt, int beads, int steps, double* rate_dt) {
+MeanError well_variance(NoiseScheme noise, double dt, int beads, int steps, double* rate_dt) {
   const double k = 100, radius = 0.006, pull = 10, half = 1;
   using Scene3 = Scene<3, Confinement<Box<3>>, Brownian, Clamps<3>>;
   Scene3 scene({.medium = {}, .seed = 39}, Confinement<Box<3>>(Box<3>(2 * half), k), Brownian{}, Clamps<3>{});
@@ -91,12 +79,12 @@ Estimate well_variance(NoiseScheme noise, double dt, int beads, int steps, doubl
       sum[static_cast<std::size_t>(i)] += (Vec3(scene.objects().point(static_cast<std::size_t>(i))) - rest).squaredNorm() * k / (3 * units::kT_default);
   }
   for (double& v : sum) v /= steps;
-  return estimate(sum);
+  return mean_error(sum);
 }
 
 // 1 − ⟨cos⟩ of consecutive segments of free paper filaments (5 segments of 0.1 µm), per-fiber
 // time averages over 0.5 s, against the chain of independent angles, coth a − 1/a (a = κ/ℓkT).
-Estimate bending_fluctuation(NoiseScheme noise, double dt, int fibers) {
+MeanError bending_fluctuation(NoiseScheme noise, double dt, int fibers) {
   Scene<3, Bending, Brownian> scene({.medium = {}, .seed = 40}, Bending{}, Brownian{});
   const FiberParameters p{};
   for (int f = 0; f < fibers; ++f) scene.objects().add_fiber(p, Vec3(2.0 * f, 0, 0), Vec3(0, 1, 0));
@@ -116,7 +104,7 @@ Estimate bending_fluctuation(NoiseScheme noise, double dt, int fibers) {
   }
   const double a = p.rigidity / ((p.length / n) * units::kT_default), exact = 1 - (1 / std::tanh(a) - 1 / a);
   for (double& v : sum) v /= steps * exact;
-  return estimate(sum);
+  return mean_error(sum);
 }
 
 struct UserSpring {  // a user's effect: a stiffness, no add_thermal_force
@@ -132,12 +120,12 @@ TEST_CASE("compensated noise: a crosslinker's variance is kT/k at 4 and 16 ms", 
   // 64 links × 3200 steps × 3 axes; the link's step-to-step correlation is g = 1/(1 + λτ) ≤ 0.26:
   // about 5.7·10⁵ independent squares, a standard error of 0.2% (asserted below 0.3%), so a
   // bias of 2% is ten of them.
-  const Estimate e = link_variance(NoiseScheme::compensated, dt, 64, 3200 / scale);
+  const MeanError e = link_variance(NoiseScheme::compensated, dt, 64, 3200 / scale);
   INFO("variance / (kT/k) = " << e.mean << " ± " << e.error);
   CHECK(e.error < 0.003 * std::sqrt(scale));
   CHECK(std::abs(e.mean - 1) < 0.02 * std::sqrt(scale));
   // The same with Cytosim's noise: 2/(2 + λτ) of it, which the test tells apart.
-  const Estimate c = link_variance(NoiseScheme::cytosim, dt, 64, 3200 / scale);
+  const MeanError c = link_variance(NoiseScheme::cytosim, dt, 64, 3200 / scale);
   const double h = 2 * 250 / fiber_drag(0.2, 0.0125, units::viscosity_paper) * dt;
   INFO("cytosim: " << c.mean << " ± " << c.error << ", predicted " << 2 / (2 + h));
   CHECK(std::abs(c.mean - 2 / (2 + h)) < 4 * c.error + 0.01);
@@ -149,11 +137,11 @@ TEST_CASE("compensated noise: a bead against a confinement wall has variance kT/
   double h = 0;
   // 256 beads × 1600 steps × 3 axes, g = 1/(1 + λτ) ≤ 0.13 (λτ = 7.1 at 4 ms): 1.2·10⁶
   // independent squares, a standard error of 0.13% (asserted below 0.25%).
-  const Estimate e = well_variance(NoiseScheme::compensated, dt, 256, 1600 / scale, &h);
+  const MeanError e = well_variance(NoiseScheme::compensated, dt, 256, 1600 / scale, &h);
   INFO("λτ = " << h << ", variance / (kT/k) = " << e.mean << " ± " << e.error);
   CHECK(e.error < 0.0025 * std::sqrt(scale));
   CHECK(std::abs(e.mean - 1) < 0.02 * std::sqrt(scale));
-  const Estimate c = well_variance(NoiseScheme::cytosim, dt, 256, 1600 / scale, &h);
+  const MeanError c = well_variance(NoiseScheme::cytosim, dt, 256, 1600 / scale, &h);
   INFO("cytosim: " << c.mean << " ± " << c.error << ", predicted " << 2 / (2 + h));
   CHECK(std::abs(c.mean - 2 / (2 + h)) < 4 * c.error + 0.01);
 }
@@ -163,8 +151,8 @@ TEST_CASE("compensated noise: a free filament's bending fluctuations at 4 ms, co
   // fluctuation (docs/numerics.md), −11% at 4 ms (−75% with Cytosim's noise). Asserted: within
   // 15% of coth a − 1/a, and at least five times closer than Cytosim's noise; the standard error
   // of each ratio (128 fibers' time averages) is about 0.5%.
-  const Estimate e = bending_fluctuation(NoiseScheme::compensated, 0.004, 128 / scale);
-  const Estimate c = bending_fluctuation(NoiseScheme::cytosim, 0.004, 128 / scale);
+  const MeanError e = bending_fluctuation(NoiseScheme::compensated, 0.004, 128 / scale);
+  const MeanError c = bending_fluctuation(NoiseScheme::cytosim, 0.004, 128 / scale);
   INFO("(1 − ⟨cos⟩) / (1 − (coth a − 1/a)): compensated " << e.mean << " ± " << e.error << ", cytosim " << c.mean << " ± " << c.error);
   CHECK(e.error < 0.01 * std::sqrt(scale));
   CHECK(std::abs(e.mean - 1) < 0.15);

@@ -14,14 +14,12 @@
 #include "acto/object/multilinker_solid.hpp"
 #include "acto/scene.hpp"
 
+#include "../../support/statistics.hpp"
+
 namespace physics_object_solid_diffusion {  // each file its own namespace: a folder's files compile as one unit
 
 namespace {
-#ifdef ACTO_SANITIZED
-constexpr int scale = 4;  // sanitizer builds run 4× fewer samples (the tolerances widen as √4)
-#else
-constexpr int scale = 1;
-#endif
+constexpr int scale = acto::testing::sanitizer_scale(4);  // sanitizer builds: 4× fewer samples, tolerances √4 wider
 
 constexpr double eta = 0.1, kT = 0.0042, pi = acto::units::pi;
 
