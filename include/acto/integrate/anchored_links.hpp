@@ -51,9 +51,9 @@ class AnchoredLinks {
   /// each spring's force for add_product. A run of springs on one solid sums its load first.
   /// Runs go to the threads of the enclosing with_threads when no solid has two.
   void take_loads(const Eigen::VectorXd& v, Eigen::VectorXd& loads) {
-    if (!indexed_) index();
+    if (!indexed_) index(current_threads() > 1);
     const std::size_t runs = run_start_.size() - 1;
-    if (!runs_apart_) return take_loads(v, loads, 0, runs);
+    if (!grouped_ || !runs_apart_) return take_loads(v, loads, 0, runs);
     parallel_chunks(runs, 64, [&](std::size_t begin, std::size_t end) { take_loads(v, loads, begin, end); });
   }
   /// out's fibers' entries += K_yy v + K_ys J w: the spring's force on end b, −k (x_b(v) − J w),
@@ -61,7 +61,7 @@ class AnchoredLinks {
   /// threads, each group's springs in their order: every point sums its terms in spring order.
   void add_product(const Eigen::VectorXd& w, Eigen::VectorXd& out) const {
     if (!indexed_) return;  // no take_loads since the springs were set: nothing to spread
-    if (current_threads() == 1) {  // in spring order, as the groups sum each point: the same bits
+    if (!grouped_ || current_threads() == 1) {  // in spring order, as the groups sum each point: the same bits
       for (std::size_t i = 0; i < springs_.size(); ++i) add_product(i, w, out.data());
       return;
     }
@@ -71,12 +71,16 @@ class AnchoredLinks {
   }
 
  private:
-  // The springs' runs by solid (run_start_), whether no solid has two (runs_apart_), and the
-  // springs by group of fibers_per_group consecutive bodies of their end b, in order.
-  void index() {
+  // The springs' runs by solid (run_start_); for threads (`split`), whether no solid has two
+  // (runs_apart_) and the springs by group of fibers_per_group consecutive bodies of their end b,
+  // in order: one thread goes without them.
+  void index(bool split) {
     run_start_.assign(1, 0);
     for (std::size_t i = 1; i <= springs_.size(); ++i)
       if (i == springs_.size() || springs_[i].solid != springs_[i - 1].solid) run_start_.push_back(i);
+    indexed_ = true;
+    grouped_ = split;
+    if (!split) return;
     std::vector<std::uint32_t> solids(run_start_.size() - 1);
     for (std::size_t r = 0; r + 1 < run_start_.size(); ++r) solids[r] = springs_[run_start_[r]].solid;
     std::sort(solids.begin(), solids.end());
@@ -89,7 +93,6 @@ class AnchoredLinks {
     by_group_.resize(springs_.size());
     std::vector<std::size_t> cursor(group_start_.begin(), group_start_.end() - 1);
     for (std::size_t i = 0; i < springs_.size(); ++i) by_group_[cursor[body_[i] / fibers_per_group]++] = static_cast<std::uint32_t>(i);
-    indexed_ = true;
   }
   // take_loads over runs [first, last).
   void take_loads(const Eigen::VectorXd& v, Eigen::VectorXd& loads, std::size_t first, std::size_t last) {
@@ -152,7 +155,8 @@ class AnchoredLinks {
   std::vector<Spring> springs_;
   std::vector<double> forces_;  // per spring, Dim each: k x_b(v) of the last take_loads
   std::vector<std::uint32_t> body_;  // per spring: end b's body
-  bool indexed_ = false;             // run_start_ to by_group_ are those of springs_
+  bool indexed_ = false;             // run_start_ is that of springs_
+  bool grouped_ = false;             // and runs_apart_ to by_group_ too
   bool runs_apart_ = true;
   std::vector<std::size_t> run_start_, group_start_;
   std::vector<std::uint32_t> by_group_;
