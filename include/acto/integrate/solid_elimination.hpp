@@ -37,15 +37,9 @@ class SolidElimination {
   using RigidVector = typename Objects<Dim>::RigidVector;
   using Square = Eigen::Matrix<double, R, R>;  // symmetric: its storage order does not matter
 
-  /// Eliminates every solid. `blocks` holds each solid's JᵀK J (BlockForm::rigid: every term of
-  /// K inside it), `couplings` the terms between solids; c = θτ. False when A_ss is not positive
-  /// definite (a stiffness that is not negative semi-definite): then nothing is eliminated.
-  bool prepare(const Objects<Dim>& objects, BlockStiffness<Dim>& blocks, const SolidCouplings<Dim>& couplings, double c) {
-    lay_out(objects);
-    return factor(objects, blocks, couplings, c);
-  }
-  /// prepare's first half: the fibers' coordinates packed (reduced_first, reduced_size), which
-  /// the fibers' own preparations need while the solids are being factored.
+  /// Eliminating every solid takes two calls, lay_out then factor. lay_out packs the fibers'
+  /// coordinates (reduced_first, reduced_size), which the fibers' own preparations need while
+  /// the solids are being factored.
   void lay_out(const Objects<Dim>& objects) {
     runs_.clear();
     compact_.assign(objects.bodies().size(), 0);
@@ -60,7 +54,10 @@ class SolidElimination {
       reduced_size_ += length;
     }
   }
-  /// prepare's second half: A_ss factored. It reads only the solids' blocks of `blocks`.
+  /// A_ss factored, after lay_out. `blocks` holds each solid's JᵀK J (BlockForm::rigid: every
+  /// term of K inside it), of which only the solids' blocks are read; `couplings` the terms
+  /// between solids; c = θτ. False when A_ss is not positive definite (a stiffness that is not
+  /// negative semi-definite): then nothing is eliminated.
   bool factor(const Objects<Dim>& objects, BlockStiffness<Dim>& blocks, const SolidCouplings<Dim>& couplings, double c) {
     const std::size_t solids = objects.num_solids();
     std::vector<std::size_t> body_of(solids);
