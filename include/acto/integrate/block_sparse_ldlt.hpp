@@ -36,6 +36,7 @@ class BlockSparseLDLT {
       throw error("block-sparse LDLT: " + std::to_string(nodes) + " nodes (at most 2^32 - 1)");
     diagonal_.assign(nodes, Block::Zero());
     lower_.clear();
+    analyzed_terms_ = none_analyzed;
   }
   /// Adds a term to block (i, j). The matrix is symmetric: the caller supplies (j, i) = (i, j)ᵀ
   /// as well, and only the terms with i ≥ j are read.
@@ -44,9 +45,15 @@ class BlockSparseLDLT {
     else if (i > j) lower_.push_back({i, j, a});
   }
   /// Factors (the terms are kept: more may be added and the matrix factored again); false when a
-  /// pivot block is not positive definite (A is not) or not finite.
+  /// pivot block is not positive definite (A is not) or not finite. analyze() then factorize().
   bool factor() {
-    const std::size_t n = diagonal_.size();
+    analyze();
+    return factorize();
+  }
+  /// The first half of factor: orders the nodes and lays out L by the terms below the diagonal
+  /// added so far, which it places. It needs no diagonal block: those may be added after it,
+  /// before factorize (a caller computes them meanwhile), but no more terms below the diagonal.
+  void analyze() {
     order_nodes();
     find_structure();
     // A's terms into L's places (its blocks below the diagonal, fill zero).
@@ -56,6 +63,16 @@ class BlockSparseLDLT {
       if (i > j) lower_values_[position(j, i)] += t.block;
       else lower_values_[position(i, j)] += t.block.transpose();
     }
+    analyzed_terms_ = lower_.size();
+  }
+  /// The second half of factor, after analyze: false as factor says.
+  bool factorize() {
+    if (analyzed_terms_ == none_analyzed) throw error("block-sparse LDLT: factorize without analyze since the last factor or reset");
+    if (analyzed_terms_ != lower_.size())
+      throw error("block-sparse LDLT: " + std::to_string(lower_.size() - analyzed_terms_) +
+                  " terms below the diagonal added after analyze (accepted: diagonal terms only)");
+    analyzed_terms_ = none_analyzed;  // L's places hold the factor from here on
+    const std::size_t n = diagonal_.size();
     schur_ = diagonal_;
     pivots_.resize(n);
     for (std::size_t k = 0; k < n; ++k) {
@@ -232,6 +249,9 @@ class BlockSparseLDLT {
   std::vector<Block> diagonal_;              // by node: A_kk
   std::vector<Block> schur_;                 // by node: A_kk updated by the eliminated nodes, D_k
   std::vector<Term> lower_;                  // the terms below the diagonal, by node
+  // How many of lower_ analyze placed into L's places, until factorize overwrites them.
+  static constexpr std::size_t none_analyzed = static_cast<std::size_t>(-1);
+  std::size_t analyzed_terms_ = none_analyzed;
   std::vector<std::size_t> order_, rank_;    // elimination order and its inverse
   std::size_t isolated_ = 0;                 // the first nodes of order_, which no term joins
   std::vector<std::size_t> lower_start_;     // by position, and one past: where column k of L starts

@@ -60,14 +60,19 @@ class EliminatedSolve {
     const auto& objects = scene.objects();
     coarse_ = false;
     if (objects.num_solids() == 0 || !solid_couplings_known(scene)) return false;
-    blocks.reset(objects, [&](const BodyRef& body) { return body.kind == BodyRef::Kind::solid ? BlockForm::rigid : BlockForm::per_axis; });
-    accumulate_preconditioner_blocks(scene, blocks);
     elimination_.lay_out(objects);
+    // The solids' factor is the longest serial part of the preparation: its ordering and layout
+    // (from the terms between solids alone) run on this thread while the bodies' blocks are
+    // accumulated on another, then its values while the fibers' blocks are factored there. Each
+    // half reads what the other does not write.
+    parallel_invoke([&] { elimination_.analyze(objects, couplings_, c); },
+                    [&] {
+                      blocks.reset(objects, [&](const BodyRef& body) { return body.kind == BodyRef::Kind::solid ? BlockForm::rigid : BlockForm::per_axis; });
+                      accumulate_preconditioner_blocks(scene, blocks);
+                    });
     const auto first = [&](std::size_t body) { return elimination_.reduced_first(body); };
-    // The solids' factor (serial) on this thread, the fibers' preparations on another: each
-    // reads its own bodies' blocks and writes its own factor.
     bool solids = false;
-    parallel_invoke([&] { solids = elimination_.factor(objects, blocks, couplings_, c); },
+    parallel_invoke([&] { solids = elimination_.factor(objects, blocks, c); },
                     [&] {
                       if (coarse) coarse_ = factor_translations(scene, blocks, fiber_couplings_, translations_, c, first);
                       // The fibers' blocks precondition the reduced system (without them if one is not definite).

@@ -53,10 +53,23 @@ class SolidContactFactor {
   void add_coupling(std::size_t i, std::size_t j, const Block& k) { terms_.push_back({i, j, k}); }
 
   /// Factors; false when a block is not positive definite (A_ss is not) or not finite.
+  /// analyze() then factorize().
   bool factor() {
+    analyze();
+    return factorize();
+  }
+  /// The first half of factor: orders and lays out the contact points' factor by the joins and
+  /// couplings given so far. The solids' blocks (add_diagonal) may come after it, before
+  /// factorize; joins and couplings may not.
+  void analyze() {
+    contacts_.reset(reduced_.size());
+    for (const Term& t : terms_) contacts_.add(contact_[t.i], contact_[t.j], t.k);
+    contacts_.analyze();
+  }
+  /// The second half of factor, after analyze: false as factor says.
+  bool factorize() {
     lone_.clear();
     inverses_.clear();
-    contacts_.reset(reduced_.size());
     centred_ = true;
     for (std::size_t s = 0; s < diagonal_.size(); ++s) {
       const Square& d = diagonal_[s];
@@ -81,8 +94,7 @@ class SolidContactFactor {
       r.gain = q * w;  // G = Q W⁻¹
       contacts_.add(contact_[s], contact_[s], p - r.gain * q.transpose());
     }
-    for (const Term& t : terms_) contacts_.add(contact_[t.i], contact_[t.j], t.k);
-    return contacts_.factor();
+    return contacts_.factorize();
   }
   /// x = A_ss⁻¹ h, both by solid (R entries each); x may not alias h.
   void solve(const Eigen::VectorXd& h, Eigen::VectorXd& x) const {

@@ -37,9 +37,9 @@ class SolidElimination {
   using RigidVector = typename Objects<Dim>::RigidVector;
   using Square = Eigen::Matrix<double, R, R>;  // symmetric: its storage order does not matter
 
-  /// Eliminating every solid takes two calls, lay_out then factor. lay_out packs the fibers'
-  /// coordinates (reduced_first, reduced_size), which the fibers' own preparations need while
-  /// the solids are being factored.
+  /// Eliminating every solid takes three calls: lay_out, analyze, factor. lay_out packs the
+  /// fibers' coordinates (reduced_first, reduced_size), which the fibers' own preparations need
+  /// while the solids are being factored.
   void lay_out(const Objects<Dim>& objects) {
     runs_.clear();
     compact_.assign(objects.bodies().size(), 0);
@@ -54,15 +54,15 @@ class SolidElimination {
       reduced_size_ += length;
     }
   }
-  /// A_ss factored, after lay_out. `blocks` holds each solid's JᵀK J (BlockForm::rigid: every
-  /// term of K inside it), of which only the solids' blocks are read; `couplings` the terms
-  /// between solids; c = θτ. False when A_ss is not positive definite (a stiffness that is not
-  /// negative semi-definite): then nothing is eliminated.
-  bool factor(const Objects<Dim>& objects, BlockStiffness<Dim>& blocks, const SolidCouplings<Dim>& couplings, double c) {
+  /// The first half of A_ss's factor, after lay_out: its nodes ordered and its factor laid out
+  /// by the terms between solids (`couplings`, c = θτ), which need no solid's own block: it can
+  /// run while those are accumulated.
+  void analyze(const Objects<Dim>& objects, const SolidCouplings<Dim>& couplings, double c) {
     const std::size_t solids = objects.num_solids();
-    std::vector<std::size_t> body_of(solids);
+    body_of_.resize(solids);
     for (std::size_t b = 0; b < objects.bodies().size(); ++b)
-      if (objects.bodies()[b].kind == BodyRef::Kind::solid) body_of[objects.bodies()[b].index] = b;
+      if (objects.bodies()[b].kind == BodyRef::Kind::solid) body_of_[objects.bodies()[b].index] = b;
+    solid_body_.clear();  // nothing is eliminated until factor succeeds
     // Where every joining term of a solid acts at one of its points (the steric spheres' centres),
     // the factor works on those points' motions (solid_contact_factor.hpp); otherwise on whole
     // rigid blocks. Block-sparse, minimum-degree order either way: on the paper scene's clusters
@@ -74,28 +74,39 @@ class SolidElimination {
         if (contact_point_[solid] == unjoined) contact_point_[solid] = point;
         else if (contact_point_[solid] != point) by_contacts_ = false;
       }
+    if (by_contacts_) {
+      contacts_.reset(solids);
+      for (std::size_t s = 0; s < solids; ++s)
+        if (contact_point_[s] != unjoined) contacts_.join(s, Objects<Dim>::arm_jacobian(objects.solid_arm(s, contact_point_[s])));
+      for (const auto& t : couplings.terms()) contacts_.add_coupling(t.solid_i, t.solid_j, -c * t.k);
+      contacts_.analyze();
+    } else {
+      factor_.reset(solids);
+      for (const auto& t : couplings.terms())
+        factor_.add(t.solid_i, t.solid_j,
+                    -c * objects.solid_jacobian(t.solid_i, t.point_i).transpose() * t.k * objects.solid_jacobian(t.solid_j, t.point_j));
+      factor_.analyze();
+    }
+  }
+  /// A_ss factored, after analyze with the same c. `blocks` holds each solid's JᵀK J
+  /// (BlockForm::rigid: every term of K inside it), of which only the solids' blocks are read.
+  /// False when A_ss is not positive definite (a stiffness that is not negative semi-definite):
+  /// then nothing is eliminated.
+  bool factor(const Objects<Dim>& objects, BlockStiffness<Dim>& blocks, double c) {
+    const std::size_t solids = objects.num_solids();
     auto solid_block = [&](std::size_t s) {
-      Square a = -c * blocks.block(body_of[s]);
+      Square a = -c * blocks.block(body_of_[s]);
       a.diagonal() += objects.solid_drag(s);
       return a;
     };
     if (by_contacts_) {
-      contacts_.reset(solids);
-      for (std::size_t s = 0; s < solids; ++s) {
-        contacts_.add_diagonal(s, solid_block(s));
-        if (contact_point_[s] != unjoined) contacts_.join(s, Objects<Dim>::arm_jacobian(objects.solid_arm(s, contact_point_[s])));
-      }
-      for (const auto& t : couplings.terms()) contacts_.add_coupling(t.solid_i, t.solid_j, -c * t.k);
-      if (!contacts_.factor()) return false;
+      for (std::size_t s = 0; s < solids; ++s) contacts_.add_diagonal(s, solid_block(s));
+      if (!contacts_.factorize()) return false;
     } else {
-      factor_.reset(solids);
       for (std::size_t s = 0; s < solids; ++s) factor_.add(s, s, solid_block(s));
-      for (const auto& t : couplings.terms())
-        factor_.add(t.solid_i, t.solid_j,
-                    -c * objects.solid_jacobian(t.solid_i, t.point_i).transpose() * t.k * objects.solid_jacobian(t.solid_j, t.point_j));
-      if (!factor_.factor()) return false;
+      if (!factor_.factorize()) return false;
     }
-    solid_body_ = std::move(body_of);
+    solid_body_ = body_of_;
     return true;
   }
   /// The factor's off-diagonal blocks per solid (BlockSparseLDLT::lower_blocks), counted in
@@ -170,7 +181,8 @@ class SolidElimination {
   bool by_contacts_ = false;                // factored by contact points (contacts_), or whole (factor_)
   SolidContactFactor<Dim> contacts_;        // of A_ss, by contact points
   BlockSparseLDLT<R> factor_;               // of A_ss, by solid
-  std::vector<std::size_t> solid_body_;     // per solid: its body
+  std::vector<std::size_t> body_of_;        // per solid: its body (analyze)
+  std::vector<std::size_t> solid_body_;     // the same once factored, empty until then
   struct Run {
     std::size_t full, compact, length;
   };

@@ -1,6 +1,7 @@
 // BlockSparseLDLT (integrate/block_sparse_ldlt.hpp): against a dense LDLᵀ of the same matrix,
 // on a pattern with lone nodes, a chain, a cycle and a clique (fill), with duplicate terms; a
-// matrix that is not positive definite is refused.
+// matrix that is not positive definite is refused; analyze then factorize gives factor's bits,
+// the diagonal added in between.
 #include <catch2/catch.hpp>
 
 #include <cstddef>
@@ -10,6 +11,7 @@
 
 #include <Eigen/Dense>
 
+#include <acto/core/error.hpp>
 #include <acto/integrate/block_sparse_ldlt.hpp>
 
 namespace unit_block_sparse_ldlt {  // each file its own namespace: a folder's files compile as one unit
@@ -115,6 +117,38 @@ TEST_CASE("block-sparse LDLT reused on a new pattern solves it alone (nothing le
     factor.solve(h, x);
     CHECK((dense * x - h).lpNorm<Eigen::Infinity>() <= 1e-12 * h.lpNorm<Eigen::Infinity>() * 7);
   }
+}
+
+TEST_CASE("block-sparse LDLT analysed before its diagonal is added factors to the same bits", "[unit][solver]") {
+  // The solids' factor orders and lays out L from the terms between solids while their own blocks
+  // are accumulated: the diagonal comes after analyze, and nothing may change.
+  std::mt19937 random(13);
+  const std::vector<std::pair<std::size_t, std::size_t>> edges{{1, 0}, {2, 1}, {3, 2}, {3, 0}, {5, 4}, {6, 2}};
+  BlockSparseLDLT<B> whole, split;
+  const Eigen::MatrixXd dense = build(8, edges, whole, random);
+  REQUIRE(whole.factor());
+  split.reset(8);
+  for (std::size_t i = 0; i < 8; ++i)
+    for (std::size_t j = 0; j < i; ++j) {
+      const Block a = dense.block<B, B>(static_cast<Eigen::Index>(B * i), static_cast<Eigen::Index>(B * j));
+      if (!a.isZero(0.0)) split.add(i, j, a);
+    }
+  split.analyze();
+  for (std::size_t i = 0; i < 8; ++i) split.add(i, i, dense.block<B, B>(static_cast<Eigen::Index>(B * i), static_cast<Eigen::Index>(B * i)));
+  REQUIRE(split.factorize());
+  CHECK(split.lower_blocks() == whole.lower_blocks());
+  const Eigen::VectorXd h = Eigen::VectorXd::LinSpaced(dense.rows(), -1.0, 2.0);
+  Eigen::VectorXd x, y;
+  whole.solve(h, x);
+  split.solve(h, y);
+  CHECK(x == y);  // bit for bit: the two halves sum every block's terms in factor's order
+  CHECK((dense * y - h).lpNorm<Eigen::Infinity>() <= 1e-12 * h.lpNorm<Eigen::Infinity>() * 8);
+  // Refused: a term below the diagonal after analyze, and factorize without analyze.
+  split.analyze();
+  split.add(7, 0, Block::Identity());
+  CHECK_THROWS_AS(split.factorize(), acto::error);
+  split.reset(2);
+  CHECK_THROWS_AS(split.factorize(), acto::error);
 }
 
 }  // namespace unit_block_sparse_ldlt

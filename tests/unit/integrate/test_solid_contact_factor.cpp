@@ -1,7 +1,8 @@
 // SolidContactFactor (integrate/solid_contact_factor.hpp): A_ss of solids joined at one point
 // each, against a dense LDLᵀ of the same matrix in rigid coordinates, in 3D and 2D: contact
 // points off the solids' centres (the rotations enter the reduction), solids joined to none, a
-// cycle of contacts (fill); reused on a new pattern; a block that is not positive definite is refused.
+// cycle of contacts (fill); reused on a new pattern; a block that is not positive definite is refused;
+// the solids' blocks added after analyze give factor's bits.
 #include <catch2/catch.hpp>
 
 #include <cstddef>
@@ -24,9 +25,11 @@ using Edges = std::vector<std::pair<std::size_t, std::size_t>>;
 // A symmetric positive definite A_ss: each solid a random definite block; each contact (i, j) a
 // spring k_e between the two contact points, J = [I  A] at each point's arm, adding
 // [J_i  −J_j]ᵀ k_e [J_i  −J_j]: J_iᵀ k_e J_i to the solids' blocks, −J_iᵀ k_e J_j between them
-// (the factor gets the coupling −k_e of the points' motions, both ways).
+// (the factor gets the coupling −k_e of the points' motions, both ways). With `analyze_first`,
+// the factor is analysed before the solids' blocks are added, as the integrator does.
 template <int Dim>
-Eigen::MatrixXd build(std::size_t solids, const Edges& edges, SolidContactFactor<Dim>& factor, std::mt19937& random) {
+Eigen::MatrixXd build(std::size_t solids, const Edges& edges, SolidContactFactor<Dim>& factor, std::mt19937& random,
+                      bool analyze_first = false) {
   using F = SolidContactFactor<Dim>;
   constexpr int R = F::R;
   std::normal_distribution<double> gauss;
@@ -64,6 +67,7 @@ Eigen::MatrixXd build(std::size_t solids, const Edges& edges, SolidContactFactor
     factor.add_coupling(i, j, -k);
     factor.add_coupling(j, i, -k);
   }
+  if (analyze_first) factor.analyze();
   for (std::size_t s = 0; s < solids; ++s) {
     dense.block<R, R>(R * static_cast<Eigen::Index>(s), R * static_cast<Eigen::Index>(s)) = blocks[s];
     factor.add_diagonal(s, blocks[s]);
@@ -121,6 +125,22 @@ TEST_CASE("the contact points' factor refuses a matrix that is not positive defi
   build<3>(2, {}, lone, random);
   lone.add_diagonal(0, -10 * SolidContactFactor<3>::Square::Identity());
   CHECK_FALSE(lone.factor());
+}
+
+TEST_CASE("the contact points' factor analysed before the solids' blocks factors to the same bits", "[unit][solver]") {
+  const Edges edges{{3, 2}, {4, 3}, {2, 4}, {6, 5}, {1, 6}};
+  SolidContactFactor<3> whole, split;
+  std::mt19937 first(23), second(23);
+  const Eigen::MatrixXd dense = build<3>(8, edges, whole, first);
+  build<3>(8, edges, split, second, true);
+  REQUIRE(whole.factor());
+  REQUIRE(split.factorize());
+  const Eigen::VectorXd h = Eigen::VectorXd::LinSpaced(dense.rows(), -1.0, 2.0);
+  Eigen::VectorXd x, y;
+  whole.solve(h, x);
+  split.solve(h, y);
+  CHECK(x == y);
+  CHECK((dense * y - h).lpNorm<Eigen::Infinity>() <= 1e-10 * h.lpNorm<Eigen::Infinity>() * dense.lpNorm<Eigen::Infinity>());
 }
 
 }  // namespace unit_solid_contact_factor
