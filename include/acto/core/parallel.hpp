@@ -3,15 +3,18 @@
 // (docs/threads.md): each task writes only its own entries, and what is summed across tasks is
 // summed afterwards in task order, over tasks whose bounds are fixed by the data, not the threads.
 //
-// A step runs inside with_threads(n, ...): the loops it calls share that arena's n threads; a
-// loop called anywhere else runs on the calling thread. oneTBB rather than OpenMP: one pool for
-// the process, so an analysis on the output thread shares the cores with the step instead of
-// spin-waiting for them, and an exception in a task reaches the caller. Built without
-// ACTO_WITH_TBB (the acto::acto target defines it and links TBB::tbb), every loop runs on the
-// calling thread, with the same values.
+// A step runs inside with_threads(n, ...): its loops run on a team of n threads held for the
+// scope (core/thread_team.hpp), the members oneTBB tasks of an arena of n slots; a loop called
+// anywhere else runs on the calling thread. oneTBB rather than OpenMP: one pool for the process,
+// so an analysis on the output thread shares the cores with the steps instead of competing with
+// a second pool, and an exception in a task reaches the caller. Built without ACTO_WITH_TBB (the
+// acto::acto target defines it and links TBB::tbb), every loop runs on the calling thread, with
+// the same values.
 #include <algorithm>
 #include <cstddef>
 #include <memory>
+
+#include "acto/core/thread_team.hpp"
 
 #ifdef ACTO_WITH_TBB
 #include <map>
@@ -29,6 +32,35 @@ namespace acto {
 namespace detail {
 // The threads of the with_threads scope this thread runs in (1 outside any, and on the workers).
 inline thread_local std::size_t scope_threads = 1;
+// The team of that scope, on its owner (null on the members, outside a scope and inside a job).
+inline thread_local ThreadTeam* scope_team = nullptr;
+
+// While alive, the loops this thread calls run on it alone: inside a job of the team.
+class SerialHere {
+ public:
+  SerialHere() : threads_(scope_threads), team_(scope_team) {
+    scope_threads = 1;
+    scope_team = nullptr;
+  }
+  SerialHere(const SerialHere&) = delete;
+  SerialHere& operator=(const SerialHere&) = delete;
+  ~SerialHere() {
+    scope_threads = threads_;
+    scope_team = team_;
+  }
+
+ private:
+  std::size_t threads_;
+  ThreadTeam* team_;
+};
+
+// body(index) for index in [0, count) on the team, own() first on this thread.
+template <class Body, class Own>
+void team_run(ThreadTeam& team, std::size_t count, const Body& body, Own&& own) {
+  const ThreadTeam::Chunk chunk = [](const void* context, std::size_t index) { (*static_cast<const Body*>(context))(index); };
+  const SerialHere serial;
+  team.run(count, chunk, &body, own);
+}
 
 #ifdef ACTO_WITH_TBB
 // This thread's arena of `threads` slots (kept: an arena costs its setup once, not per loop).
@@ -84,8 +116,25 @@ void with_threads(std::size_t threads, F&& f) {
   struct Restore {
     ~Restore() { detail::scope_threads = 1; }
   } restore;
-  detail::scope_threads = threads;
-  detail::arena_of(threads).execute([&] { f(); });
+  detail::arena_of(threads).execute([&] {
+    ThreadTeam team(threads);
+    tbb::task_group members;
+    for (std::size_t t = 1; t < threads; ++t) members.run([&team, t] { team.serve(t); });
+    // Whatever f() does, the members end before the team goes (a member not yet started runs
+    // here at the wait, sees the stop and returns).
+    struct Stop {
+      ThreadTeam& team;
+      tbb::task_group& members;
+      ~Stop() {
+        detail::scope_team = nullptr;
+        team.stop();
+        members.wait();
+      }
+    } stop{team, members};
+    detail::scope_threads = threads;
+    detail::scope_team = &team;
+    f();
+  });
 #endif
 }
 
@@ -115,21 +164,18 @@ void parallel_for([[maybe_unused]] std::size_t threads, std::size_t count, Body&
 }
 
 /// body(begin, end) over consecutive ranges that cover [0, n): chunks of `grain` (the last
-/// shorter) spread over the threads of the enclosing with_threads, or [0, n) at once on the
-/// calling thread outside one. What body computes must not depend on the split (each index its
+/// shorter) spread over the threads of the enclosing with_threads, each thread the same share of
+/// the chunks at every call (ThreadTeam), or [0, n) at once on the calling thread outside one
+/// (and inside another loop's body). What body computes must not depend on the split (each index its
 /// own entries); a sum whose bits must not depend on it goes through ordered_sum.
 template <class Body>
 void parallel_chunks(std::size_t n, [[maybe_unused]] std::size_t grain, Body&& body) {
 #ifdef ACTO_WITH_TBB
   grain = std::max<std::size_t>(grain, 1);
   const std::size_t chunks = (n + grain - 1) / grain;
-  if (detail::scope_threads > 1 && chunks > 1) {
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, chunks, 1),
-        [&](const tbb::blocked_range<std::size_t>& r) {
-          for (std::size_t c = r.begin(); c != r.end(); ++c) body(c * grain, std::min(n, (c + 1) * grain));
-        },
-        tbb::auto_partitioner());  // a worker still waking leaves its chunks to be taken, not waited for
+  if (detail::scope_team && chunks > 1) {
+    const auto chunk = [&](std::size_t c) { body(c * grain, std::min(n, (c + 1) * grain)); };
+    detail::team_run(*detail::scope_team, chunks, chunk, [] {});
     return;
   }
 #endif
@@ -139,21 +185,14 @@ void parallel_chunks(std::size_t n, [[maybe_unused]] std::size_t grain, Body&& b
 /// first() and second() at once on the threads of the enclosing with_threads (second() handed to
 /// another thread if one is free, first() on the calling one), else one after the other. They
 /// must not write what the other reads or writes: then the values are those of the serial order.
-/// A loop inside second() on another thread runs serially there (workers are outside any scope).
-/// An exception of either reaches the caller, once both have ended.
+/// A loop inside either runs serially on its thread. An exception of either reaches the caller,
+/// once both have ended.
 template <class First, class Second>
 void parallel_invoke(First&& first, Second&& second) {
 #ifdef ACTO_WITH_TBB
-  if (detail::scope_threads > 1) {
-    tbb::task_group group;
-    group.run([&] { second(); });
-    try {
-      first();
-    } catch (...) {
-      group.wait();  // second() reads the caller's frame: let it end before the unwinding
-      throw;
-    }
-    group.wait();  // rethrows an exception of second()
+  if (detail::scope_team) {
+    const auto chunk = [&](std::size_t) { second(); };
+    detail::team_run(*detail::scope_team, 1, chunk, first);
     return;
   }
 #endif

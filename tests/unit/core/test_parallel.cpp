@@ -96,4 +96,23 @@ TEST_CASE("an exception in either half of parallel_invoke reaches the caller", "
   }
 }
 
+TEST_CASE("a loop inside a loop's body runs on its thread alone, in one chunk", "[core][threads]") {
+  const AllowThreads allow(3);
+  for (std::size_t threads : {1, 2, 3}) {
+    CAPTURE(threads);
+    std::vector<int> inner_calls(10, 0), inner_threads(10, 0);
+    with_threads(threads, [&] {
+      CHECK(current_threads() == (parallel_loops_available() ? threads : 1));
+      parallel_chunks(10, 1, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+          inner_threads[i] = int(current_threads());
+          parallel_chunks(1000, 10, [&](std::size_t, std::size_t) { ++inner_calls[i]; });
+        }
+      });
+    });
+    CHECK(inner_calls == std::vector<int>(10, 1));
+    CHECK(inner_threads == std::vector<int>(10, 1));
+  }
+}
+
 }  // namespace unit_parallel
