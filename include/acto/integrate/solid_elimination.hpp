@@ -127,11 +127,11 @@ class SolidElimination {
   /// compact = the fibers' entries of full.
   void gather(const Eigen::VectorXd& full, Eigen::VectorXd& compact) const {
     compact.resize(reduced_size());
-    for (const auto& r : runs_) std::copy_n(full.data() + r.full, r.length, compact.data() + r.compact);
+    for_pieces([&](std::size_t f, std::size_t c, std::size_t length) { std::copy_n(full.data() + f, length, compact.data() + c); });
   }
   /// The fibers' entries of full = compact (the solids' are left as they are).
   void scatter(const Eigen::VectorXd& compact, Eigen::VectorXd& full) const {
-    for (const auto& r : runs_) std::copy_n(compact.data() + r.compact, r.length, full.data() + r.full);
+    for_pieces([&](std::size_t f, std::size_t c, std::size_t length) { std::copy_n(compact.data() + c, length, full.data() + f); });
   }
   /// The fibers' entries of full = 0 (the solids' are left as they are).
   void clear_fibers(Eigen::VectorXd& full) const {
@@ -177,6 +177,21 @@ class SolidElimination {
 
  private:
   static constexpr std::size_t unjoined = static_cast<std::size_t>(-1);
+  // piece(full, compact, length) over the runs' pieces, by chunks of the packed coordinates on
+  // the threads: the chunks of the vector loops (conjugate_gradient.hpp), so that each thread
+  // copies the entries it updates there.
+  template <class Piece>
+  void for_pieces(Piece&& piece) const {
+    parallel_chunks(reduced_size_, pieces_per_task, [&](std::size_t begin, std::size_t end) {
+      auto run = std::upper_bound(runs_.begin(), runs_.end(), begin, [](std::size_t at, const Run& r) { return at < r.compact; }) - 1;
+      for (std::size_t at = begin; at < end; ++run) {
+        const std::size_t offset = at - run->compact, length = std::min(end, run->compact + run->length) - at;
+        piece(run->full + offset, at, length);
+        at += length;
+      }
+    });
+  }
+  static constexpr std::size_t pieces_per_task = 4096;
   std::vector<std::size_t> contact_point_;  // per solid: the point its joining terms act at
   bool by_contacts_ = false;                // factored by contact points (contacts_), or whole (factor_)
   SolidContactFactor<Dim> contacts_;        // of A_ss, by contact points
