@@ -1,5 +1,6 @@
 // Steric repulsion (docs/model.md): grid against brute force, f = −∇E, separation of overlapping
-// spheres and crossing segments, finite forces on degenerate geometry, parameter checks.
+// spheres and crossing segments, finite forces on degenerate geometry, parameter checks; the
+// contacts found on threads are those of one thread, in the same order.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include "acto/object/multilinker_solid.hpp"
 #include "acto/scene.hpp"
 #include "acto/core/cell_list.hpp"
+#include "acto/core/parallel.hpp"
 
 #include "../support/finite_difference.hpp"
 
@@ -70,6 +72,29 @@ TEST_CASE("Steric grid finds the same candidate pairs as brute force", "[physics
     INFO("fibers " << fibers << ": " << brute.size() << " pairs");
     CHECK(brute.size() > 50);
     CHECK(grid == brute);
+  }
+}
+
+TEST_CASE("Steric contacts found on 2 and 3 threads are one thread's, in its order", "[physics][steric]") {
+  // 1650 elements: seven parts of the search on threads, each part's contacts joined in order.
+  acto::Scene<3, acto::Steric> scene({}, acto::Steric({.range = 0.003, .fibers = true}));
+  fill_random(scene, 1500, 150, 0.6, 9);
+  auto& steric = scene.effect<acto::Steric>();
+  steric.prepare(scene.objects(), scene.context(0.001, 0));
+  const std::vector<acto::StericContact<3>> one = steric.contacts<3>();
+  REQUIRE(one.size() > 100);
+  const acto::AllowThreads allow(3);
+  for (std::size_t threads : {2, 3}) {
+    CAPTURE(threads);
+    acto::with_threads(threads, [&] { steric.prepare(scene.objects(), scene.context(0.001, 0)); });
+    const auto& many = steric.contacts<3>();
+    REQUIRE(many.size() == one.size());
+    std::size_t same = 0;
+    for (std::size_t k = 0; k < one.size(); ++k)
+      same += many[k].point == one[k].point && many[k].c == one[k].c && many[k].force == one[k].force &&
+              many[k].direction == one[k].direction && many[k].contact == one[k].contact &&
+              many[k].stiffness == one[k].stiffness && many[k].jacobian == one[k].jacobian && many[k].energy == one[k].energy;
+    CHECK(same == one.size());
   }
 }
 

@@ -79,11 +79,19 @@ class CellList {
   /// ≤ width, and none farther), in an order fixed by the positions.
   template <class Visit>
   void for_each_pair(Visit&& visit) const {
+    for_each_pair_in(0, size(), visit);
+  }
+  /// The part of for_each_pair's visits that starts from the points at places [begin, end) of
+  /// its order (0 ≤ begin ≤ end ≤ size()): consecutive ranges visited in turn make exactly its
+  /// sequence, so ranges searched apart (on threads) and joined in order keep it.
+  template <class Visit>
+  void for_each_pair_in(std::size_t begin, std::size_t end, Visit&& visit) const {
+    end = std::min(end, size());
     // Both ways give the same pairs in the same order. Among crowded points (the proximity
     // graph's segment centres) a loop that branched on each test would be mispredicted on about
     // one test in six; scattered ones (steric spheres, one a cell at most) are faster with it.
-    if (crowded_) crowded_pairs(visit);
-    else scattered_pairs(visit);
+    if (crowded_) crowded_pairs(begin, end, visit);
+    else scattered_pairs(begin, end, visit);
   }
 
   double cell_size() const { return cell_; }
@@ -92,9 +100,8 @@ class CellList {
  private:
   // Scattered points: the half shell's buckets looked up afresh for each point.
   template <class Visit>
-  void scattered_pairs(Visit& visit) const {
-    const std::size_t n = cells_.size();
-    for (std::size_t k = 0; k < n; ++k) {
+  void scattered_pairs(std::size_t from, std::size_t to, Visit& visit) const {
+    for (std::size_t k = from; k < to; ++k) {
       const std::uint32_t i = order_[k];
       const Cell& home = sorted_cells_[k];
       const Vec<Dim>& x = sorted_[k];
@@ -128,18 +135,17 @@ class CellList {
   // together unless another cell shares its bucket), and each point's tests are compacted
   // without a branch, then visited in their order.
   template <class Visit>
-  void crowded_pairs(Visit& visit) const {
-    const std::size_t n = cells_.size();
+  void crowded_pairs(std::size_t from, std::size_t to, Visit& visit) const {
     const std::vector<Offset>& shell = half_shell();  // shell[0] is home itself
     std::vector<std::uint32_t> hits, near_index;
     std::vector<Vec<Dim>> near_position;
     Cell gathered{};
     std::size_t own_end = 0;
-    for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t k = from; k < to; ++k) {
       const std::uint32_t i = order_[k];
       const Cell& home = sorted_cells_[k];
       const Vec<Dim>& x = sorted_[k];
-      if (k == 0 || !same_cell(home, gathered)) {
+      if (k == from || !same_cell(home, gathered)) {
         gathered = home;
         own_end = start_[hash(home) + 1];
         near_index.clear();

@@ -29,6 +29,7 @@
 
 #include "acto/core/cell_list.hpp"
 #include "acto/core/error.hpp"
+#include "acto/core/parallel.hpp"
 #include "acto/core/vector.hpp"
 #include "acto/model/block_stiffness.hpp"
 #include "acto/model/fiber_couplings.hpp"
@@ -201,7 +202,9 @@ class Steric {
     std::vector<std::uint8_t> last_segment;  // owns its end vertex
     double cutoff = 0;  // largest centre distance at which two elements can touch
     CellList<Dim> grid;
+    std::vector<std::vector<StericContact<Dim>>> found;  // by part of the search on threads
   };
+  static constexpr std::size_t elements_per_search = 256;  // a part of the search on threads
   template <int Dim>
   std::vector<StericContact<Dim>>& own_contacts() {
     if constexpr (Dim == 2) return contacts2_;
@@ -222,10 +225,27 @@ class Steric {
     collect(objects, s);
     if (s.centre.size() < 2) return;
     s.grid.rebuild(s.centre, s.cutoff);
-    s.grid.for_each_pair([&](std::size_t i, std::size_t j) {
-      if (s.body[i] == s.body[j] || !within_bound(s, i, j)) return;
-      evaluate(objects, s, i, j, out);
+    auto search = [&](std::size_t begin, std::size_t end, std::vector<StericContact<Dim>>& found) {
+      s.grid.for_each_pair_in(begin, end, [&](std::size_t i, std::size_t j) {
+        if (s.body[i] == s.body[j] || !within_bound(s, i, j)) return;
+        evaluate(objects, s, i, j, found);
+      });
+    };
+    const std::size_t n = s.grid.size(), parts = (n + elements_per_search - 1) / elements_per_search;
+    if (current_threads() == 1 || parts < 2) {
+      search(0, n, out);
+      return;
+    }
+    // On threads: the grid's order in fixed parts, each part's contacts apart, joined in order:
+    // the same contacts in the same order as one search.
+    s.found.resize(parts);
+    parallel_chunks(parts, 1, [&](std::size_t first, std::size_t last) {
+      for (std::size_t part = first; part < last; ++part) {
+        s.found[part].clear();
+        search(part * elements_per_search, (part + 1) * elements_per_search, s.found[part]);
+      }
     });
+    for (std::size_t part = 0; part < parts; ++part) out.insert(out.end(), s.found[part].begin(), s.found[part].end());
   }
   template <int Dim>
   void collect(const Objects<Dim>& objects, Scratch<Dim>& s) const {

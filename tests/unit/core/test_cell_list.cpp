@@ -1,5 +1,6 @@
 // CellList: every pair within the width once and none farther, in 2D and 3D, scattered and
-// crowded; the order of the pairs, which steric sums its forces in, pinned; bad input.
+// crowded; the order of the pairs, which steric sums its forces in, pinned; ranges of the order
+// joined in turn give that order; bad input.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -66,6 +67,15 @@ void check_pairs(std::size_t n, double side, double width, std::size_t expected_
   // it, so a change here changes every trajectory with steric contacts.
   CHECK(found.size() == expected_count);
   CHECK(sequence_hash(found) == expected_order);
+  // Searched in ranges of the points' order (steric's parts on threads), joined in turn: the same
+  // sequence, for ranges of one point, of 256 and uneven ones, and an empty range.
+  for (std::size_t part : {std::size_t(1), std::size_t(256), std::size_t(777)}) {
+    Pairs joined;
+    for (std::size_t begin = 0; begin < list.size(); begin += part)
+      list.for_each_pair_in(begin, begin + part, [&](std::size_t i, std::size_t j) { joined.emplace_back(i, j); });
+    list.for_each_pair_in(5, 5, [&](std::size_t i, std::size_t j) { joined.emplace_back(i, j); });
+    CHECK(joined == found);
+  }
   Pairs sorted = found;
   std::sort(sorted.begin(), sorted.end());
   CHECK(sorted == all_pairs_within(x, width));
