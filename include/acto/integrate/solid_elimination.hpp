@@ -59,10 +59,10 @@ class SolidElimination {
   /// run while those are accumulated.
   void analyze(const Objects<Dim>& objects, const SolidCouplings<Dim>& couplings, double c) {
     const std::size_t solids = objects.num_solids();
-    body_of_.resize(solids);
+    solid_body_.resize(solids);
     for (std::size_t b = 0; b < objects.bodies().size(); ++b)
-      if (objects.bodies()[b].kind == BodyRef::Kind::solid) body_of_[objects.bodies()[b].index] = b;
-    solid_body_.clear();  // nothing is eliminated until factor succeeds
+      if (objects.bodies()[b].kind == BodyRef::Kind::solid) solid_body_[objects.bodies()[b].index] = b;
+    factored_ = false;  // nothing is eliminated until factor succeeds
     // Where every joining term of a solid acts at one of its points (the steric spheres' centres),
     // the factor works on those points' motions (solid_contact_factor.hpp); otherwise on whole
     // rigid blocks. Block-sparse, minimum-degree order either way: on the paper scene's clusters
@@ -95,7 +95,7 @@ class SolidElimination {
   bool factor(const Objects<Dim>& objects, BlockStiffness<Dim>& blocks, double c) {
     const std::size_t solids = objects.num_solids();
     auto solid_block = [&](std::size_t s) {
-      Square a = -c * blocks.block(body_of_[s]);
+      Square a = -c * blocks.block(solid_body_[s]);
       a.diagonal() += objects.solid_drag(s);
       return a;
     };
@@ -106,7 +106,7 @@ class SolidElimination {
       for (std::size_t s = 0; s < solids; ++s) factor_.add(s, s, solid_block(s));
       if (!factor_.factorize()) return false;
     }
-    solid_body_ = body_of_;
+    factored_ = true;
     return true;
   }
   /// The factor's off-diagonal blocks per solid (BlockSparseLDLT::lower_blocks), counted in
@@ -114,7 +114,7 @@ class SolidElimination {
   /// for solids that touch none, growing as the paper scene's multilinkers condense. It sets a
   /// solve's cost (PathCostModel).
   double fill() const {
-    if (solid_body_.empty()) return 0.0;
+    if (!factored_ || solid_body_.empty()) return 0.0;
     constexpr double contact_block = static_cast<double>(Dim * Dim) / static_cast<double>(R * R);
     const double blocks = by_contacts_ ? contact_block * static_cast<double>(contacts_.lower_blocks())
                                        : static_cast<double>(factor_.lower_blocks());
@@ -196,8 +196,8 @@ class SolidElimination {
   bool by_contacts_ = false;                // factored by contact points (contacts_), or whole (factor_)
   SolidContactFactor<Dim> contacts_;        // of A_ss, by contact points
   BlockSparseLDLT<R> factor_;               // of A_ss, by solid
-  std::vector<std::size_t> body_of_;        // per solid: its body (analyze)
-  std::vector<std::size_t> solid_body_;     // the same once factored, empty until then
+  std::vector<std::size_t> solid_body_;     // per solid: its body (analyze)
+  bool factored_ = false;                   // A_ss factored since the last analyze
   struct Run {
     std::size_t full, compact, length;
   };
