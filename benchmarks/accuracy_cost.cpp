@@ -29,9 +29,11 @@
 //                 u = v0(1 − F/Fs)/(1 + ξv0/Fs) (docs/validation.md, motor under load).
 //  paper          the seed paper's scene at 250 filaments (1:1:1:1, V = 6, steric, 2 µm box):
 //                 crosslinker and motor bridging fractions, multilinker hands bound, proximity
-//                 graph density (cutoff 0.2 µm) at T = 8 s (the issue asks 10 s: 8 s is a
-//                 multiple of every τ and keeps the run short), 2 seeds, against the same run at
-//                 the finest setting (τ = 1 ms, tolerance 1e-4). --quick: 0.5 s, 1 seed.
+//                 graph density (cutoff 0.2 µm), each averaged over 16 snapshots 0.256 s apart
+//                 up to T = 8 s (every τ divides both), 8 seeds, against the same run at the
+//                 finest setting (τ = 0.25 ms, tolerance 1e-4). One snapshot of 250 filaments
+//                 varies by 10–15% from seed to seed: the average over the second half and the
+//                 seeds resolves a 5% error. --quick: 0.5 s, one snapshot, 1 seed, τ = 2 ms.
 //
 // A setting whose step throws acto::error (non-finite state, solver not converging) gives a row
 // with status "error" and the message: where a setting stops being stable is a result.
@@ -102,13 +104,15 @@ struct Sizes {
   double thermal_time;     // simulated time of the thermal and crosslinker scenes (s)
   int min_samples;         // at least this many sampled steps, however large τ
   double motor_time;       // measured walking time (s), after a transient
-  double paper_time;       // time at which the paper scene is measured (s)
+  double paper_time;       // time of the paper scene's last snapshot (s)
+  int paper_snapshots;     // snapshots averaged, paper_interval apart, the last at paper_time
+  double paper_interval;   // s; a multiple of every τ swept
   int paper_seeds;
 };
-// The paper scene at 8 s (a multiple of every τ; the issue asks 10 s) and 2 seeds keeps the whole
-// run within about five minutes on a 2-core machine.
-constexpr Sizes full_sizes{256, 128, 32, 0.5, 200, 2.0, 8.0, 2};
-constexpr Sizes quick_sizes{48, 24, 8, 0.1, 40, 0.4, 0.5, 1};
+// The paper scene: 8 s (the issue asks 10 s; 8 s is a multiple of every τ), 8 seeds; the whole
+// paper sweep takes about 20 minutes of one core.
+constexpr Sizes full_sizes{256, 128, 32, 0.5, 200, 2.0, 8.0, 16, 0.256, 8};
+constexpr Sizes quick_sizes{48, 24, 8, 0.1, 40, 0.4, 0.5, 1, 0.256, 1};
 
 /// Wall time, processor time and solver iterations of the steps taken (steps only, nothing
 /// measured between). The program is single-threaded, so processor time is the time of the
@@ -373,6 +377,18 @@ Outcome motor(const Setting& s, const Sizes& z, std::uint64_t seed) {
 const std::vector<std::string> paper_observables = {"crosslinkers_bridging", "motors_bridging", "multilinker_hands_bound",
                                                     "graph_density"};
 
+/// Adds one snapshot's observables, in the order of paper_observables.
+template <class Scene>
+void add_paper_snapshot(const Scene& scene, std::vector<double>& sums) {
+  using ML = PaperMultilinkers<Scene>;
+  const auto c = scene.template effect<Crosslinkers>().counts(), m = scene.template effect<Motors>().counts();
+  const auto ml = scene.template effect<ML>().counts();
+  sums[0] += double(c.bridging) / double(c.total());
+  sums[1] += double(m.bridging) / double(m.total());
+  sums[2] += double(ml.bound_hands) / double(ml.bound_hands + ml.free_hands);
+  sums[3] += graph_density(proximity_graph(filament_snapshot(scene.objects()), 0.2));
+}
+
 Outcome paper(const Setting& s, const Sizes& z) {
   const std::size_t n = 250;
   Outcome out;
@@ -381,25 +397,22 @@ Outcome paper(const Setting& s, const Sizes& z) {
     auto scene = make_paper_scene<6, Steric>({.filaments = n, .motors = n, .crosslinkers = n, .multilinkers = n,
                                               .seed = static_cast<std::uint64_t>(seed),
                                               .fibers = {.segmentation = s.segmentation}});
-    using ML = PaperMultilinkers<decltype(scene)>;
     ImplicitEuler integrate(integrator(s));
-    const long steps = std::lround(z.paper_time / s.dt);
+    const long steps = std::lround(z.paper_time / s.dt), every = std::lround(z.paper_interval / s.dt);
+    std::vector<double> sums(paper_observables.size(), 0.0);
     Cost cost;
     try {
-      for (long step = 0; step < steps; ++step) cost.step(integrate, scene);
+      for (long step = 1; step <= steps; ++step) {
+        cost.step(integrate, scene);
+        if ((steps - step) % every == 0 && (steps - step) / every < z.paper_snapshots) add_paper_snapshot(scene, sums);
+      }
     } catch (const acto::error& e) {
       out.failure = "seed " + std::to_string(seed) + ": " + e.what();
       out.cost.add(cost);
       return out;
     }
     out.cost.add(cost);
-    const auto c = scene.effect<Crosslinkers>().counts(), m = scene.effect<Motors>().counts();
-    const auto ml = scene.effect<ML>().counts();
-    out.samples[0].push_back(double(c.bridging) / double(c.total()));
-    out.samples[1].push_back(double(m.bridging) / double(m.total()));
-    out.samples[2].push_back(double(ml.bound_hands) / double(ml.bound_hands + ml.free_hands));
-    const auto snapshot = filament_snapshot(scene.objects());
-    out.samples[3].push_back(graph_density(proximity_graph(snapshot, 0.2)));
+    for (std::size_t k = 0; k < sums.size(); ++k) out.samples[k].push_back(sums[k] / z.paper_snapshots);
   }
   return out;
 }
@@ -628,15 +641,15 @@ int sweep_all(bool quick, const std::string& out, const std::string& only) {
     ok &= sweep({"motor", {"speed"}, [&](const Setting& s, const Sizes& zz) { return motor(s, zz, seed); }, exact(motor_exact())},
                 points_for(dts, thetas, tolerances, !quick, {}), z, table);
   if (wanted("paper")) {
-    // The costly one: the reference (τ = 1 ms, tolerance 1e-4), the sweep's τ for backward
+    // The costly one: the reference (τ = 0.25 ms, tolerance 1e-4), the sweep's τ for backward
     // Euler and two τ for θ = ½, a few tolerances and the preconditioners at the paper's τ, two
     // segmentations (the graph density depends on it by definition: segment centres).
     std::vector<Point> points;
     if (quick) {
       points = {{Sweep::reference, {.dt = 0.002}}, {Sweep::dt, {.dt = 0.004}}, {Sweep::dt, {.dt = 0.032}}};
     } else {
-      points.push_back({Sweep::reference, {.dt = 0.001, .tolerance = 1e-4}});
-      for (double dt : {0.002, 0.004, 0.008, 0.016, 0.032}) points.push_back({Sweep::dt, {.dt = dt}});
+      points.push_back({Sweep::reference, {.dt = 0.00025, .tolerance = 1e-4}});
+      for (double dt : {0.001, 0.002, 0.004, 0.008, 0.016, 0.032}) points.push_back({Sweep::dt, {.dt = dt}});
       for (double dt : {0.004, 0.016}) points.push_back({Sweep::dt, {.dt = dt, .theta = 0.5}});
       for (double tol : {1e-1, 1e-2, 1e-3, 1e-4}) points.push_back({Sweep::tolerance, {.tolerance = tol}});
       for (const Setting& s : solver_settings()) points.push_back({Sweep::preconditioner, s});

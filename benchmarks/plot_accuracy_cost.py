@@ -166,7 +166,7 @@ def main():
     legend_ax.plot([], [], linestyle="none", marker="x", color="red", mew=2, label="acto::error (unstable)")
     legend_ax.legend(loc="center", fontsize=9, frameon=False,
                      title="labels: τ in ms, tolerance, preconditioner, segmentation\ndotted: 1% and 10%")
-    fig.suptitle("acto: what accuracy costs in time (accuracy_cost; the exact answer, or the paper scene at τ = 1 ms, tolerance 1e-4)",
+    fig.suptitle("acto: what accuracy costs in time (accuracy_cost; the exact answer, or the paper scene at τ = 0.25 ms, tolerance 1e-4)",
                  fontsize=11)
     fig.tight_layout(rect=(0, 0, 1, 0.96))
     fig.savefig(out, dpi=72)
