@@ -58,6 +58,7 @@ void add_flags(CLI::App& app, Options& o) {
   add_positive(app, "--dt", o.integrator.dt, "time step (s)");
   add_threads(app, o.integrator.threads);
   add_noise(app, o.integrator.noise);
+  add_solid_motion(app, o.integrator.solid_motion);
   add_text(app, "--out", o.out, "output directory")->type_name("DIR");
   app.add_flag("--overwrite", o.record.overwrite, "replace an earlier run's output in --out (refused otherwise)");
   add_positive(app, "--frame-interval", o.record.frame_interval, "frames/NNNNNN.csv and links.csv rows every T s");

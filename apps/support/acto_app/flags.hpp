@@ -23,6 +23,7 @@
 
 #include "acto/integrate/integrator_parameters.hpp"
 #include "acto/integrate/noise_scheme.hpp"
+#include "acto/integrate/solid_motion.hpp"
 
 namespace acto::app {
 
@@ -223,6 +224,15 @@ inline CLI::Option* add_threads(CLI::App& app, int& threads) {
 inline CLI::Option* add_noise(CLI::App& app, NoiseScheme& noise) {
   return add_choice(app, "--noise", noise, "the step's noise: cytosim (Cytosim's) or compensated (exact linear-mode variance at any --dt)",
                     {{"cytosim", NoiseScheme::cytosim}, {"compensated", NoiseScheme::compensated}});
+}
+
+/// --solid-motion best_fit|held: how solids are made rigid after the step
+/// (IntegratorParameters::solid_motion, docs/numerics.md).
+inline CLI::Option* add_solid_motion(CLI::App& app, SolidMotion& motion) {
+  return add_choice(app, "--solid-motion", motion,
+                    "how solids are made rigid after the step: best_fit (Cytosim's) or held (the step's exact turn, "
+                    "keeping what holds them in place)",
+                    {{"best_fit", SolidMotion::best_fit}, {"held", SolidMotion::held}});
 }
 
 }  // namespace acto::app

@@ -19,8 +19,10 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <tuple>
 #include <type_traits>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -36,6 +38,7 @@
 #include "acto/integrate/step_errors.hpp"
 #include "acto/integrate/step_report.hpp"
 #include "acto/model/effect.hpp"
+#include "acto/model/link_spring.hpp"
 
 namespace acto {
 
@@ -140,16 +143,31 @@ class ImplicitEuler {
   void restore_constraints(Scene& scene) {
     auto& objects = scene.objects();
     const std::uint64_t step = scene.step_count();
+    const std::span<const double> hold = solid_hold(scene);
     if constexpr (detail::fixes_points<Scene>()) {
       const auto& fixed = assembly_.fixed<Scene::dimension>();
       if (!fixed.empty()) {
         fixed.restore_fibers(objects, step);
-        objects.restore_constraints(step);
+        objects.restore_constraints(step, hold);
         fixed.put_back(objects);
         return;
       }
     }
-    objects.restore_constraints(step);
+    objects.restore_constraints(step, hold);
+  }
+  // SolidMotion::held: per point, θτ × the stiffness of the springs anchored on it (the effects'
+  // anchored_links); empty for the best fit, or a scene without solids.
+  template <class Scene>
+  std::span<const double> solid_hold(const Scene& scene) {
+    const auto& objects = scene.objects();
+    if (p_.solid_motion != SolidMotion::held || objects.num_solids() == 0) return {};
+    hold_.assign(objects.num_points(), 0.0);
+    const double c = p_.theta * p_.dt;
+    scene.for_each_effect([&](const auto& e, std::uint32_t) {
+      if constexpr (has_anchored_links<std::decay_t<decltype(e)>>)
+        for (const LinkSpring& l : e.anchored_links()) hold_[l.a.point] += c * l.stiffness;
+    });
+    return hold_;
   }
   // After the move: the binding grid's reach, the effects' kinetics, the clock.
   template <class Scene>
@@ -167,6 +185,7 @@ class ImplicitEuler {
   SolverState state_{};
   StepAssembly assembly_;
   Eigen::VectorXd dx_;
+  std::vector<double> hold_;  // SolidMotion::held's weights, per point
   std::tuple<ConjugateGradientStep<2>, ConjugateGradientStep<3>> cg_;
   std::tuple<BiCGStabBlockPreconditioner<2>, BiCGStabBlockPreconditioner<3>> bicgstab_blocks_;
   BiCGStabWorkspace bicgstab_work_;  // the Krylov vectors, kept from step to step

@@ -6,6 +6,7 @@
 #include "acto/core/error.hpp"
 #include "acto/integrate/noise_scheme.hpp"
 #include "acto/integrate/path_cost_model.hpp"
+#include "acto/integrate/solid_motion.hpp"
 #include "acto/integrate/solver_options.hpp"
 
 namespace acto {
@@ -30,6 +31,9 @@ struct IntegratorParameters {
   /// The noise's covariance: Cytosim's, or compensated for θ's damping of the linear modes
   /// (integrate/noise_scheme.hpp); every effect with a stiffness then needs add_thermal_force.
   NoiseScheme noise = NoiseScheme::cytosim;
+  /// How solids are made rigid again after the step: Cytosim's best fit, or a turn by the step's
+  /// exact angle that keeps what holds them in place (integrate/solid_motion.hpp).
+  SolidMotion solid_motion = SolidMotion::best_fit;
   /// Without noise there is no Brownian scale: the threshold is tolerance × ‖rhs‖∞, floored here.
   double deterministic_floor = 1e-15;
 
@@ -42,6 +46,8 @@ struct IntegratorParameters {
     cost_model.validate();
     if (noise != NoiseScheme::cytosim && noise != NoiseScheme::compensated)
       throw_parameter("noise", static_cast<int>(noise), "NoiseScheme::cytosim (0) or NoiseScheme::compensated (1)");
+    if (solid_motion != SolidMotion::best_fit && solid_motion != SolidMotion::held)
+      throw_parameter("solid_motion", static_cast<int>(solid_motion), "SolidMotion::best_fit (0) or SolidMotion::held (1)");
     if (solver == Solver::conjugate_gradient && preconditioner != Preconditioner::none && preconditioner != Preconditioner::block)
       throw_parameter("preconditioner with the conjugate-gradient solver (the default)", static_cast<int>(preconditioner),
                       "none (0) or block (1); isotropic, solids and schur need solver = Solver::bicgstab");

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 
 #include "acto/core/error.hpp"
 #include "acto/core/parallel.hpp"
@@ -276,11 +277,21 @@ class Objects {
   /// Restores exact segment lengths (Newton iterations along the segments) and exact solid
   /// shapes (best-fit rotation about the drag centre). Throws acto::error naming the body if it
   /// cannot.
-  void restore_constraints(std::uint64_t step) {
+  /// With `hold` (one weight per point, pN·s/µm: θτ × the stiffness of the springs anchored
+  /// there), each solid turns instead by exactly the step's |ω|, translated so that its points
+  /// keep, on average weighted by drag + hold, where the step put them
+  /// (integrate/solid_motion.hpp, SolidMotion::held).
+  void restore_constraints(std::uint64_t step, std::span<const double> hold = {}) {
+    if (!hold.empty() && hold.size() != num_points())
+      throw_parameter("solid hold weights", hold.size(), "one per point (" + std::to_string(num_points()) + ")");
     for_each(fibers_.size(), [&](std::size_t i) { restore_fiber(fibers_[i], step); });
     for_each_chunk(solids_.size(), [&](std::size_t begin, std::size_t end) {
       std::vector<Vec<Dim>> now;  // a chunk's scratch
-      for (std::size_t i = begin; i < end; ++i) restore_solid(solids_[i], now);
+      std::vector<double> moved;
+      for (std::size_t i = begin; i < end; ++i) {
+        if (!hold.empty()) turn_held_solid(i, hold, moved);
+        restore_solid(solids_[i], now);  // after a held turn: rounding only
+      }
     });
   }
   /// Largest relative segment length error |ℓᵢ − ℓ| / ℓ over all fibers.
@@ -527,6 +538,42 @@ class Objects {
     const auto rotation = detail::best_rotation<Dim>(s.shape, now);
     for (std::size_t i = 0; i < s.num_points(); ++i)
       x_.template segment<Dim>(Dim * (s.first_point + i)) = pivot + rotation * s.shape[i];
+  }
+
+  // SolidMotion::held for solid `index`, its points moved by the step's d = v + ω × a from the
+  // arms a of the last prepare(): (v, ω) recovered by JᵀJ, the points put at c + t + R(ω) a,
+  // R(ω) the exact turn (Rodrigues), t the drag + hold weighted mean of d + a − R(ω) a.
+  void turn_held_solid(std::size_t index, std::span<const double> hold, std::vector<double>& d) {
+    const detail::SolidRecord<Dim>& s = solids_[index];
+    const Vec<Dim>* arm = arms_.data() + s.first_arm;
+    const std::size_t n = s.num_points();
+    d.resize(Dim * n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec<Dim> di = point(s.first_point + i) - s.centre - arm[i];
+      for (int k = 0; k < Dim; ++k) d[Dim * i + k] = di[k];
+    }
+    const RigidVector w = grams_[index].solve(load(s, d.data()));
+    const Eigen::Matrix<double, Dim, Dim> turn = exact_turn(w.template tail<rotations>());
+    Vec<Dim> t = Vec<Dim>::Zero();
+    double total = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double weight = 6 * units::pi * medium_.viscosity * s.radius[i] + hold[s.first_point + i];
+      t += weight * (Eigen::Map<const Vec<Dim>>(d.data() + Dim * i) + arm[i] - turn * arm[i]);
+      total += weight;
+    }
+    if (!(total > 0)) return;  // no drag, nothing held: the best fit alone
+    t /= total;
+    for (std::size_t i = 0; i < n; ++i) x_.template segment<Dim>(Dim * (s.first_point + i)) = s.centre + t + turn * arm[i];
+  }
+  // The rotation by |ω| about ω (3D, Rodrigues' formula) or by ω (2D).
+  static Eigen::Matrix<double, Dim, Dim> exact_turn(const Eigen::Matrix<double, rotations, 1>& omega) {
+    if constexpr (Dim == 2) {
+      return Eigen::Rotation2Dd(omega[0]).toRotationMatrix();
+    } else {
+      const double angle = omega.norm();
+      if (!(angle > 0)) return Eigen::Matrix3d::Identity();
+      return Eigen::AngleAxisd(angle, omega / angle).toRotationMatrix();
+    }
   }
 
   Medium medium_;

@@ -2,6 +2,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <vector>
+
+#include <Eigen/Geometry>
 
 #include "acto/effect/brownian.hpp"
 #include "acto/effect/confinement.hpp"
@@ -81,6 +84,81 @@ TEST_CASE("Solid restoration keeps the drag centre where a rigid step moved it, 
   o.restore_constraints(1);
   CHECK((o.solid(s).centre() - (c + v)).norm() < 1e-15);
   CHECK(o.max_shape_error() < 1e-15);
+}
+
+namespace {
+// A paper multilinker at c, anchors along ±x̂, ±ŷ, ±ẑ (an isotropic shape: Σ aaᵀ = 2R²I), its
+// points moved by the rigid step v + ω × (xᵢ − c).
+struct TurnedMultilinker {
+  acto::Objects<3> o;
+  acto::MultilinkerSolid<6> m;
+  Vec3 c;
+  TurnedMultilinker(const Vec3& centre, const Vec3& v, const Vec3& omega)
+      : m(acto::MultilinkerSolid<6>::add_with_anchors(o, centre, {Vec3::UnitX(), -Vec3::UnitX(), Vec3::UnitY(), -Vec3::UnitY(),
+                                                                  Vec3::UnitZ(), -Vec3::UnitZ()})) {
+    o.prepare();
+    c = o.solid(m.solid()).centre();
+    for (std::size_t i = 0; i < o.num_points(); ++i)
+      o.positions().segment<3>(3 * static_cast<Eigen::Index>(i)) += v + omega.cross(Vec3(o.point(i)) - c);
+  }
+  Vec3 at(std::size_t point) const { return o.point(point); }
+};
+}  // namespace
+
+TEST_CASE("Solid best fit turns by atan of the step's angle and moves a pivot off", "[solid]") {
+  // A turn of θ = 2.5 rad about anchor 0 (at c + R x̂, ω ⊥ its arm): the step keeps that anchor
+  // in place, the best fit about the drag centre turns by atan θ and moves it by (√(1 + θ²) − 1) R.
+  const double theta = 2.5, radius = acto::MultilinkerSolid<6>::default_radius;
+  const Vec3 omega(0, 0, theta);
+  const Vec3 arm0(radius, 0, 0);
+  TurnedMultilinker t(Vec3(0.1, 0.2, 0.3), -omega.cross(arm0), omega);
+  const Vec3 pivot = t.at(t.m.anchor_point(0));
+  CHECK((pivot - (t.c + arm0)).norm() < 1e-15);
+  t.o.restore_constraints(1);
+  CHECK((t.at(t.m.anchor_point(0)) - pivot).norm() == Approx((std::sqrt(1 + theta * theta) - 1) * radius).epsilon(1e-9));
+  const Vec3 turned = t.at(t.m.anchor_point(0)) - t.at(t.m.centre_point());
+  CHECK(std::atan2(turned.y(), turned.x()) == Approx(std::atan(theta)).epsilon(1e-9));
+}
+
+TEST_CASE("Solid held motion turns by the step's exact angle, keeping what holds it", "[solid]") {
+  const double theta = 2.5, radius = acto::MultilinkerSolid<6>::default_radius;
+  const Vec3 omega(0, 0, theta), arm0(radius, 0, 0);
+  SECTION("nothing held: the drag centre moves by v, every point turns by |ω| about it") {
+    const Vec3 v(1e-3, -2e-3, 5e-4);
+    TurnedMultilinker t(Vec3(0.1, 0.2, 0.3), v, omega);
+    std::vector<double> hold(t.o.num_points(), 0.0);
+    std::vector<Vec3> arms;
+    for (std::size_t i = 0; i < t.o.num_points(); ++i) arms.push_back(Vec3(t.o.solid_arm(t.m.solid(), i)));
+    t.o.restore_constraints(1, hold);
+    const Eigen::Matrix3d turn = Eigen::AngleAxisd(theta, Vec3::UnitZ()).toRotationMatrix();
+    CHECK((t.at(t.m.centre_point()) - (t.c + v)).norm() < 1e-15);
+    for (std::size_t i = 0; i < t.o.num_points(); ++i) CHECK((t.at(i) - (t.c + v + turn * arms[i])).norm() < 1e-15);
+    CHECK(t.o.max_shape_error() < 1e-15);
+  }
+  SECTION("an anchor held by a spring stays where the step put it, to the drag's share") {
+    TurnedMultilinker t(Vec3(0.1, 0.2, 0.3), -omega.cross(arm0), omega);
+    const Vec3 pivot = t.at(t.m.anchor_point(0));
+    std::vector<double> hold(t.o.num_points(), 0.0);
+    // θτk of the paper's 200 pN/µm link at 4 ms against the sphere's drag 6πηR: the anchor
+    // ends ξ/(ξ + θτk) of the best fit's throw from its place at most.
+    const double drag = 6 * acto::units::pi * t.o.medium().viscosity * radius, held = 0.004 * 200;
+    hold[t.m.anchor_point(0)] = held;
+    t.o.restore_constraints(1, hold);
+    // At most that share of |v| + |(I − R)a₀| ≤ (θ + 2)R; the best fit's throw is 1.69 R.
+    CHECK((t.at(t.m.anchor_point(0)) - pivot).norm() < drag / (drag + held) * (theta + 2) * radius);
+    hold[t.m.anchor_point(0)] = 1e12;  // held rigidly: the pivot stays to rounding
+    TurnedMultilinker u(Vec3(0.1, 0.2, 0.3), -omega.cross(arm0), omega);
+    u.o.restore_constraints(1, hold);
+    CHECK((u.at(u.m.anchor_point(0)) - pivot).norm() < 1e-12);
+    CHECK(u.o.max_shape_error() < 1e-15);
+    const Vec3 turned = u.at(u.m.anchor_point(2)) - u.at(u.m.centre_point()), before = Vec3(u.o.solid_arm(u.m.solid(), 3));
+    CHECK(std::acos(turned.normalized().dot(before.normalized())) == Approx(theta).epsilon(1e-9));
+  }
+  SECTION("weights of another size are refused, naming them") {
+    TurnedMultilinker t(Vec3::Zero(), Vec3::Zero(), omega);
+    std::vector<double> hold(3, 0.0);
+    CHECK_THROWS_WITH(t.o.restore_constraints(1, hold), Catch::Contains("solid hold weights"));
+  }
 }
 
 namespace {
