@@ -1,7 +1,8 @@
 // Hard cases of the paper's scene (issue 6): each asserts a finite state, constraints held, and
 // a report or a clear error where the physics cannot hold; with both solvers (conjugate
 // gradients must keep every step: the effects' Jacobians are symmetric, negative semi-definite),
-// and with both noise schemes (the compensated noise adds each stiffness term's random force).
+// with both noise schemes (the compensated noise adds each stiffness term's random force), and
+// the compensated one also with the held solid motion (integrate/solid_motion.hpp).
 #include <catch2/catch.hpp>
 
 #include <string>
@@ -33,9 +34,12 @@ void check_state(const Scene& scene, double confinement_slack, double half_side)
 TEST_CASE("the paper scene at dt = 0.016 s with every stiffness ×4 stays finite and constrained", "[stability][hard]") {
   auto scene = stability_support::make_stiff_scene();
   const Solver solver = GENERATE(Solver::bicgstab, Solver::conjugate_gradient);
-  const NoiseScheme noise = GENERATE(NoiseScheme::cytosim, NoiseScheme::compensated);
-  CAPTURE(static_cast<int>(solver), std::string(name_of(noise)));
-  ImplicitEuler integrate({.dt = 0.016, .solver = solver, .noise = noise});
+  // Cytosim's scheme, the compensated noise, and that with the held solid motion.
+  const int scheme = GENERATE(0, 1, 2);
+  const NoiseScheme noise = scheme == 0 ? NoiseScheme::cytosim : NoiseScheme::compensated;
+  const SolidMotion motion = scheme == 2 ? SolidMotion::held : SolidMotion::best_fit;
+  CAPTURE(static_cast<int>(solver), std::string(name_of(noise)), std::string(name_of(motion)));
+  ImplicitEuler integrate({.dt = 0.016, .solver = solver, .noise = noise, .solid_motion = motion});
   int max_iterations = 0;
   for (int s = 0; s < 60; ++s) {
     const StepReport report = integrate.step(scene);
@@ -75,9 +79,12 @@ TEST_CASE("all hands of multilinkers on one filament, and 1000 motors on one fil
     motors.attach(objects, c, 1, 0, std::min(0.5, s + 0.01), 5.0);
   }
   const Solver solver = GENERATE(Solver::bicgstab, Solver::conjugate_gradient);
-  const NoiseScheme noise = GENERATE(NoiseScheme::cytosim, NoiseScheme::compensated);
-  CAPTURE(static_cast<int>(solver), std::string(name_of(noise)));
-  ImplicitEuler integrate({.dt = 0.004, .solver = solver, .noise = noise});
+  // Cytosim's scheme, the compensated noise, and that with the held solid motion.
+  const int scheme = GENERATE(0, 1, 2);
+  const NoiseScheme noise = scheme == 0 ? NoiseScheme::cytosim : NoiseScheme::compensated;
+  const SolidMotion motion = scheme == 2 ? SolidMotion::held : SolidMotion::best_fit;
+  CAPTURE(static_cast<int>(solver), std::string(name_of(noise)), std::string(name_of(motion)));
+  ImplicitEuler integrate({.dt = 0.004, .solver = solver, .noise = noise, .solid_motion = motion});
   for (int s = 0; s < 100; ++s) {
     REQUIRE_FALSE(integrate.step(scene).fell_back);
     check_state(scene, 0.05, 1.0);
@@ -95,9 +102,12 @@ TEST_CASE("filaments started outside the box and overlapping come in, finite", "
   for (int f = 0; f < 10; ++f)  // 10 crossing at one point, half outside a corner
     scene.objects().add_fiber(FiberParameters{}, Vec3(0.3, 0.3, 0.3) + 0.01 * f * Vec3::UnitZ(), Vec3(1, std::cos(f), std::sin(f)));
   const Solver solver = GENERATE(Solver::bicgstab, Solver::conjugate_gradient);
-  const NoiseScheme noise = GENERATE(NoiseScheme::cytosim, NoiseScheme::compensated);
-  CAPTURE(static_cast<int>(solver), std::string(name_of(noise)));
-  ImplicitEuler integrate({.dt = 0.004, .solver = solver, .noise = noise});
+  // Cytosim's scheme, the compensated noise, and that with the held solid motion.
+  const int scheme = GENERATE(0, 1, 2);
+  const NoiseScheme noise = scheme == 0 ? NoiseScheme::cytosim : NoiseScheme::compensated;
+  const SolidMotion motion = scheme == 2 ? SolidMotion::held : SolidMotion::best_fit;
+  CAPTURE(static_cast<int>(solver), std::string(name_of(noise)), std::string(name_of(motion)));
+  ImplicitEuler integrate({.dt = 0.004, .solver = solver, .noise = noise, .solid_motion = motion});
   for (int s = 0; s < 250; ++s) REQUIRE_FALSE(integrate.step(scene).fell_back);
   check_state(scene, 0.05, 0.5);
 }
