@@ -5,15 +5,19 @@
 // statistical uncertainty, the mean solver iterations per step and the wall and processor time
 // per simulated second (stepping only; setup and measurement excluded).
 //
-//   accuracy_cost [--quick] [--out FILE.csv] [--scene thermal_fiber|crosslinker|motor|paper]
+//   accuracy_cost [--quick] [--out FILE.csv]
+//                 [--scene thermal_fiber|crosslinker|motor|motor_stiff_cargo|paper]
 //
 // CSV on stdout (and in FILE.csv): one row per setting and observable; `sweep` says which
 // parameter the row varies from the paper's setting. Tolerance rows are also compared, paired
 // (same random numbers), with the tightest tolerance at the same τ, and preconditioner rows (CG's
 // too) with plain BiCGStab: `paired_difference` isolates the effect of that one setting.
 //
-// `noise` (the last column) names the step's noise scheme: cytosim (Cytosim's, every sweep) or
-// compensated (integrate/noise_scheme.hpp; τ rows at θ = 1), so that the two compare row by row.
+// `noise` names the step's noise scheme: cytosim (Cytosim's, every sweep) or compensated
+// (integrate/noise_scheme.hpp; τ rows at θ = 1), so that the two compare row by row. The last
+// column, `solid_motion`, names how solids are restored after the step: best_fit (every row but
+// the paper scene's last τ rows) or held (integrate/solid_motion.hpp; compensated noise). Only
+// the paper scene has solids.
 //
 // Scenes (paper's filaments: L = 0.5 µm, κ = 0.075 pN·µm², η = 0.5 pN·s/µm², kT = 0.0042 pN·µm):
 //  thermal_fiber  free fibers in 3D; ⟨cos θ⟩ of consecutive segments. The bending energy
@@ -27,6 +31,8 @@
 //                 free cargo fiber pulled back by a constant F = 3 pN. In steady state the
 //                 link carries F + ξu (cargo drag ξ), so u = v0(1 − (F + ξu)/Fs), i.e.
 //                 u = v0(1 − F/Fs)/(1 + ξv0/Fs) (docs/validation.md, motor under load).
+//  motor_stiff_cargo  the same with a cargo ten times as rigid, which does not fold: the error
+//                 of the motor's own kinetics (docs/numerics.md, "kinetics"). τ sweeps only.
 //  paper          the seed paper's scene at 250 filaments (1:1:1:1, V = 6, steric, 2 µm box):
 //                 crosslinker and motor bridging fractions, multilinker hands bound, proximity
 //                 graph density (cutoff 0.2 µm), each averaged over 16 snapshots 0.256 s apart
@@ -77,6 +83,7 @@ struct Setting {
   Preconditioner preconditioner = Preconditioner::none;
   Solver solver = Solver::bicgstab;
   NoiseScheme noise = NoiseScheme::cytosim;  // compensated: the new scheme's own rows
+  SolidMotion solid_motion = SolidMotion::best_fit;  // held: the solids' restoration for held anchors
 };
 
 const char* name_of(Preconditioner p) {
@@ -172,7 +179,7 @@ Estimate estimate(const std::vector<double>& x) {
 
 IntegratorParameters integrator(const Setting& s) {
   return {.dt = s.dt, .tolerance = s.tolerance, .preconditioner = s.preconditioner, .solver = s.solver, .theta = s.theta,
-          .noise = s.noise};
+          .noise = s.noise, .solid_motion = s.solid_motion};
 }
 
 /// Steps to reach `time` (τ divides the times used here); sampling starts after `burn_in` (s),
@@ -309,7 +316,12 @@ double motor_exact() {
   return v0 * (1 - motor_load / fs) / (1 + xi * v0 / fs);
 }
 
-Outcome motor(const Setting& s, const Sizes& z, std::uint64_t seed) {
+// The cargo's rigidity: the paper's filament, or ten times it (motor_stiff_cargo). Pulled at its
+// centre against a load spread over its points, the paper's cargo folds back into a V (its front
+// half is compressed), and at large τ the fold, not the motor, sets most of the speed's error.
+constexpr double stiff_cargo_rigidity = 10 * 0.075;  // pN·µm²
+
+Outcome motor(const Setting& s, const Sizes& z, std::uint64_t seed, double cargo_rigidity = FiberParameters{}.rigidity) {
   using MotorBinder = Couples<Hand<Motor>, Hand<Binder>>;
   Hand<Motor> walker = paper_motor();
   walker.binding_rate = 0;  // attached by hand, never detaches: one motor walks the whole run
@@ -328,7 +340,9 @@ Outcome motor(const Setting& s, const Sizes& z, std::uint64_t seed) {
     const std::size_t track = o.add_fiber(p, base, Vec3(1, 0, 0));
     // Cargo parallel to the track, 10 nm off it, its centre over the motor: the link starts
     // almost relaxed and the load acts through the cargo's centre (no torque).
-    const std::size_t cargo = o.add_fiber(p, base + Vec3(start - 0.25, 0.01, 0), Vec3(1, 0, 0));
+    FiberParameters cargo_parameters = p;
+    cargo_parameters.rigidity = cargo_rigidity;
+    const std::size_t cargo = o.add_fiber(cargo_parameters, base + Vec3(start - 0.25, 0.01, 0), Vec3(1, 0, 0));
     const auto t = o.fiber(track), c = o.fiber(cargo);
     for (int j = 0; j < t.num_points(); ++j) {
       fixture.held.push_back(t.first_point() + static_cast<std::size_t>(j));
@@ -472,7 +486,7 @@ class Table {
   explicit Table(std::string path) : path_(std::move(path)) {
     add("scene,observable,sweep,dt_s,tolerance,segmentation_um,theta,preconditioner,solver,samples,status,value,value_error,"
         "reference,reference_error,relative_error,relative_error_uncertainty,paired_with,paired_difference,"
-        "paired_difference_uncertainty,iterations_per_step,wall_s_per_simulated_s,cpu_s_per_simulated_s,message,noise\n");
+        "paired_difference_uncertainty,iterations_per_step,wall_s_per_simulated_s,cpu_s_per_simulated_s,message,noise,solid_motion\n");
   }
   void rows(const std::string& scene, const std::vector<std::string>& observables, const Result& r) {
     const Setting& s = r.point.setting;
@@ -509,7 +523,7 @@ class Table {
                          number(ref.mean, 6) + "," + number(ref.error, 3) + "," + number(rel, 4) + "," + number(unc, 3) +
                          "," + with + "," + number(paired.mean, 4) + "," + number(paired.error, 3) + "," +
                          number(iterations, 4) + "," + number(per_s, 4) + "," + number(cpu_per_s, 4) + "," + quoted(o.failure) + "," +
-                         std::string(name_of(s.noise)) + "\n";
+                         std::string(name_of(s.noise)) + "," + std::string(name_of(s.solid_motion)) + "\n";
       add(line);
     }
   }
@@ -537,16 +551,16 @@ struct Study {
 
 void progress(const std::string& scene, const Point& p, const Outcome& o) {
   const Setting& s = p.setting;
-  std::fprintf(stderr, "%-13s %-14s dt %-8g tol %-6g seg %-5g theta %-3g %-11s %-9s %-8s %7.2f s (cpu %.2f s), %5.1f iter/step%s%.160s\n",
+  std::fprintf(stderr, "%-13s %-14s dt %-8g tol %-6g seg %-5g theta %-3g %-11s %-8s %-9s %-8s %7.2f s (cpu %.2f s), %5.1f iter/step%s%.160s\n",
                scene.c_str(), name_of(p.sweep), s.dt, s.tolerance, s.segmentation, s.theta, std::string(name_of(s.noise)).c_str(),
-               name_of(s.preconditioner),
+               std::string(name_of(s.solid_motion)).c_str(), name_of(s.preconditioner),
                name_of(s.solver), o.cost.wall, o.cost.cpu, o.cost.steps ? double(o.cost.iterations) / double(o.cost.steps) : 0.0,
                o.failure.empty() ? "" : "  ERROR: ", o.failure.c_str());
 }
 
 bool same_except_tolerance(const Setting& a, const Setting& b) {
   return a.dt == b.dt && a.segmentation == b.segmentation && a.theta == b.theta && a.preconditioner == b.preconditioner &&
-         a.solver == b.solver && a.noise == b.noise;
+         a.solver == b.solver && a.noise == b.noise && a.solid_motion == b.solid_motion;
 }
 
 /// Runs every point of `study` and prints its rows. Tolerance points are paired with the
@@ -578,7 +592,8 @@ bool sweep(const Study& study, const std::vector<Point>& points, const Sizes& z,
         r.companion = &c;
       if (r.point.sweep == Sweep::preconditioner && c.point.sweep == Sweep::dt && t.preconditioner == Preconditioner::none &&
           t.solver == Solver::bicgstab &&
-          t.dt == s.dt && t.tolerance == s.tolerance && t.segmentation == s.segmentation && t.theta == s.theta && t.noise == s.noise)
+          t.dt == s.dt && t.tolerance == s.tolerance && t.segmentation == s.segmentation && t.theta == s.theta && t.noise == s.noise &&
+          t.solid_motion == s.solid_motion)
         r.companion = &c;
     }
   }
@@ -640,6 +655,10 @@ int sweep_all(bool quick, const std::string& out, const std::string& only) {
   if (wanted("motor"))
     ok &= sweep({"motor", {"speed"}, [&](const Setting& s, const Sizes& zz) { return motor(s, zz, seed); }, exact(motor_exact())},
                 points_for(dts, thetas, tolerances, !quick, {}), z, table);
+  if (wanted("motor_stiff_cargo"))
+    ok &= sweep({"motor_stiff_cargo", {"speed"},
+                 [&](const Setting& s, const Sizes& zz) { return motor(s, zz, seed, stiff_cargo_rigidity); }, exact(motor_exact())},
+                points_for(dts, thetas, {}, false, {}), z, table);
   if (wanted("paper")) {
     // The costly one: the reference (τ = 0.25 ms, tolerance 1e-4), the sweep's τ for backward
     // Euler and two τ for θ = ½, a few tolerances and the preconditioners at the paper's τ, two
@@ -658,6 +677,9 @@ int sweep_all(bool quick, const std::string& out, const std::string& only) {
     // The compensated noise (θ = 1), last: the earlier rows stay as they were.
     for (double dt : quick ? std::vector<double>{0.004} : std::vector<double>{0.001, 0.002, 0.004, 0.008, 0.016, 0.032})
       points.push_back({Sweep::dt, {.dt = dt, .noise = NoiseScheme::compensated}});
+    // And with the solids turned exactly about their held anchors (docs/numerics.md).
+    for (double dt : quick ? std::vector<double>{0.004} : std::vector<double>{0.001, 0.002, 0.004, 0.008, 0.016, 0.032})
+      points.push_back({Sweep::dt, {.dt = dt, .noise = NoiseScheme::compensated, .solid_motion = SolidMotion::held}});
     ok &= sweep({"paper", paper_observables, paper, {}}, points, z, table);
   }
   table.save();
@@ -676,7 +698,11 @@ int main(int argc, char** argv) {
   cli.add_flag("--quick", quick, "the reduced sweep CI runs (minutes, not hours)");
   acto::app::add_text(cli, "--out", out, "write the table as CSV to FILE")->type_name("FILE");
   acto::app::add_choice(cli, "--scene", only, "only this scene (all when absent)",
-                        {{"thermal_fiber", "thermal_fiber"}, {"crosslinker", "crosslinker"}, {"motor", "motor"}, {"paper", "paper"}});
+                        {{"thermal_fiber", "thermal_fiber"},
+                         {"crosslinker", "crosslinker"},
+                         {"motor", "motor"},
+                         {"motor_stiff_cargo", "motor_stiff_cargo"},
+                         {"paper", "paper"}});
   return acto::app::run(argc, argv, cli, [&](acto::app::Run& run) {
     if (!out.empty()) acto::app::require_writable_file("--out", out);
     run.begin_stepping();

@@ -31,18 +31,22 @@ PANELS = [
     ("thermal_fiber", "one_minus_cos", "thermal fiber: 1 − ⟨cos θ⟩ (≈ ℓ/Lp)"),
     ("crosslinker", "link_variance_per_axis", "crosslinker: ⟨d²⟩/3 = kT/k"),
     ("motor", "speed", "motor at F = Fs/2: speed"),
+    ("motor_stiff_cargo", "speed", "motor, cargo κ × 10: speed"),
     ("paper", "multilinker_hands_bound", "paper scene: multilinker hands bound"),
     ("paper", "crosslinkers_bridging", "paper scene: crosslinkers bridging"),
     ("paper", "motors_bridging", "paper scene: motors bridging"),
     ("paper", "graph_density", "paper scene: graph density"),
 ]
 
-# (sweep, theta or None, noise scheme) → style and how to label its points. A CSV without the
-# noise column (before the compensated noise) is all Cytosim's.
+# (sweep, theta or None, scheme) → style and how to label its points. The scheme is the noise,
+# with "+held" when solids turn about their held anchors. A CSV without the noise column (before
+# the compensated noise) is all Cytosim's; one without solid_motion is all best_fit.
 SERIES = [
     ("dt", 1.0, "cytosim", dict(color="tab:blue", marker="o", label="τ, θ = 1 (backward Euler, Cytosim's noise)"), "dt"),
     ("dt", 0.5, "cytosim", dict(color="tab:orange", marker="s", label="τ, θ = ½ (trapezoidal)"), "dt"),
     ("dt", 1.0, "compensated", dict(color="tab:red", marker="P", label="τ, θ = 1, compensated noise (new)"), "dt"),
+    ("dt", 1.0, "compensated+held", dict(color="black", marker="X", label="τ, θ = 1, compensated noise, held solids (new)"),
+     "dt"),
     ("tolerance", None, "cytosim", dict(color="tab:green", marker="^", label="tolerance (τ = 4 ms), paired with the tightest"),
      "tolerance"),
     ("preconditioner", None, "cytosim",
@@ -54,7 +58,8 @@ WITHIN = 0.05  # the accuracy the cost table asks for
 
 
 def noise_of(row):
-    return row.get("noise") or "cytosim"
+    held = (row.get("solid_motion") or "best_fit") == "held"
+    return (row.get("noise") or "cytosim") + ("+held" if held else "")
 
 
 def cost_within(rows, time_key):
@@ -72,17 +77,21 @@ def cost_within(rows, time_key):
 
 
 def print_costs(rows, time_key):
-    schemes = [("θ = 1, cytosim", 1.0, "cytosim"), ("θ = ½, cytosim", 0.5, "cytosim"), ("θ = 1, compensated", 1.0, "compensated")]
+    schemes = [("θ = 1, cytosim", 1.0, "cytosim"), ("θ = ½, cytosim", 0.5, "cytosim"), ("θ = 1, compensated", 1.0, "compensated"),
+               ("θ = 1, compensated+held", 1.0, "compensated+held")]
     print(f"processor s per simulated s to stay within {WITHIN:.0%} (τ sweep):")
-    print(f"{'observable':<42}" + "".join(f"{name:>22}" for name, _, _ in schemes) + f"{'cytosim/compensated':>22}")
+    ratios = [("cytosim/compensated", 2), ("cytosim/held", 3)]
+    print(f"{'observable':<42}" + "".join(f"{name:>26}" for name, _, _ in schemes) + "".join(f"{n:>22}" for n, _ in ratios))
     for scene, observable, title in PANELS:
         mine = [r for r in rows if r["scene"] == scene and r["observable"] == observable and r["sweep"] in ("dt", "reference")]
         costs = []
         for _, theta, noise in schemes:
             costs.append(cost_within([r for r in mine if number(r["theta"]) == theta and noise_of(r) == noise], time_key))
-        cells = "".join(f"{('' if reached else '>') + f'{c:.3g}':>22}" for c, reached in costs)
-        ratio = costs[0][0] / costs[2][0] if costs[2][1] and math.isfinite(costs[0][0]) else math.nan
-        print(f"{title:<42}{cells}{('>' if not costs[0][1] else '') + f'{ratio:.3g}':>22}")
+        cells = "".join(f"{('—' if math.isnan(c) else ('' if reached else '>') + f'{c:.3g}'):>26}" for c, reached in costs)
+        for _, k in ratios:
+            ratio = costs[0][0] / costs[k][0] if costs[k][1] and math.isfinite(costs[0][0]) else math.nan
+            cells += f"{('—' if math.isnan(ratio) else ('>' if not costs[0][1] else '') + f'{ratio:.3g}'):>22}"
+        print(f"{title:<42}{cells}")
 
 
 def number(text):
@@ -110,7 +119,7 @@ def main():
         rows = list(csv.DictReader(f))
 
     time_key = "cpu_s_per_simulated_s" if rows and "cpu_s_per_simulated_s" in rows[0] else "wall_s_per_simulated_s"
-    fig, axes = plt.subplots(2, 4, figsize=(17, 8.2))
+    fig, axes = plt.subplots(3, 3, figsize=(15, 12))
     axes = axes.ravel()
     floor = 1e-5
     for ax, (scene, observable, title) in zip(axes, PANELS):
