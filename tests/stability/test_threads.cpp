@@ -67,6 +67,24 @@ TEST_CASE("the paper scene at 250 filaments: 1, 2 and 3 threads give the same ch
   CHECK(scene.effect<Multilinkers<6>>().counts().bound_hands > 0);
 }
 
+TEST_CASE("the paper scene with the compensated noise and held solids: 1, 2 and 3 threads give the same checkpoint",
+          "[stability][threads]") {
+  PaperParameters p;
+  p.filaments = p.motors = p.crosslinkers = p.multilinkers = 250;
+  p.box = 1.26;
+  p.seed = 8;
+  // The compensated noise adds every effect's random force and its mobility; the held motion
+  // weighs each solid's points by the anchored links' stiffness: both must keep their bits.
+  IntegratorParameters integrator;
+  integrator.noise = NoiseScheme::compensated;
+  integrator.solid_motion = SolidMotion::held;
+  auto make = [&] { return make_paper_scene<6, Steric>(p); };
+  check_thread_counts(make, integrator, paper_steps);
+  // It is another trajectory than the default's: the settings were taken.
+  IntegratorParameters cytosim;
+  CHECK(bytes_after(make, integrator, 1, 20) != bytes_after(make, cytosim, 1, 20));
+}
+
 TEST_CASE("the stiff hard case at dt = 0.016 s: 1, 2 and 3 threads give the same checkpoint", "[stability][threads]") {
   auto make = [] { return stability_support::make_stiff_scene(); };
   IntegratorParameters integrator;
