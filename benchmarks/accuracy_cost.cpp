@@ -39,7 +39,7 @@
 //                 up to T = 8 s (every τ divides both), 8 seeds, against the same run at the
 //                 finest setting (τ = 0.25 ms, tolerance 1e-4). One snapshot of 250 filaments
 //                 varies by 10–15% from seed to seed: the average over the second half and the
-//                 seeds resolves a 5% error. --quick: 0.5 s, one snapshot, 1 seed, τ = 2 ms.
+//                 seeds resolves a 5% error. --quick: 0.512 s, one snapshot, 1 seed, τ = 2 ms.
 //
 // A setting whose step throws acto::error (non-finite state, solver not converging) gives a row
 // with status "error" and the message: where a setting stops being stable is a result.
@@ -116,10 +116,9 @@ struct Sizes {
   double paper_interval;   // s; a multiple of every τ swept
   int paper_seeds;
 };
-// The paper scene: 8 s (the issue asks 10 s; 8 s is a multiple of every τ), 8 seeds; the whole
-// paper sweep takes about 20 minutes of one core.
+// The paper scene: 8 s (a multiple of every τ swept, where 10 s is not), 8 seeds.
 constexpr Sizes full_sizes{256, 128, 32, 0.5, 200, 2.0, 8.0, 16, 0.256, 8};
-constexpr Sizes quick_sizes{48, 24, 8, 0.1, 40, 0.4, 0.5, 1, 0.256, 1};
+constexpr Sizes quick_sizes{48, 24, 8, 0.1, 40, 0.4, 0.512, 1, 0.256, 1};
 
 /// Wall time, processor time and solver iterations of the steps taken (steps only, nothing
 /// measured between). The program is single-threaded, so processor time is the time of the
@@ -413,6 +412,10 @@ Outcome paper(const Setting& s, const Sizes& z) {
                                               .fibers = {.segmentation = s.segmentation}});
     ImplicitEuler integrate(integrator(s));
     const long steps = std::lround(z.paper_time / s.dt), every = std::lround(z.paper_interval / s.dt);
+    // Snapshots at multiples of the interval, the last at paper_time: τ must divide both.
+    if (every < 1 || std::abs(double(every) * s.dt - z.paper_interval) > 1e-9 * z.paper_interval ||
+        std::abs(double(steps) * s.dt - z.paper_time) > 1e-9 * z.paper_time)
+      throw_parameter("paper scene dt (s)", s.dt, "a divisor of the snapshot interval and of the run's time");
     std::vector<double> sums(paper_observables.size(), 0.0);
     Cost cost;
     try {

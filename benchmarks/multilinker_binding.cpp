@@ -2,7 +2,9 @@
 // filaments (1:1:1:1, V = 6, steric, 2 µm box; --motors 0 removes the contraction), each seed's
 // mean over 16 snapshots 0.256 s apart up to 8 s, for one time step, noise and solid motion
 // (docs/numerics.md, "kinetics"). One line per seed: dt, noise, solid motion, motors, seed, hands
-// bound, crosslinkers bridging; then their means and standard errors.
+// bound, crosslinkers bridging; then their means and standard errors (on stderr). It steps with
+// the library's default solver (conjugate gradients), where accuracy_cost's rows use BiCGStab:
+// the two agree within their errors, not bit for bit.
 //
 //   multilinker_binding --dt 0.004 --noise compensated --solid-motion held [--motors 0] [--seeds 8]
 #include <acto/mechanics.hpp>
@@ -14,7 +16,10 @@
 #include "acto_app/program.hpp"
 
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -39,8 +44,6 @@ std::pair<double, double> one_seed(const Options& o, std::size_t seed) {
   using ML = PaperMultilinkers<decltype(scene)>;
   ImplicitEuler integrate({.dt = o.dt, .noise = o.noise, .solid_motion = o.solid_motion});
   const long steps = std::lround(end_time / o.dt), every = std::lround(interval / o.dt);
-  if (every < 1 || std::abs(static_cast<double>(every) * o.dt - interval) > 1e-9 * interval)
-    throw_parameter("--dt (s)", o.dt, "a divisor of 0.256 s");
   double bound = 0, bridging = 0;
   for (long step = 1; step <= steps; ++step) {
     integrate.step(scene);
@@ -53,21 +56,37 @@ std::pair<double, double> one_seed(const Options& o, std::size_t seed) {
   return {bound / snapshots, bridging / snapshots};
 }
 
+// Whether dt divides `time` (s) to within rounding.
+bool divides(double dt, double time) {
+  const double n = std::round(time / dt);
+  return n >= 1 && std::abs(n * dt - time) <= 1e-9 * time;
+}
+
+// Mean and standard error of the seeds' values.
+std::pair<double, double> mean_and_error(const std::vector<double>& values) {
+  const double n = static_cast<double>(values.size());
+  double mean = 0, ss = 0;
+  for (double v : values) mean += v / n;
+  for (double v : values) ss += (v - mean) * (v - mean);
+  return {mean, n > 1 ? std::sqrt(ss / (n - 1) / n) : NAN};
+}
+
 int run(const Options& o) {
-  std::vector<double> bound;
+  // Checked before any output: a refused --dt leaves nothing half-written.
+  if (!divides(o.dt, interval) || !divides(o.dt, end_time)) acto::throw_parameter("--dt (s)", o.dt, "a divisor of 0.256 s and of 8 s");
+  std::vector<double> bound, bridging;
   std::printf("dt_s,noise,solid_motion,motors,seed,hands_bound,crosslinkers_bridging\n");
   for (std::size_t seed = o.first_seed; seed < o.first_seed + o.seeds; ++seed) {
     const auto [b, x] = one_seed(o, seed);
     bound.push_back(b);
+    bridging.push_back(x);
     std::printf("%g,%s,%s,%zu,%zu,%.6f,%.6f\n", o.dt, std::string(acto::name_of(o.noise)).c_str(),
                 std::string(acto::name_of(o.solid_motion)).c_str(), o.motors, seed, b, x);
     std::fflush(stdout);
   }
-  double mean = 0, ss = 0;
-  for (double b : bound) mean += b / static_cast<double>(bound.size());
-  for (double b : bound) ss += (b - mean) * (b - mean);
-  const double n = static_cast<double>(bound.size());
-  std::fprintf(stderr, "hands bound %.4f ± %.4f (standard error, %zu seeds)\n", mean, n > 1 ? std::sqrt(ss / (n - 1) / n) : NAN,
+  const auto [b, be] = mean_and_error(bound);
+  const auto [x, xe] = mean_and_error(bridging);
+  std::fprintf(stderr, "hands bound %.4f ± %.4f, crosslinkers bridging %.4f ± %.4f (standard errors, %zu seeds)\n", b, be, x, xe,
                bound.size());
   return 0;
 }
@@ -79,7 +98,7 @@ int main(int argc, char** argv) {
                "solid motion, seed by seed.",
                "multilinker_binding");
   Options o;
-  acto::app::add_positive(cli, "--dt", o.dt, "time step (s), a divisor of 0.256 s");
+  acto::app::add_positive(cli, "--dt", o.dt, "time step (s), a divisor of 0.256 s and of 8 s");
   acto::app::add_noise(cli, o.noise);
   acto::app::add_solid_motion(cli, o.solid_motion);
   acto::app::add_count(cli, "--motors", o.motors, "motors (0: no contraction)", std::size_t{0}, std::size_t{100000});

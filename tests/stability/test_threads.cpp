@@ -125,7 +125,7 @@ TEST_CASE("filaments started outside the box and overlapping: 1, 2 and 3 threads
   check_thread_counts(make, IntegratorParameters{}, 250);
 }
 
-TEST_CASE("threads outside [1, 1024] are refused, naming the parameter", "[stability][threads]") {
+TEST_CASE("threads outside 1 to 1024 are refused, naming the parameter", "[stability][threads]") {
   IntegratorParameters p;
   p.threads = 0;
   CHECK_THROWS_WITH(p.validate(), Catch::Matchers::Contains("threads") && Catch::Matchers::Contains("[1, 1024]"));

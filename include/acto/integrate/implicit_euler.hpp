@@ -33,6 +33,7 @@
 #include "acto/integrate/conjugate_gradient_step.hpp"
 #include "acto/integrate/integrator_parameters.hpp"
 #include "acto/integrate/path_selection.hpp"
+#include "acto/integrate/solid_motion.hpp"
 #include "acto/integrate/solver_state.hpp"
 #include "acto/integrate/step_assembly.hpp"
 #include "acto/integrate/step_errors.hpp"

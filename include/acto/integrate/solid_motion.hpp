@@ -6,7 +6,10 @@
 //   held      a turn by exactly |ω|, translated so that the points keep, on average weighted by
 //             how strongly the step holds each (its drag plus θτ × the stiffness of the springs
 //             anchored there), where the step put them: a free sphere keeps its centre's v, a
-//             multilinker held by one hand keeps that anchor, at any angle.
+//             multilinker held by one hand keeps that anchor, at any angle. Only the springs
+//             the effects give as anchored_links hold: a wall's or a steric contact's
+//             stiffness on a solid does not, so a sphere pressed on a wall while held by one
+//             hand may be pushed into it by up to the best fit's throw.
 #include <string_view>
 
 namespace acto {

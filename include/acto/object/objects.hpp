@@ -277,13 +277,19 @@ class Objects {
   /// Restores exact segment lengths (Newton iterations along the segments) and exact solid
   /// shapes (best-fit rotation about the drag centre). Throws acto::error naming the body if it
   /// cannot.
-  /// With `hold` (one weight per point, pN·s/µm: θτ × the stiffness of the springs anchored
-  /// there), each solid turns instead by exactly the step's |ω|, translated so that its points
-  /// keep, on average weighted by drag + hold, where the step put them
-  /// (integrate/solid_motion.hpp, SolidMotion::held).
+  /// With `hold` (one weight per point, pN·s/µm, finite and ≥ 0: θτ × the stiffness of the
+  /// springs anchored there), each solid turns instead by exactly the step's |ω|, translated so
+  /// that its points keep, on average weighted by drag + hold, where the step put them
+  /// (integrate/solid_motion.hpp, SolidMotion::held). The step's ω is read against the solids'
+  /// arms of the last prepare(): a held restoration belongs once to each step, between its
+  /// prepare() and the next (a second one would read the turn it made as a smaller ω, and turn
+  /// again).
   void restore_constraints(std::uint64_t step, std::span<const double> hold = {}) {
     if (!hold.empty() && hold.size() != num_points())
       throw_parameter("solid hold weights", hold.size(), "one per point (" + std::to_string(num_points()) + ")");
+    for (std::size_t i = 0; i < hold.size(); ++i)
+      if (!(hold[i] >= 0) || !std::isfinite(hold[i]))
+        throw_parameter("solid hold weight of " + describe_point(i) + " (pN·s/µm)", hold[i], "finite and >= 0");
     for_each(fibers_.size(), [&](std::size_t i) { restore_fiber(fibers_[i], step); });
     for_each_chunk(solids_.size(), [&](std::size_t begin, std::size_t end) {
       std::vector<Vec<Dim>> now;  // a chunk's scratch

@@ -159,6 +159,16 @@ TEST_CASE("Solid held motion turns by the step's exact angle, keeping what holds
     std::vector<double> hold(3, 0.0);
     CHECK_THROWS_WITH(t.o.restore_constraints(1, hold), Catch::Contains("solid hold weights"));
   }
+  SECTION("a negative or non-finite weight is refused, naming the point, before anything moves") {
+    TurnedMultilinker t(Vec3::Zero(), Vec3::Zero(), omega);
+    const acto::Coordinates before = t.o.positions();
+    std::vector<double> hold(t.o.num_points(), 0.0);
+    for (const double bad : {-1.0, std::nan(""), HUGE_VAL}) {
+      hold[1] = bad;
+      CHECK_THROWS_WITH(t.o.restore_constraints(1, hold), Catch::Contains("solid hold weight of") && Catch::Contains(">= 0"));
+      CHECK(t.o.positions() == before);
+    }
+  }
 }
 
 namespace {
