@@ -6,8 +6,8 @@
 One panel per scene and observable: |relative error| against processor time per simulated
 second (the program is single-threaded; on a shared machine wall time also measures the other
 jobs), both logarithmic. Each sweep of the CSV is one series (time step for θ = 1 and θ = ½ with
-Cytosim's noise, time step for θ = 1 with the compensated noise, solver tolerance,
-preconditioner, segmentation); points are labelled with the value varied. Error bars
+Cytosim's noise, time step for θ = 1 with the compensated noise, and with it and the held solid
+motion, solver tolerance, preconditioner, segmentation); points are labelled with the value varied. Error bars
 are one standard error. Tolerance and preconditioner points show the paired difference (same random
 numbers) from the tightest tolerance and from no preconditioner: the effect of that setting
 alone, which the time step's error would hide. A hollow marker is an error smaller than two standard errors (not
@@ -15,7 +15,8 @@ resolved from zero). Settings that failed (acto::error) are red crosses along th
 
 It also prints, per observable and scheme, the processor time per simulated second needed to
 stay within 5% of the reference: that of the largest τ below which every τ of the sweep is within
-5% (">" the smallest τ's when even that one is not).
+5% (">" the smallest τ's when even that one is not). The reference row itself (the paper scene's
+finest setting, error 0 by definition) counts for no scheme.
 """
 import csv
 import math
@@ -83,7 +84,7 @@ def print_costs(rows, time_key):
     ratios = [("cytosim/compensated", 2), ("cytosim/held", 3)]
     print(f"{'observable':<42}" + "".join(f"{name:>26}" for name, _, _ in schemes) + "".join(f"{n:>22}" for n, _ in ratios))
     for scene, observable, title in PANELS:
-        mine = [r for r in rows if r["scene"] == scene and r["observable"] == observable and r["sweep"] in ("dt", "reference")]
+        mine = [r for r in rows if r["scene"] == scene and r["observable"] == observable and r["sweep"] == "dt"]
         costs = []
         for _, theta, noise in schemes:
             costs.append(cost_within([r for r in mine if number(r["theta"]) == theta and noise_of(r) == noise], time_key))
