@@ -10,6 +10,7 @@
 #include <acto/abp.hpp>
 #include <acto/mechanics.hpp>
 
+#include "step_schemes.hpp"
 #include "stiff_scene.hpp"
 
 namespace stability_hard_cases {  // each file its own namespace: a folder's files compile as one unit
@@ -34,12 +35,9 @@ void check_state(const Scene& scene, double confinement_slack, double half_side)
 TEST_CASE("the paper scene at dt = 0.016 s with every stiffness ×4 stays finite and constrained", "[stability][hard]") {
   auto scene = stability_support::make_stiff_scene();
   const Solver solver = GENERATE(Solver::bicgstab, Solver::conjugate_gradient);
-  // Cytosim's scheme, the compensated noise, and that with the held solid motion.
-  const int scheme = GENERATE(0, 1, 2);
-  const NoiseScheme noise = scheme == 0 ? NoiseScheme::cytosim : NoiseScheme::compensated;
-  const SolidMotion motion = scheme == 2 ? SolidMotion::held : SolidMotion::best_fit;
-  CAPTURE(static_cast<int>(solver), std::string(name_of(noise)), std::string(name_of(motion)));
-  ImplicitEuler integrate({.dt = 0.016, .solver = solver, .noise = noise, .solid_motion = motion});
+  const auto scheme = stability_support::step_scheme(GENERATE(0, 1, 2));
+  CAPTURE(static_cast<int>(solver), scheme.name());
+  ImplicitEuler integrate({.dt = 0.016, .solver = solver, .noise = scheme.noise, .solid_motion = scheme.motion});
   int max_iterations = 0;
   for (int s = 0; s < 60; ++s) {
     const StepReport report = integrate.step(scene);
@@ -79,12 +77,9 @@ TEST_CASE("all hands of multilinkers on one filament, and 1000 motors on one fil
     motors.attach(objects, c, 1, 0, std::min(0.5, s + 0.01), 5.0);
   }
   const Solver solver = GENERATE(Solver::bicgstab, Solver::conjugate_gradient);
-  // Cytosim's scheme, the compensated noise, and that with the held solid motion.
-  const int scheme = GENERATE(0, 1, 2);
-  const NoiseScheme noise = scheme == 0 ? NoiseScheme::cytosim : NoiseScheme::compensated;
-  const SolidMotion motion = scheme == 2 ? SolidMotion::held : SolidMotion::best_fit;
-  CAPTURE(static_cast<int>(solver), std::string(name_of(noise)), std::string(name_of(motion)));
-  ImplicitEuler integrate({.dt = 0.004, .solver = solver, .noise = noise, .solid_motion = motion});
+  const auto scheme = stability_support::step_scheme(GENERATE(0, 1, 2));
+  CAPTURE(static_cast<int>(solver), scheme.name());
+  ImplicitEuler integrate({.dt = 0.004, .solver = solver, .noise = scheme.noise, .solid_motion = scheme.motion});
   for (int s = 0; s < 100; ++s) {
     REQUIRE_FALSE(integrate.step(scene).fell_back);
     check_state(scene, 0.05, 1.0);
@@ -102,12 +97,9 @@ TEST_CASE("filaments started outside the box and overlapping come in, finite", "
   for (int f = 0; f < 10; ++f)  // 10 crossing at one point, half outside a corner
     scene.objects().add_fiber(FiberParameters{}, Vec3(0.3, 0.3, 0.3) + 0.01 * f * Vec3::UnitZ(), Vec3(1, std::cos(f), std::sin(f)));
   const Solver solver = GENERATE(Solver::bicgstab, Solver::conjugate_gradient);
-  // Cytosim's scheme, the compensated noise, and that with the held solid motion.
-  const int scheme = GENERATE(0, 1, 2);
-  const NoiseScheme noise = scheme == 0 ? NoiseScheme::cytosim : NoiseScheme::compensated;
-  const SolidMotion motion = scheme == 2 ? SolidMotion::held : SolidMotion::best_fit;
-  CAPTURE(static_cast<int>(solver), std::string(name_of(noise)), std::string(name_of(motion)));
-  ImplicitEuler integrate({.dt = 0.004, .solver = solver, .noise = noise, .solid_motion = motion});
+  const auto scheme = stability_support::step_scheme(GENERATE(0, 1, 2));
+  CAPTURE(static_cast<int>(solver), scheme.name());
+  ImplicitEuler integrate({.dt = 0.004, .solver = solver, .noise = scheme.noise, .solid_motion = scheme.motion});
   for (int s = 0; s < 250; ++s) REQUIRE_FALSE(integrate.step(scene).fell_back);
   check_state(scene, 0.05, 0.5);
 }

@@ -15,6 +15,8 @@
 #include "acto/scene.hpp"
 #include "acto/space/box.hpp"
 
+#include "step_schemes.hpp"
+
 namespace stability_multilinker_stability {  // each file its own namespace: a folder's files compile as one unit
 
 using acto::Vec3;
@@ -40,11 +42,8 @@ double longest_link(const Scene& scene) {
 }  // namespace
 
 TEST_CASE("All V hands of a multilinker on one fiber, at one point, stay finite", "[stability][multilinker]") {
-  // Cytosim's scheme, the compensated noise, and that with the held solid motion.
-  const int scheme = GENERATE(0, 1, 2);
-  const acto::NoiseScheme noise = scheme == 0 ? acto::NoiseScheme::cytosim : acto::NoiseScheme::compensated;
-  const acto::SolidMotion motion = scheme == 2 ? acto::SolidMotion::held : acto::SolidMotion::best_fit;
-  CAPTURE(std::string(acto::name_of(noise)), std::string(acto::name_of(motion)));
+  const auto scheme = stability_support::step_scheme(GENERATE(0, 1, 2));
+  CAPTURE(scheme.name());
   for (double dt : {0.004, 0.05}) {
     INFO("dt = " << dt);
     Scene scene = make_scene(21, frozen_hand());
@@ -53,7 +52,7 @@ TEST_CASE("All V hands of a multilinker on one fiber, at one point, stay finite"
     auto& ml = scene.effect<ML>();
     ml.add(o, Vec3(0, 0.01, 0));
     for (int a = 0; a < 6; ++a) ml.attach(o, 0, a, 0, 0.25, 1.0);
-    acto::ImplicitEuler integrate({.dt = dt, .noise = noise, .solid_motion = motion});
+    acto::ImplicitEuler integrate({.dt = dt, .noise = scheme.noise, .solid_motion = scheme.motion});
     for (int s = 0; s < 300; ++s) {
       integrate.step(scene);
       REQUIRE(o.positions().allFinite());
@@ -66,16 +65,13 @@ TEST_CASE("All V hands of a multilinker on one fiber, at one point, stay finite"
 }
 
 TEST_CASE("Multilinkers outside the box at start are brought back", "[stability][multilinker]") {
-  // Cytosim's scheme, the compensated noise, and that with the held solid motion.
-  const int scheme = GENERATE(0, 1, 2);
-  const acto::NoiseScheme noise = scheme == 0 ? acto::NoiseScheme::cytosim : acto::NoiseScheme::compensated;
-  const acto::SolidMotion motion = scheme == 2 ? acto::SolidMotion::held : acto::SolidMotion::best_fit;
-  CAPTURE(std::string(acto::name_of(noise)), std::string(acto::name_of(motion)));
+  const auto scheme = stability_support::step_scheme(GENERATE(0, 1, 2));
+  CAPTURE(scheme.name());
   Scene scene = make_scene(5);
   auto& o = scene.objects();
   auto& ml = scene.effect<ML>();
   for (int i = 0; i < 10; ++i) ml.add(o, Vec3(0.6 + 0.05 * i, -0.7, 0.9));
-  acto::ImplicitEuler integrate({.dt = 0.004, .noise = noise, .solid_motion = motion});
+  acto::ImplicitEuler integrate({.dt = 0.004, .noise = scheme.noise, .solid_motion = scheme.motion});
   for (int s = 0; s < 100; ++s) integrate.step(scene);
   // Confinement 100 pN/µm on a 0.0565 pN·s/µm sphere relaxes at 1770 /s; thermal excess
   // √(kT/k) ≈ 6.5 nm: allow 5×.
@@ -83,16 +79,13 @@ TEST_CASE("Multilinkers outside the box at start are brought back", "[stability]
 }
 
 TEST_CASE("Coincident multilinkers separate under steric repulsion", "[stability][steric]") {
-  // Cytosim's scheme, the compensated noise, and that with the held solid motion.
-  const int scheme = GENERATE(0, 1, 2);
-  const acto::NoiseScheme noise = scheme == 0 ? acto::NoiseScheme::cytosim : acto::NoiseScheme::compensated;
-  const acto::SolidMotion motion = scheme == 2 ? acto::SolidMotion::held : acto::SolidMotion::best_fit;
-  CAPTURE(std::string(acto::name_of(noise)), std::string(acto::name_of(motion)));
+  const auto scheme = stability_support::step_scheme(GENERATE(0, 1, 2));
+  CAPTURE(scheme.name());
   Scene scene = make_scene(8);
   auto& o = scene.objects();
   auto& ml = scene.effect<ML>();
   for (int i = 0; i < 12; ++i) ml.add(o, Vec3(0.1, 0.1, 0.1));
-  acto::ImplicitEuler integrate({.dt = 0.004, .noise = noise, .solid_motion = motion});
+  acto::ImplicitEuler integrate({.dt = 0.004, .noise = scheme.noise, .solid_motion = scheme.motion});
   for (int s = 0; s < 100; ++s) {
     integrate.step(scene);
     REQUIRE(o.positions().allFinite());
@@ -106,11 +99,8 @@ TEST_CASE("Coincident multilinkers separate under steric repulsion", "[stability
 }
 
 TEST_CASE("Paper multilinkers among filaments: bound hands stay near their anchors", "[stability][multilinker]") {
-  // Cytosim's scheme, the compensated noise, and that with the held solid motion.
-  const int scheme = GENERATE(0, 1, 2);
-  const acto::NoiseScheme noise = scheme == 0 ? acto::NoiseScheme::cytosim : acto::NoiseScheme::compensated;
-  const acto::SolidMotion motion = scheme == 2 ? acto::SolidMotion::held : acto::SolidMotion::best_fit;
-  CAPTURE(std::string(acto::name_of(noise)), std::string(acto::name_of(motion)));
+  const auto scheme = stability_support::step_scheme(GENERATE(0, 1, 2));
+  CAPTURE(scheme.name());
 #ifdef ACTO_SANITIZED
   const int filaments = 40, multilinkers = 40, steps = 100;
 #else
@@ -121,7 +111,7 @@ TEST_CASE("Paper multilinkers among filaments: bound hands stay near their ancho
   auto& o = scene.objects();
   acto::place_fibers(o, filaments, {}, acto::Box<3>(1.0), 13);
   scene.effect<ML>().place(o, multilinkers, acto::Box<3>(1.0), 13);
-  acto::ImplicitEuler integrate({.dt = 0.004, .noise = noise, .solid_motion = motion});
+  acto::ImplicitEuler integrate({.dt = 0.004, .noise = scheme.noise, .solid_motion = scheme.motion});
   for (int s = 0; s < steps; ++s) {
     integrate.step(scene);
     REQUIRE(o.positions().allFinite());
