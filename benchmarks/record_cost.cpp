@@ -29,6 +29,7 @@
 #include "acto_app/flags.hpp"
 #include "acto_app/output.hpp"
 #include "acto_app/program.hpp"
+#include "power_law.hpp"
 
 namespace {
 
@@ -121,18 +122,6 @@ Row record(const Frame& f, const acto::OrderParameterSettings& s) {
   return r;
 }
 
-// Least-squares slope of log y against log x.
-double exponent(const std::vector<double>& x, const std::vector<double>& y) {
-  if (x.size() < 2) return std::nan("");
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const double a = std::log(x[i]), b = std::log(y[i]);
-    sx += a, sy += b, sxx += a * a, sxy += a * b;
-  }
-  const double k = double(x.size());
-  return (k * sxy - sx * sy) / (k * sxx - sx * sx);
-}
-
 void print_errors(const Row& exact, const Row& sampled, double epsilon) {
   double worst = 0;
   for (std::size_t v = 0; v < exact.p.betweenness.size(); ++v)
@@ -189,7 +178,7 @@ int run(const Options& o) {
         if (r.method == method && r.threads == std::size_t(t)) x.push_back(double(r.n)), y.push_back(r.wall), ys.push_back(r.step_ms);
       if (x.size() >= 2)
         std::printf("exponent against N, %s, %zu thread(s): record %.2f (step %.2f), over N = %g..%g\n", method, std::size_t(t),
-                    exponent(x, y), exponent(x, ys), x.front(), x.back());
+                    acto::bench::power_law_exponent(x, y), acto::bench::power_law_exponent(x, ys), x.front(), x.back());
     }
   if (!o.out.empty()) {
     std::ofstream csv(o.out);

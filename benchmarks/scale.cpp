@@ -24,6 +24,8 @@
 #include <acto/integrate/implicit_euler.hpp>
 #include <acto/scenes/paper.hpp>
 
+#include "power_law.hpp"
+
 namespace {
 using namespace acto;
 
@@ -202,6 +204,22 @@ void print(const Result& r) {
       r.hwm_steps_kb / 1024.0, r.heap_scene / n, static_cast<unsigned long long>(r.fingerprint), r.threads);
   std::fflush(stdout);
 }
+// The fitted growth against N of one thread count's rows (two sizes at least): step, iterations,
+// time per iteration.
+void print_exponents(const std::vector<Result>& results, int threads) {
+  std::vector<double> n, step, iterations, per_iteration;
+  for (const Result& r : results) {
+    if (r.threads != threads || !(r.iterations > 0)) continue;
+    n.push_back(static_cast<double>(r.n));
+    step.push_back(r.cpu_ms);
+    iterations.push_back(r.iterations);
+    per_iteration.push_back(r.cpu_ms / r.iterations);
+  }
+  if (n.size() < 2) return;
+  std::printf("# exponents against N = %g..%g, %d thread(s): step %.3f, iterations %.3f, per iteration %.3f\n", n.front(),
+              n.back(), threads, bench::power_law_exponent(n, step), bench::power_law_exponent(n, iterations),
+              bench::power_law_exponent(n, per_iteration));
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -221,7 +239,9 @@ int main(int argc, char** argv) {
               o.warmup, o.steps);
   std::printf("# %6s %6s %9s %9s %7s %9s %9s %9s %9s %9s %8s %9s %7s\n", "N", "box", "cpu_ms", "wall_ms", "iters", "elim/crs",
               "peakMB", "rssMB", "rssB/fil", "heapB/fil", "build_s", "warm_ms", "threads");
+  std::vector<Result> results;
   for (const std::size_t n : o.sizes)
-    for (const int t : o.threads) print(run_size(n, t, o));
+    for (const int t : o.threads) print(results.emplace_back(run_size(n, t, o)));
+  for (const int t : o.threads) print_exponents(results, t);
   return 0;
 }
